@@ -1,0 +1,100 @@
+"""Joint actuators: moment plus stiffness and damping (Skelly & Chizeck 2001, 2.1).
+
+Each actuated DOF has a flexor and an extensor. An actuator with moment M >= 0 (N·m)
+adds the stiffness K = c·M (N·m/rad) and the damping B = 2ζ√(K·J0) (N·m·s/rad), J0 being
+the moment of inertia about the joint axis of every segment distal to it. The stiffness
+pulls toward θ_ref, the angle at which the mean passive curve balances the net moment:
+P(θ_ref) = -(M_f - M_e). The joint moment is
+
+    M = M_f - M_e + (K_f + K_e)(θ_ref - θ) - (B_f + B_e)ω.
+
+Sign convention: the paper prints "+(B_f + B_e)ω"; with ω the joint velocity a
+positive coefficient there would pump energy in, so we write the damping as opposing
+motion. Moments are positive in the flexing direction of `model.py`.
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import LeafSystem
+
+from biped_drake import model
+from biped_drake.passive import MeanPassiveInverse
+
+
+@dataclasses.dataclass(frozen=True)
+class ActuatorParams:
+    """Per actuated joint (in `joint_names` order)."""
+
+    joint_names: tuple
+    flexor_c: np.ndarray  # 1/rad
+    extensor_c: np.ndarray  # 1/rad
+    distal_inertia: np.ndarray  # J0, kg·m²
+    damping_ratio: float  # ζ
+
+
+def actuator_gains(flexor_moment, extensor_moment, p: ActuatorParams):
+    """(K, B): the summed stiffness (N·m/rad) and damping (N·m·s/rad) of both actuators."""
+    k_f = p.flexor_c * flexor_moment
+    k_e = p.extensor_c * extensor_moment
+    stiffness = k_f + k_e
+    damping = 2.0 * p.damping_ratio * (np.sqrt(k_f * p.distal_inertia) + np.sqrt(k_e * p.distal_inertia))
+    return stiffness, damping
+
+
+def actuator_moment(flexor_moment, extensor_moment, theta, omega, theta_ref, p: ActuatorParams):
+    """The joint moment (N·m) of the flexor-extensor pair, given θ_ref (rad)."""
+    stiffness, damping = actuator_gains(flexor_moment, extensor_moment, p)
+    return flexor_moment - extensor_moment + stiffness * (theta_ref - theta) - damping * omega
+
+
+class StiffnessFromMomentActuator(LeafSystem):
+    """Flexor-extensor actuators on the actuated joints.
+
+    .. pydrake_system::
+
+        name: StiffnessFromMomentActuator
+        input_ports:
+        - activation
+        - state
+        output_ports:
+        - generalized_force
+
+    ``activation``: 2n moments (N·m, >= 0), the n flexors then the n extensors, in the
+    order of ``joint_names``. ``state``: the plant's [q; v]. ``generalized_force``: nv
+    joint moments (N·m), zero on every unactuated DOF.
+    """
+
+    def __init__(self, plant, params: ActuatorParams, passive_inverse: MeanPassiveInverse):
+        super().__init__()
+        self._params = params
+        self._inverse = passive_inverse
+        n = len(params.joint_names)
+        self._n = n
+        self._nq = plant.num_positions()
+        self._nv = plant.num_velocities()
+        self._q_index = model.joint_position_indices(plant, params.joint_names)
+        self._v_index = model.joint_velocity_indices(plant, params.joint_names)
+        self._activation_port = self.DeclareVectorInputPort("activation", 2 * n)
+        self._state_port = self.DeclareVectorInputPort("state", self._nq + self._nv)
+        self.DeclareVectorOutputPort(
+            "generalized_force",
+            self._nv,
+            self._calc_generalized_force,
+            prerequisites_of_calc={self._activation_port.ticket(), self._state_port.ticket()},
+        )
+
+    @property
+    def joint_names(self):
+        return self._params.joint_names
+
+    def _calc_generalized_force(self, context, output):
+        a = self._activation_port.Eval(context)
+        x = self._state_port.Eval(context)
+        flexor, extensor = a[: self._n], a[self._n :]
+        theta_ref = self._inverse(flexor - extensor)
+        tau = np.zeros(self._nv)
+        tau[self._v_index] = actuator_moment(
+            flexor, extensor, x[self._q_index], x[self._nq + self._v_index], theta_ref, self._params
+        )
+        output.SetFromVector(tau)

@@ -1,0 +1,70 @@
+"""Command line: `biped-drake walk` runs a scenario and writes its outputs."""
+
+import argparse
+import dataclasses
+import os
+import sys
+from pathlib import Path
+
+from biped_drake.config import ConfigError, load_scenario, validate
+
+
+class UsageError(Exception):
+    pass
+
+
+def _writable_dir(path: Path):
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise UsageError(f"cannot create output folder {path}: {e.strerror}") from None
+    if not os.access(path, os.W_OK):
+        raise UsageError(f"output folder is not writable: {path}")
+    return path
+
+
+def _walk(args):
+    from biped_drake import run
+
+    scenario = load_scenario(args.config)
+    if args.duration is not None:
+        scenario = dataclasses.replace(scenario, duration=args.duration)
+        validate(scenario)
+    out = _writable_dir(Path(args.out))
+    result = run.simulate(scenario, replay=not args.no_replay, progress=not args.quiet)
+    run.write_outputs(result, out)
+    if not args.quiet:
+        m = result.metrics
+        status = f"fell at {m['fall_time_s']:.2f} s ({m['fall_reason']})" if m["fell"] else "no fall"
+        print(f"{m['simulated_s']:.2f} s simulated in {m['wall_s']:.1f} s ({m['realtime_factor']:.1f}x real time), "
+              f"{status}; outputs in {out}")
+    return 0
+
+
+def parser():
+    p = argparse.ArgumentParser(prog="biped-drake", description="3-D bipedal walking on Drake (Skelly & Chizeck 2001).")
+    sub = p.add_subparsers(dest="command", required=True)
+    walk = sub.add_parser("walk", help="simulate one scenario and write log, metrics, config and replay")
+    walk.add_argument("--config", type=Path, help="scenario YAML (overrides the shipped defaults)")
+    walk.add_argument("--duration", type=float, help="simulated seconds (overrides the scenario)")
+    walk.add_argument("--out", default="out/walk", help="output folder (default: out/walk)")
+    walk.add_argument("--no-replay", action="store_true", help="skip the Meshcat replay.html")
+    walk.add_argument("--quiet", action="store_true", help="no progress bar or summary")
+    walk.set_defaults(func=_walk)
+    return p
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ConfigError, UsageError) as e:
+        print(f"biped-drake: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("biped-drake: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,136 @@
+"""Foot-floor contact (Skelly & Chizeck 2001: "a spring and damper activated by the
+penetration of the foot into the floor"), as Drake compliant contact.
+
+With `point` contact each segment's ellipsoid meets the ground at one point with a
+Hunt-Crossley spring-damper; with `hydroelastic` the ellipsoids (or the ground) are
+compliant volumes. Only the feet should touch the ground while walking; every segment
+has collision geometry so that a fall is physical. Collisions among the body's own
+segments are filtered out.
+"""
+
+import numpy as np
+from pydrake.geometry import (
+    AddCompliantHydroelasticProperties,
+    AddCompliantHydroelasticPropertiesForHalfSpace,
+    AddContactMaterial,
+    AddRigidHydroelasticProperties,
+    Box,
+    CollisionFilterDeclaration,
+    GeometrySet,
+    HalfSpace,
+    ProximityProperties,
+    Role,
+    RoleAssign,
+)
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import CoulombFriction
+from pydrake.systems.framework import LeafSystem
+
+from biped_drake import model
+
+
+def _material(config):
+    props = ProximityProperties()
+    # Identical properties on both sides of a contact combine to themselves in Drake's
+    # rules (series springs of 2k give k), hence the factor 2 on the stiffness.
+    AddContactMaterial(
+        dissipation=config.hunt_crossley_dissipation,
+        point_stiffness=2.0 * config.point_stiffness,
+        friction=CoulombFriction(config.friction, config.friction),
+        properties=props,
+    )
+    return props
+
+
+def add_ground_and_contact(plant, scene_graph, instance, config, contact_model):
+    """Registers the ground plane z = 0, sets every segment's contact properties and
+    filters self-collisions. Call before `plant.Finalize()`."""
+    hydro = contact_model != "point"
+    compliant_segments = config.hydroelastic_compliant_side == "segments"
+    ground = _material(config)
+    if hydro and not compliant_segments:
+        AddCompliantHydroelasticPropertiesForHalfSpace(
+            config.hydroelastic_slab_thickness, config.hydroelastic_modulus, ground
+        )
+    elif hydro:
+        AddRigidHydroelasticProperties(ground)
+    plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform(), HalfSpace(), "ground", ground)
+    # Meshcat cannot draw a half space: a wide thin box shows the ground.
+    plant.RegisterVisualGeometry(
+        plant.world_body(), RigidTransform([40.0, 0.0, -0.01]), Box(200.0, 4.0, 0.02), "ground_visual",
+        np.array([0.6, 0.6, 0.55, 1.0]),
+    )
+
+    inspector = scene_graph.model_inspector()
+    body_geometries = []
+    for name in model.SEGMENT_NAMES:
+        frame_id = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName(name, instance).index())
+        for geometry_id in inspector.GetGeometries(frame_id, Role.kProximity):
+            props = _material(config)
+            if hydro and compliant_segments:
+                AddCompliantHydroelasticProperties(
+                    config.hydroelastic_resolution_hint, config.hydroelastic_modulus, props
+                )
+            elif hydro:
+                AddRigidHydroelasticProperties(config.hydroelastic_resolution_hint, props)
+            scene_graph.AssignRole(plant.get_source_id(), geometry_id, props, RoleAssign.kReplace)
+            body_geometries.append(geometry_id)
+    scene_graph.collision_filter_manager().Apply(
+        CollisionFilterDeclaration().ExcludeWithin(GeometrySet(body_geometries))
+    )
+
+
+def foot_forces(contact_results, foot_bodies, foot_geometries):
+    """Total contact force (N, world) on each foot: a (len(feet), 3) array.
+
+    foot_bodies: each foot's BodyIndex; foot_geometries: each foot's set of GeometryId.
+    """
+    forces = np.zeros((len(foot_bodies), 3))
+    for i in range(contact_results.num_point_pair_contacts()):
+        info = contact_results.point_pair_contact_info(i)
+        f_B = info.contact_force()  # on body B; body A feels -f_B
+        for k, foot in enumerate(foot_bodies):
+            if info.bodyB_index() == foot:
+                forces[k] += f_B
+            elif info.bodyA_index() == foot:
+                forces[k] -= f_B
+    for i in range(contact_results.num_hydroelastic_contacts()):
+        info = contact_results.hydroelastic_contact_info(i)
+        surface = info.contact_surface()
+        f_A = info.F_Ac_W().translational()  # on the body of geometry M; N feels -f_A
+        for k, geometries in enumerate(foot_geometries):
+            if surface.id_M() in geometries:
+                forces[k] += f_A
+            elif surface.id_N() in geometries:
+                forces[k] -= f_A
+    return forces
+
+
+class FootContactForces(LeafSystem):
+    """Contact results -> the total contact force on each foot.
+
+    .. pydrake_system::
+
+        name: FootContactForces
+        input_ports:
+        - contact_results
+        output_ports:
+        - foot_forces
+
+    ``foot_forces``: 6 numbers, the right foot's force xyz then the left's (N, world).
+    """
+
+    def __init__(self, plant):
+        super().__init__()
+        feet = [plant.GetBodyByName(name) for name in model.FOOT_NAMES]
+        self._feet = [foot.index() for foot in feet]
+        self._foot_geometries = [set(plant.GetCollisionGeometriesForBody(foot)) for foot in feet]
+        self._results_port = self.DeclareAbstractInputPort(
+            "contact_results", plant.get_contact_results_output_port().Allocate()
+        )
+        self.DeclareVectorOutputPort(
+            "foot_forces", 3 * len(self._feet), self._calc, prerequisites_of_calc={self._results_port.ticket()}
+        )
+
+    def _calc(self, context, output):
+        output.SetFromVector(foot_forces(self._results_port.Eval(context), self._feet, self._foot_geometries).ravel())

@@ -1,0 +1,172 @@
+"""The one builder: a scenario -> the walking model as a Drake systems diagram.
+
+    ActivationSchedule (or a user controller) --activation--> StiffnessFromMomentActuator
+    plant state --> every system's "state" input
+    StiffnessFromMomentActuator + PassiveJointMoments --Adder--> plant applied_generalized_force
+    HatPdController --spatial_forces--> plant applied_spatial_force
+
+The summation is explicit: one Adder of the actuator and passive moments feeds the
+plant's `applied_generalized_force` port, whose values Drake's discrete solver treats
+explicitly within each step. The constant, implicit parts sit inside the plant: the
+joint position limits where the passive exponentials saturate.
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
+from pydrake.math import RigidTransform
+from pydrake.multibody.math import SpatialVelocity
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
+from pydrake.systems.framework import DiagramBuilder, LeafSystem
+from pydrake.systems.primitives import Adder, VectorLogSink
+
+from biped_drake import model
+from biped_drake.activation import ActivationSchedule, block_table
+from biped_drake.actuators import ActuatorParams, StiffnessFromMomentActuator
+from biped_drake.config import ConfigError, Scenario
+from biped_drake.contact import FootContactForces, add_ground_and_contact
+from biped_drake.hat_control import HatGains, HatPdController
+from biped_drake.passive import MeanPassiveInverse, PassiveJointMoments, PassiveParams, joint_range
+
+# Log name -> (system attribute, output port) of WalkingDiagram; the log's columns.
+LOGGED_OUTPUTS = {
+    "activation": ("controller", "activation"),
+    "passive_moment": ("passive", "generalized_force"),
+    "actuator_moment": ("actuator", "generalized_force"),
+    "hat_wrench": ("hat_controller", "wrench"),
+    "foot_forces": ("foot_forces", "foot_forces"),
+}
+
+
+@dataclasses.dataclass
+class WalkingDiagram:
+    diagram: object
+    plant: MultibodyPlant
+    scene_graph: object
+    controller: LeafSystem
+    actuator: StiffnessFromMomentActuator
+    passive: PassiveJointMoments
+    hat_controller: HatPdController
+    foot_forces: FootContactForces
+    state_logger: VectorLogSink
+    loggers: dict  # log name -> VectorLogSink
+    initial_state: np.ndarray  # the plant's [q; v] at t = 0
+
+
+def make_plant(scenario: Scenario, builder):
+    """The body, the ground and contact in a finalized discrete plant."""
+    plant, scene_graph = AddMultibodyPlant(scenario.plant, builder)
+    instance = model.add_biped(plant)
+    add_ground_and_contact(plant, scene_graph, instance, scenario.contact, scenario.plant.contact_model)
+    passive = PassiveParams.from_config(scenario.passive)
+    lower, upper = joint_range(passive)
+    for name, lo, hi in zip(passive.joint_names, lower, upper):
+        plant.GetJointByName(name).set_position_limits([lo], [hi])
+    plant.Finalize()
+    return plant, scene_graph, passive
+
+
+def initial_state(plant, scenario: Scenario):
+    """[q; v]: the scenario's posture and speed, the lowest foot point just below z = 0."""
+    init = scenario.initial_state
+    context = plant.CreateDefaultContext()
+    for name, angle in init.joint_angles.items():
+        plant.GetJointByName(name).set_angle(context, angle)
+    pelvis = plant.GetBodyByName("pelvis")
+    plant.SetFreeBodyPose(context, pelvis, RigidTransform())
+    lowest = min(
+        model.ellipsoid_lowest_z(plant.GetBodyByName(foot).EvalPoseInWorld(context) @ X_FG, axes)
+        for foot, (X_FG, axes) in model.foot_ellipsoids().items()
+    )
+    plant.SetFreeBodyPose(context, pelvis, RigidTransform([0.0, 0.0, -lowest - init.foot_penetration]))
+    # Every segment moves forward at the same speed: the pelvis translates, joints rest.
+    plant.SetFreeBodySpatialVelocity(
+        context, pelvis, SpatialVelocity(np.zeros(3), np.array([init.forward_speed, 0.0, 0.0]))
+    )
+    for name, rate in init.joint_velocities.items():
+        plant.GetJointByName(name).set_angular_rate(context, rate)
+    return plant.GetPositionsAndVelocities(context), context
+
+
+def actuated_joints(scenario: Scenario):
+    try:
+        return tuple(model.expand_dofs(list(scenario.actuation.dofs)))
+    except ValueError as e:
+        raise ConfigError(f"actuation.dofs: {e}") from None
+
+
+def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=None) -> WalkingDiagram:
+    """Wires the plant and the four systems. `controller`, if given, replaces the
+    ActivationSchedule: a LeafSystem with input "state" and output "activation" of the
+    same size (flexors then extensors of `actuated_joints(scenario)`, N·m)."""
+    builder = DiagramBuilder()
+    plant, scene_graph, passive_params = make_plant(scenario, builder)
+    joints = actuated_joints(scenario)
+    x0, context0 = initial_state(plant, scenario)
+
+    if controller is None:
+        controller = ActivationSchedule(plant, block_table(scenario.actuation, joints))
+    expected = 2 * len(joints)
+    if controller.GetOutputPort("activation").size() != expected:
+        raise ConfigError(f"controller's activation output must have {expected} entries (2 per actuated DOF)")
+    builder.AddSystem(controller)
+
+    patterns = scenario.actuation.dofs
+    actuator_params = ActuatorParams(
+        joints,
+        np.array([patterns[model.generic_dof(j)].flexor_c for j in joints]),
+        np.array([patterns[model.generic_dof(j)].extensor_c for j in joints]),
+        np.array([model.distal_inertia(plant, plant.CreateDefaultContext(), j) for j in joints]),
+        scenario.actuation.damping_ratio,
+    )
+    inverse = MeanPassiveInverse(_subset(passive_params, joints))
+    actuator = builder.AddSystem(StiffnessFromMomentActuator(plant, actuator_params, inverse))
+    passive = builder.AddSystem(PassiveJointMoments(plant, passive_params))
+    y_ref = plant.CalcCenterOfMassPositionInWorld(context0)[1]
+    hat = builder.AddSystem(
+        HatPdController(
+            plant, HatGains.from_config(scenario.hat_controller), scenario.hat_controller.reference_rpy, y_ref
+        )
+    )
+    feet = builder.AddSystem(FootContactForces(plant))
+    adder = builder.AddSystem(Adder(2, plant.num_velocities()))
+
+    state = plant.get_state_output_port()
+    for system in (controller, actuator, passive, hat):
+        builder.Connect(state, system.GetInputPort("state"))
+    builder.Connect(controller.GetOutputPort("activation"), actuator.GetInputPort("activation"))
+    builder.Connect(actuator.GetOutputPort("generalized_force"), adder.get_input_port(0))
+    builder.Connect(passive.GetOutputPort("generalized_force"), adder.get_input_port(1))
+    builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
+    builder.Connect(hat.GetOutputPort("spatial_forces"), plant.get_applied_spatial_force_input_port())
+    builder.Connect(plant.get_contact_results_output_port(), feet.GetInputPort("contact_results"))
+
+    period = 1.0 / scenario.log.sample_rate
+    systems = {"controller": controller, "passive": passive, "actuator": actuator, "hat_controller": hat,
+               "foot_forces": feet}
+    loggers = {}
+    for name, (system, port) in LOGGED_OUTPUTS.items():
+        source = systems[system].GetOutputPort(port)
+        loggers[name] = builder.AddSystem(VectorLogSink(source.size(), period))
+        builder.Connect(source, loggers[name].get_input_port())
+    state_logger = builder.AddSystem(VectorLogSink(state.size(), period))
+    builder.Connect(state, state_logger.get_input_port())
+
+    if meshcat is not None:
+        MeshcatVisualizer.AddToBuilder(
+            builder, scene_graph, meshcat, MeshcatVisualizerParams(publish_period=1.0 / scenario.log.replay_rate)
+        )
+    diagram = builder.Build()
+    return WalkingDiagram(diagram, plant, scene_graph, controller, actuator, passive, hat, feet, state_logger,
+                          loggers, x0)
+
+
+def _subset(params: PassiveParams, joints):
+    """The passive parameters of `joints` only."""
+    idx = [params.joint_names.index(j) for j in joints]
+    return dataclasses.replace(
+        params,
+        joint_names=tuple(joints),
+        **{f: getattr(params, f)[idx] for f in ("a1", "k1", "theta1", "a2", "k2", "theta2")},
+    )

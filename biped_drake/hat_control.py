@@ -1,0 +1,128 @@
+"""The upper-body (HAT) controller (Skelly & Chizeck 2001, section 2).
+
+An external wrench applied at the whole-body centre of mass: PD moments on the HAT's
+three rotations toward a reference orientation, a PD force along world y toward the
+starting lateral position, and a force along x from the forward velocity only,
+F_x = -k_v (v_x - v_ref); the forward position is free and there is no vertical force,
+so the legs carry the whole weight.
+"""
+
+import dataclasses
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.math import RollPitchYaw
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce
+from pydrake.multibody.math import SpatialForce
+from pydrake.systems.framework import LeafSystem, ValueProducer
+
+
+@dataclasses.dataclass(frozen=True)
+class HatGains:
+    rotation_kp: float  # N·m/rad
+    rotation_kd: float  # N·m·s/rad
+    lateral_kp: float  # N/m
+    lateral_kd: float  # N·s/m
+    forward_kv: float  # N·s/m
+    forward_v_ref: float  # m/s
+
+    @staticmethod
+    def from_config(c):
+        return HatGains(c.rotation_kp, c.rotation_kd, c.lateral_kp, c.lateral_kd, c.forward_kv, c.forward_v_ref)
+
+
+def rotation_vector(R):
+    """The axis·angle (rad) of the rotation matrix R (angle in [0, π))."""
+    cos_angle = np.clip(0.5 * (np.trace(R) - 1.0), -1.0, 1.0)
+    angle = np.arccos(cos_angle)
+    axis_sin = 0.5 * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    # axis_sin = sin(angle)·axis; angle/sin(angle) -> 1 as angle -> 0.
+    return axis_sin * (angle / np.sin(angle) if angle > 1e-9 else 1.0)
+
+
+def hat_wrench(R_WH, w_WH, p_WCm, v_WCm, R_WRef, y_ref, gains: HatGains):
+    """(moment, force) in world (N·m, N) on the HAT, both applied at the centre of mass.
+
+    R_WH, w_WH: the HAT's orientation and angular velocity (rad/s); p_WCm, v_WCm: the
+    whole-body centre of mass position (m) and velocity (m/s); R_WRef the reference
+    orientation; y_ref the reference lateral position (m).
+    """
+    error = rotation_vector(R_WH @ R_WRef.T)
+    moment = -gains.rotation_kp * error - gains.rotation_kd * w_WH
+    force = np.array([
+        -gains.forward_kv * (v_WCm[0] - gains.forward_v_ref),
+        -gains.lateral_kp * (p_WCm[1] - y_ref) - gains.lateral_kd * v_WCm[1],
+        0.0,
+    ])
+    return moment, force
+
+
+class HatPdController(LeafSystem):
+    """The HAT PD controller.
+
+    .. pydrake_system::
+
+        name: HatPdController
+        input_ports:
+        - state
+        output_ports:
+        - spatial_forces
+        - wrench
+
+    ``state``: the plant's [q; v]. ``spatial_forces``: one ExternallyAppliedSpatialForce
+    on the HAT body at the whole-body centre of mass, for the plant's
+    ``applied_spatial_force`` port. ``wrench``: the same as 6 numbers, moment xyz (N·m)
+    then force xyz (N), in world.
+    """
+
+    def __init__(self, plant, gains: HatGains, reference_rpy, y_ref):
+        super().__init__()
+        self._plant = plant
+        self._gains = gains
+        self._R_WRef = RollPitchYaw(reference_rpy).ToRotationMatrix().matrix()
+        self._y_ref = float(y_ref)
+        self._hat = plant.GetBodyByName("hat")
+        # A scratch plant context, overwritten from the input at every evaluation (it
+        # carries nothing from one evaluation to the next).
+        self._plant_context = plant.CreateDefaultContext()
+        nx = plant.num_positions() + plant.num_velocities()
+        self._state_port = self.DeclareVectorInputPort("state", nx)
+        # Both outputs derive from the same wrench; a cache entry computes it once.
+        self._wrench_cache = self.DeclareCacheEntry(
+            "wrench",
+            ValueProducer(allocate=lambda: AbstractValue.Make(np.zeros(9)), calc=self._calc_wrench_and_point),
+            prerequisites_of_calc={self._state_port.ticket()},
+        )
+        self.DeclareAbstractOutputPort(
+            "spatial_forces",
+            lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
+            self._calc_spatial_forces,
+            prerequisites_of_calc={self._wrench_cache.ticket()},
+        )
+        self.DeclareVectorOutputPort(
+            "wrench", 6, self._calc_wrench, prerequisites_of_calc={self._wrench_cache.ticket()}
+        )
+
+    def _calc_wrench_and_point(self, context, cache):
+        plant, ctx = self._plant, self._plant_context
+        plant.SetPositionsAndVelocities(ctx, self._state_port.Eval(context))
+        X_WH = self._hat.EvalPoseInWorld(ctx)
+        w_WH = self._hat.EvalSpatialVelocityInWorld(ctx).rotational()
+        p_WCm = plant.CalcCenterOfMassPositionInWorld(ctx)
+        v_WCm = plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx)
+        moment, force = hat_wrench(
+            X_WH.rotation().matrix(), w_WH, p_WCm, v_WCm, self._R_WRef, self._y_ref, self._gains
+        )
+        p_HoCm_H = X_WH.inverse().multiply(p_WCm)
+        cache.set_value(np.concatenate([moment, force, p_HoCm_H]))
+
+    def _calc_spatial_forces(self, context, output):
+        w = self._wrench_cache.Eval(context)
+        force = ExternallyAppliedSpatialForce()
+        force.body_index = self._hat.index()
+        force.p_BoBq_B = w[6:9]
+        force.F_Bq_W = SpatialForce(w[0:3], w[3:6])
+        output.set_value([force])
+
+    def _calc_wrench(self, context, output):
+        output.SetFromVector(self._wrench_cache.Eval(context)[:6])

@@ -1,0 +1,167 @@
+"""The body: the 8-segment, 19-DOF model of `models/biped.sdf` in a MultibodyPlant.
+
+Joint coordinates and their signs (all in rad, zero = standing straight):
+
+=========================  ===========================================  ===============
+coordinate                 positive direction                           axis (child)
+=========================  ===========================================  ===============
+lumbar_extension           HAT leans backward (trunk extension)         -y
+lumbar_lateral_bending     HAT leans to the right                       +x
+lumbar_axial_rotation      HAT turns to the left                        +z
+{side}_hip_flexion         thigh swings forward                         -y
+{side}_hip_adduction       thigh moves toward the midline               +x right, -x left
+{side}_hip_rotation        internal (toes turn toward the midline)      +z right, -z left
+{side}_knee                flexion (shank swings backward)              +y
+{side}_ankle               dorsiflexion (toes rise)                     -y
+=========================  ===========================================  ===============
+
+So the left leg's coordinates mirror the right's and one parameter set serves both.
+"""
+
+import functools
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+from pydrake.geometry import Role
+from pydrake.math import RigidTransform
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+from pydrake.multibody.tree import RevoluteJoint
+from pydrake.systems.framework import DiagramBuilder
+
+SEGMENT_NAMES = (
+    "pelvis",
+    "hat",
+    "right_thigh",
+    "right_shank",
+    "right_foot",
+    "left_thigh",
+    "left_shank",
+    "left_foot",
+)
+FOOT_NAMES = ("right_foot", "left_foot")
+SIDES = ("right", "left")
+
+
+def _leg_chain(side):
+    mirror = 1.0 if side == "right" else -1.0
+    return [
+        ("pelvis", f"{side}_thigh", [
+            (f"{side}_hip_flexion", (0.0, -1.0, 0.0)),
+            (f"{side}_hip_adduction", (mirror, 0.0, 0.0)),
+            (f"{side}_hip_rotation", (0.0, 0.0, mirror)),
+        ]),
+        (f"{side}_thigh", f"{side}_shank", [(f"{side}_knee", (0.0, 1.0, 0.0))]),
+        (f"{side}_shank", f"{side}_foot", [(f"{side}_ankle", (0.0, -1.0, 0.0))]),
+    ]
+
+
+# (parent segment, child segment, [(joint name, axis in the child frame), ...]) from
+# the pelvis outward; a list of several revolute joints is one anatomical joint.
+JOINT_CHAINS = [
+    ("pelvis", "hat", [
+        ("lumbar_extension", (0.0, -1.0, 0.0)),
+        ("lumbar_lateral_bending", (1.0, 0.0, 0.0)),
+        ("lumbar_axial_rotation", (0.0, 0.0, 1.0)),
+    ]),
+    *_leg_chain("right"),
+    *_leg_chain("left"),
+]
+JOINT_NAMES = tuple(name for _, _, dofs in JOINT_CHAINS for name, _ in dofs)
+
+# Generic degrees of freedom: a leg DOF names both legs (`hip_flexion` is
+# `right_hip_flexion` and `left_hip_flexion`); a lumbar DOF names itself.
+LEG_DOFS = ("hip_flexion", "hip_adduction", "hip_rotation", "knee", "ankle")
+LUMBAR_DOFS = ("lumbar_extension", "lumbar_lateral_bending", "lumbar_axial_rotation")
+GENERIC_DOFS = LUMBAR_DOFS + LEG_DOFS
+
+
+def generic_dof(joint_name):
+    """`right_knee` -> `knee`; `lumbar_extension` -> itself."""
+    for side in SIDES:
+        if joint_name.startswith(side + "_"):
+            return joint_name[len(side) + 1 :]
+    return joint_name
+
+
+def expand_dofs(generic_names):
+    """Generic DOF names -> joint names, in the plant's joint order."""
+    unknown = [n for n in generic_names if n not in GENERIC_DOFS]
+    if unknown:
+        raise ValueError(f"unknown joint name {unknown[0]!r}; known: {', '.join(GENERIC_DOFS)}")
+    return [j for j in JOINT_NAMES if generic_dof(j) in generic_names]
+
+
+def model_path() -> Path:
+    """`models/biped.sdf` in a checkout, or the copy installed with the package."""
+    checkout = Path(__file__).resolve().parent.parent / "models" / "biped.sdf"
+    if checkout.is_file():
+        return checkout
+    return Path(str(resources.files("biped_drake.models") / "biped.sdf"))
+
+
+def add_biped(plant, sdf_path=None):
+    """Adds the body to `plant` (not yet finalized); returns its model instance."""
+    parser = Parser(plant)
+    (instance,) = parser.AddModels(str(sdf_path or model_path()))
+    return instance
+
+
+def joint_velocity_indices(plant, joint_names):
+    return np.array([plant.GetJointByName(n).velocity_start() for n in joint_names], dtype=int)
+
+
+def joint_position_indices(plant, joint_names):
+    return np.array([plant.GetJointByName(n).position_start() for n in joint_names], dtype=int)
+
+
+def distal_inertia(plant, context, joint_name):
+    """J0: moment of inertia (kg·m²) about the joint's axis of every body distal to it,
+    at the posture in `context`."""
+    joint = plant.GetJointByName(joint_name)
+    assert isinstance(joint, RevoluteJoint)
+    X_WF = joint.frame_on_parent().CalcPoseInWorld(context)
+    axis_W = X_WF.rotation() @ joint.revolute_axis()
+    p_WJ = X_WF.translation()
+    total = 0.0
+    for body_index in plant.GetBodiesKinematicallyAffectedBy([joint.index()]):
+        body = plant.get_body(body_index)
+        X_WB = body.EvalPoseInWorld(context)
+        M_BBo_W = body.CalcSpatialInertiaInBodyFrame(context).ReExpress(X_WB.rotation())
+        I_BJ_W = M_BBo_W.Shift(p_WJ - X_WB.translation()).CalcRotationalInertia().CopyToFullMatrix3()
+        total += axis_W @ I_BJ_W @ axis_W
+    return total
+
+
+def effective_inertia(plant, context, joint_names):
+    """J_eff = 1 / (M⁻¹)_ii (kg·m²): the inertia an explicit joint moment acts against."""
+    M_inv = np.linalg.inv(plant.CalcMassMatrix(context))
+    idx = joint_velocity_indices(plant, joint_names)
+    return 1.0 / M_inv[idx, idx]
+
+
+@functools.cache
+def foot_ellipsoids(sdf_path=None):
+    """{foot: (X_FG, semi-axes)}: each foot's collision ellipsoid in the foot frame."""
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
+    add_biped(plant, sdf_path)
+    plant.Finalize()
+    inspector = scene_graph.model_inspector()
+    out = {}
+    for foot in FOOT_NAMES:
+        frame_id = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName(foot).index())
+        (geometry_id,) = inspector.GetGeometries(frame_id, Role.kProximity)
+        shape = inspector.GetShape(geometry_id)
+        out[foot] = (inspector.GetPoseInFrame(geometry_id), np.array([shape.a(), shape.b(), shape.c()]))
+    return out
+
+
+def ellipsoid_lowest_z(X_WG: RigidTransform, semi_axes) -> float:
+    """Height (m) of the lowest point of an ellipsoid with pose X_WG and semi-axes.
+
+    The support function of the ellipsoid along -z is |diag(semi_axes) R_WGᵀ ẑ|.
+    """
+    R = X_WG.rotation().matrix()
+    return X_WG.translation()[2] - np.linalg.norm(R[2, :] * semi_axes)

@@ -1,0 +1,161 @@
+"""Running a scenario: simulate with fall detection, collect the log, write the outputs.
+
+`walk(scenario, out_dir)` writes, each file atomically (a temporary file renamed into
+place, so an interrupted run leaves no half-written file):
+  log.npz       t, q, v, their names, and every LeafSystem's output (see `LOG_FIELDS`);
+  metrics.json  simulated_s, wall_s, realtime_factor, fell, fall_time_s, ...;
+  config.yaml   the complete resolved scenario (rerunning it reproduces the log);
+  replay.html   the Meshcat recording, self-contained (unless replay=False).
+"""
+
+import contextlib
+import dataclasses
+import io
+import json
+import os
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+from pydrake.geometry import Meshcat, MeshcatParams
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import EventStatus
+
+from biped_drake.config import Scenario, dump_scenario
+from biped_drake.diagram import build_diagram
+
+
+@dataclasses.dataclass
+class RunResult:
+    log: dict  # name -> array, as saved in log.npz
+    metrics: dict
+    scenario: Scenario
+    replay_html: str = None
+
+
+def _fall_monitor(w, scenario, fall):
+    """A Simulator monitor that ends the run when the body falls, recording when."""
+    plant = w.plant
+    pelvis, hat = plant.GetBodyByName("pelvis"), plant.GetBodyByName("hat")
+    z0 = w.initial_state[plant.GetBodyByName("pelvis").floating_positions_start() + 6]
+    min_height = scenario.fall.pelvis_height_fraction * z0
+    cos_max_tilt = np.cos(np.radians(scenario.fall.max_hat_tilt))
+
+    def monitor(root_context):
+        context = plant.GetMyContextFromRoot(root_context)
+        low = pelvis.EvalPoseInWorld(context).translation()[2] < min_height
+        # HAT tilt: the angle between its z axis and the world's.
+        tilted = hat.EvalPoseInWorld(context).rotation().matrix()[2, 2] < cos_max_tilt
+        if low or tilted:
+            fall["time"] = root_context.get_time()
+            fall["reason"] = "pelvis below {:.0%} of its start".format(
+                scenario.fall.pelvis_height_fraction) if low else f"HAT tilted over {scenario.fall.max_hat_tilt} deg"
+            return EventStatus.ReachedTermination(w.diagram, fall["reason"])
+        return EventStatus.Succeeded()
+
+    return monitor
+
+
+def simulate(scenario: Scenario, controller=None, replay=False, progress=False) -> RunResult:
+    """Runs `scenario` for its duration or until the body falls."""
+    meshcat = Meshcat(MeshcatParams(host="localhost")) if replay else None
+    w = build_diagram(scenario, controller=controller, meshcat=meshcat)
+    simulator = Simulator(w.diagram)
+    root = simulator.get_mutable_context()
+    w.plant.SetPositionsAndVelocities(w.plant.GetMyMutableContextFromRoot(root), w.initial_state)
+    fall = {}
+    simulator.set_monitor(_fall_monitor(w, scenario, fall))
+    if meshcat is not None:
+        meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=False)
+    simulator.Initialize()
+    start = time.perf_counter()
+    _advance(simulator, scenario.duration, progress)
+    wall = time.perf_counter() - start
+    html = None
+    if meshcat is not None:
+        meshcat.StopRecording()
+        meshcat.PublishRecording()
+        html = meshcat.StaticHtml()
+
+    log = collect_log(w, root)
+    simulated = float(root.get_time())
+    metrics = {
+        "simulated_s": simulated,
+        "wall_s": wall,
+        "realtime_factor": simulated / wall if wall > 0 else float("inf"),
+        "fell": bool(fall),
+        "fall_time_s": fall.get("time"),
+        "fall_reason": fall.get("reason"),
+        "samples": int(len(log["t"])),
+    }
+    return RunResult(log, metrics, scenario, html)
+
+
+def _advance(simulator, duration, progress):
+    if not progress:
+        simulator.AdvanceTo(duration)
+        return
+    from tqdm import tqdm
+
+    step = 0.1
+    with tqdm(total=round(duration, 3), unit="sim s", bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}<{remaining}]") as bar:
+        t = 0.0
+        while t < duration - 1e-12:
+            t = min(t + step, duration)
+            status = simulator.AdvanceTo(t)
+            bar.update(simulator.get_context().get_time() - bar.n)
+            if status.reason() == status.reason().kReachedTerminationCondition:
+                break
+
+
+def collect_log(w, root_context):
+    """Every logged signal, sampled at the scenario's log rate, as arrays."""
+    plant = w.plant
+    state = w.state_logger.FindLog(root_context)
+    t = state.sample_times()
+    x = state.data().T
+    nq = plant.num_positions()
+    log = {
+        "t": t,
+        "q": x[:, :nq],
+        "v": x[:, nq:],
+        "position_names": np.array(plant.GetPositionNames(add_model_instance_prefix=False)),
+        "velocity_names": np.array(plant.GetVelocityNames(add_model_instance_prefix=False)),
+        "actuated_joints": np.array(w.actuator.joint_names),
+    }
+    for name, logger in w.loggers.items():
+        log[name] = logger.FindLog(root_context).data().T
+    forces = log.pop("foot_forces")
+    log["right_foot_force"], log["left_foot_force"] = forces[:, :3], forces[:, 3:]
+    return log
+
+
+@contextlib.contextmanager
+def _atomic(path: Path, mode="w"):
+    """Opens a temporary file beside `path` and renames it onto `path` on success."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, mode) as f:
+            yield f
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def write_outputs(result: RunResult, out_dir: Path):
+    """Writes log.npz, metrics.json, config.yaml and replay.html (if recorded)."""
+    out_dir = Path(out_dir)
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, **result.log)
+    with _atomic(out_dir / "log.npz", "wb") as f:
+        f.write(buffer.getvalue())
+    with _atomic(out_dir / "metrics.json") as f:
+        json.dump(result.metrics, f, indent=2)
+    with _atomic(out_dir / "config.yaml") as f:
+        f.write(dump_scenario(result.scenario))
+    if result.replay_html is not None:
+        with _atomic(out_dir / "replay.html") as f:
+            f.write(result.replay_html)
