@@ -92,7 +92,8 @@ class StiffnessFromMomentActuator(LeafSystem):
         a = self._activation_port.Eval(context)
         x = self._state_port.Eval(context)
         flexor, extensor = a[: self._n], a[self._n :]
-        theta_ref = self._inverse(flexor - extensor)
+        # θ_ref balances the net moment with the passive one: P(θ_ref) = -(M_f - M_e).
+        theta_ref = self._inverse(extensor - flexor)
         tau = np.zeros(self._nv)
         tau[self._v_index] = actuator_moment(
             flexor, extensor, x[self._q_index], x[self._nq + self._v_index], theta_ref, self._params

@@ -41,6 +41,30 @@ def _walk(args):
     return 0
 
 
+def _design(args):
+    from biped_drake import design
+
+    cfg = design.load_design_config(args.stiffness)
+    if args.blocks is not None:
+        if args.blocks < 1:
+            raise UsageError("--blocks must be >= 1")
+        cfg.blocks = args.blocks
+    base = load_scenario(args.config)
+    scenario, designed = design.design_scenario(base, cfg, design.load_kinematics(args.kinematics))
+    validate(scenario)
+    out = Path(args.out)
+    _writable_dir(out.parent)
+    from biped_drake.config import dump_scenario
+    from biped_drake.run import atomic_write
+
+    atomic_write(out, dump_scenario(scenario))
+    table = out.with_name(out.stem + "_setpoints.csv")
+    atomic_write(table, design.designed_table(designed, cfg))
+    if not args.quiet:
+        print(f"wrote {out} and {table}")
+    return 0
+
+
 def parser():
     p = argparse.ArgumentParser(prog="biped-drake", description="3-D bipedal walking on Drake (Skelly & Chizeck 2001).")
     sub = p.add_subparsers(dest="command", required=True)
@@ -51,6 +75,15 @@ def parser():
     walk.add_argument("--no-replay", action="store_true", help="skip the Meshcat replay.html")
     walk.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     walk.set_defaults(func=_walk)
+
+    des = sub.add_parser("design", help="block activations from target kinematics and a stiffness schedule")
+    des.add_argument("--kinematics", type=Path, help="target kinematics CSV (default: the shipped normal gait)")
+    des.add_argument("--stiffness", type=Path, help="design YAML overriding biped_drake/design.yaml")
+    des.add_argument("--config", type=Path, help="base scenario YAML (default: the shipped defaults)")
+    des.add_argument("--blocks", type=int, help="blocks per actuator (default: from the design YAML)")
+    des.add_argument("--out", default="out/designed.yaml", help="scenario YAML to write")
+    des.add_argument("--quiet", action="store_true")
+    des.set_defaults(func=_design)
     return p
 
 

@@ -142,20 +142,51 @@ def effective_inertia(plant, context, joint_names):
 
 
 @functools.cache
-def foot_ellipsoids(sdf_path=None):
-    """{foot: (X_FG, semi-axes)}: each foot's collision ellipsoid in the foot frame."""
+def collision_ellipsoids(sdf_path=None):
+    """{segment: (X_BG, semi-axes)}: each segment's collision ellipsoid in its frame."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
     add_biped(plant, sdf_path)
     plant.Finalize()
     inspector = scene_graph.model_inspector()
     out = {}
-    for foot in FOOT_NAMES:
-        frame_id = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName(foot).index())
+    for name in SEGMENT_NAMES:
+        frame_id = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName(name).index())
         (geometry_id,) = inspector.GetGeometries(frame_id, Role.kProximity)
         shape = inspector.GetShape(geometry_id)
-        out[foot] = (inspector.GetPoseInFrame(geometry_id), np.array([shape.a(), shape.b(), shape.c()]))
+        out[name] = (inspector.GetPoseInFrame(geometry_id), np.array([shape.a(), shape.b(), shape.c()]))
     return out
+
+
+def foot_ellipsoids(sdf_path=None):
+    return {foot: collision_ellipsoids(sdf_path)[foot] for foot in FOOT_NAMES}
+
+
+def lowest_points(q, sdf_path=None):
+    """Replays positions q (N x nq, the plant's order) through the SDF's geometry:
+    {segment: (N, 3) the lowest point of its collision ellipsoid in world (m)}."""
+    builder = DiagramBuilder()
+    plant, _ = AddMultibodyPlantSceneGraph(builder, 0.0)
+    add_biped(plant, sdf_path)
+    plant.Finalize()
+    context = plant.CreateDefaultContext()
+    shapes = collision_ellipsoids(sdf_path)
+    bodies = {name: plant.GetBodyByName(name) for name in SEGMENT_NAMES}
+    out = {name: np.zeros((len(q), 3)) for name in SEGMENT_NAMES}
+    for i, qi in enumerate(q):
+        plant.SetPositions(context, qi)
+        for name, body in bodies.items():
+            X_BG, axes = shapes[name]
+            out[name][i] = ellipsoid_lowest_point(body.EvalPoseInWorld(context) @ X_BG, axes)
+    return out
+
+
+def ellipsoid_lowest_point(X_WG: RigidTransform, semi_axes):
+    """The lowest point (m, world) of an ellipsoid with pose X_WG and semi-axes: the
+    support point along -z, p = p_WGo - R diag(a²) Rᵀ ẑ / |diag(a) Rᵀ ẑ|."""
+    R = X_WG.rotation().matrix()
+    row = R[2, :] * semi_axes
+    return X_WG.translation() - R @ (row * semi_axes) / np.linalg.norm(row)
 
 
 def ellipsoid_lowest_z(X_WG: RigidTransform, semi_axes) -> float:

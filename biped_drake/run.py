@@ -145,6 +145,11 @@ def _atomic(path: Path, mode="w"):
         raise
 
 
+def atomic_write(path: Path, text: str):
+    with _atomic(Path(path)) as f:
+        f.write(text)
+
+
 def write_outputs(result: RunResult, out_dir: Path):
     """Writes log.npz, metrics.json, config.yaml and replay.html (if recorded)."""
     out_dir = Path(out_dir)

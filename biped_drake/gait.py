@@ -1,0 +1,73 @@
+"""Gait analysis: pure functions over the run's log.
+
+Events come from the vertical foot contact force with hysteresis thresholds (a strike
+when it rises above `on_N` after having been below `off_N`); cycles run from one right
+heel strike to the next. Lengths are in m, times in s, angles in degrees.
+"""
+
+import numpy as np
+
+
+def contact_events(force_z, on_N=20.0, off_N=5.0):
+    """(strikes, offs): sample indices where the foot lands and leaves the ground."""
+    strikes, offs = [], []
+    loaded = force_z[0] > on_N
+    for i, f in enumerate(force_z):
+        if not loaded and f > on_N:
+            loaded = True
+            strikes.append(i)
+        elif loaded and f < off_N:
+            loaded = False
+            offs.append(i)
+    return np.array(strikes, dtype=int), np.array(offs, dtype=int)
+
+
+def in_contact(force_z, on_N=20.0, off_N=5.0):
+    """Boolean per sample: the foot is loaded (with the same hysteresis)."""
+    contact = np.zeros(len(force_z), dtype=bool)
+    loaded = force_z[0] > on_N
+    for i, f in enumerate(force_z):
+        loaded = f > on_N or (loaded and f >= off_N)
+        contact[i] = loaded
+    return contact
+
+
+def strides(t, right_strikes, right_heel_x, skip=0):
+    """Per complete right cycle: (start index, end index, cycle time s, stride length m),
+    skipping the first `skip` cycles as transient."""
+    out = []
+    for a, b in zip(right_strikes[:-1], right_strikes[1:]):
+        out.append((a, b, t[b] - t[a], right_heel_x[b] - right_heel_x[a]))
+    return out[skip:]
+
+
+def step_lengths(strikes, heel_x_self, heel_x_other):
+    """At each strike of a foot: its heel's distance ahead of the other foot's (m)."""
+    return heel_x_self[strikes] - heel_x_other[strikes]
+
+
+def double_support_percent(right_contact, left_contact):
+    return 100.0 * np.mean(right_contact & left_contact)
+
+
+def rms_per_cycle(signal, cycles):
+    """RMS of each column of `signal` over each (start, end) index pair: (n, columns)."""
+    return np.array([np.sqrt(np.mean(signal[a:b] ** 2, axis=0)) for a, b in cycles])
+
+
+def per_cycle_range(angle, cycles):
+    """(mean, excursion = max - min) of `angle` over each cycle."""
+    return np.array([(np.mean(angle[a:b]), np.ptp(angle[a:b])) for a, b in cycles])
+
+
+def resample_cycle(signal, a, b, n=101):
+    """`signal[a:b+1]` resampled on n points from 0 to 100 % of the cycle."""
+    x = np.linspace(0.0, 1.0, b - a + 1)
+    return np.interp(np.linspace(0.0, 1.0, n), x, signal[a : b + 1])
+
+
+def summarize(values):
+    values = np.asarray(values, dtype=float)
+    if len(values) == 0:
+        return {"mean": None, "sd": None, "count": 0}
+    return {"mean": float(values.mean()), "sd": float(values.std()), "count": int(len(values))}

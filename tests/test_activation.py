@@ -1,0 +1,41 @@
+import numpy as np
+import pytest
+
+from biped_drake.activation import ActivationSchedule, activation_at, block_table
+from biped_drake.config import ActuationConfig, ActuatorPattern, Block
+
+JOINTS = ("right_knee", "left_knee")
+
+
+@pytest.fixture(scope="module")
+def config():
+    pattern = ActuatorPattern(
+        4.0, 4.0, flexor=[Block(10, 30, 50.0), Block(20, 40, 5.0)], extensor=[Block(90, 10, 7.0)]
+    )
+    return ActuationConfig(period=2.0, left_phase_offset=0.5, dofs={"knee": pattern})
+
+
+@pytest.mark.parametrize(
+    "t, right_flexor, right_extensor",
+    [(0.0, 0, 7), (0.1, 0, 7), (0.3, 50, 0), (0.5, 55, 0), (0.7, 5, 0), (1.5, 0, 0), (1.9, 0, 7), (2.3, 50, 0)],
+)
+def test_right_leg_blocks_and_wrap(config, t, right_flexor, right_extensor):
+    a = activation_at(t, block_table(config, JOINTS))
+    # Order: flexors (right, left), then extensors (right, left).
+    assert a[0] == right_flexor and a[2] == right_extensor
+
+
+def test_left_leg_lags_by_offset(config):
+    table = block_table(config, JOINTS)
+    for t in np.linspace(0, 4, 81):
+        a = activation_at(t + 1.0, table)  # half of the 2 s period later
+        b = activation_at(t, table)
+        assert a[1] == b[0] and a[3] == b[2]
+
+
+def test_leaf_system(plant, config):
+    system = ActivationSchedule(plant, block_table(config, JOINTS))
+    context = system.CreateDefaultContext()
+    context.SetTime(0.5)
+    assert system.GetInputPort("state").size() == 39
+    np.testing.assert_array_equal(system.GetOutputPort("activation").Eval(context), [55, 0, 0, 0])

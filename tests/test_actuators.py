@@ -1,0 +1,71 @@
+import math
+
+import numpy as np
+import pytest
+
+from biped_drake import actuators, passive
+from biped_drake.actuators import ActuatorParams, StiffnessFromMomentActuator
+from biped_drake.passive import PassiveParams
+
+JOINTS = ("right_knee", "left_ankle")
+
+
+@pytest.fixture(scope="module")
+def setup(scenario):
+    pp = PassiveParams.from_config(scenario.passive, joint_names=JOINTS)
+    ap = ActuatorParams(JOINTS, np.array([4.0, 6.0]), np.array([5.0, 3.0]), np.array([0.4, 0.02]), 0.2)
+    return pp, ap, passive.MeanPassiveInverse(pp)
+
+
+def test_gains_by_hand(setup):
+    _, ap, _ = setup
+    k, b = actuators.actuator_gains(np.array([10.0, 0.0]), np.array([20.0, 5.0]), ap)
+    np.testing.assert_allclose(k, [4 * 10 + 5 * 20, 3 * 5])
+    np.testing.assert_allclose(
+        b, [0.4 * (math.sqrt(40 * 0.4) + math.sqrt(100 * 0.4)), 0.4 * math.sqrt(15 * 0.02)]
+    )
+
+
+def test_zero_activation_gives_zero_moment(setup):
+    _, ap, _ = setup
+    z = np.zeros(2)
+    assert np.all(actuators.actuator_moment(z, z, np.array([0.3, -0.2]), np.array([1.0, -1.0]), z, ap) == 0)
+
+
+def test_damping_opposes_velocity(setup):
+    _, ap, _ = setup
+    m = np.array([30.0, 30.0])
+    theta = np.zeros(2)
+    still = actuators.actuator_moment(m, m, theta, np.zeros(2), theta, ap)
+    moving = actuators.actuator_moment(m, m, theta, np.array([1.0, -1.0]), theta, ap)
+    assert moving[0] < still[0] and moving[1] > still[1]
+
+
+def test_reference_angle_balances_passive(setup):
+    pp, ap, inverse = setup
+    m_f, m_e = np.array([12.0, 3.0]), np.array([10.0, 9.0])  # net +2 and -6 N·m
+    theta_ref = inverse(m_e - m_f)
+    np.testing.assert_allclose(passive.mean_passive_moment(theta_ref, pp), -(m_f - m_e), atol=1e-9)
+    # At θ_ref and rest the joint is in equilibrium with its passive moment.
+    total = actuators.actuator_moment(m_f, m_e, theta_ref, np.zeros(2), theta_ref, ap) + passive.mean_passive_moment(
+        theta_ref, pp
+    )
+    np.testing.assert_allclose(total, 0.0, atol=1e-9)
+
+
+def test_leaf_system(plant, setup):
+    _, ap, inverse = setup
+    system = StiffnessFromMomentActuator(plant, ap, inverse)
+    context = system.CreateDefaultContext()
+    assert system.GetInputPort("activation").size() == 4
+    m_f, m_e = np.array([12.0, 3.0]), np.array([10.0, 9.0])
+    system.GetInputPort("activation").FixValue(context, np.concatenate([m_f, m_e]))
+    x = np.zeros(39)
+    x[0] = 1.0
+    system.GetInputPort("state").FixValue(context, x)
+    tau = system.GetOutputPort("generalized_force").Eval(context)
+    theta_ref = inverse(m_e - m_f)
+    k, _ = actuators.actuator_gains(m_f, m_e, ap)
+    idx = [plant.GetJointByName(j).velocity_start() for j in JOINTS]
+    np.testing.assert_allclose(tau[idx], m_f - m_e + k * theta_ref)
+    assert np.count_nonzero(tau) == 2

@@ -1,0 +1,47 @@
+import numpy as np
+import pytest
+
+from biped_drake import gait
+
+
+def square_wave(t, period, duty, phase=0.0, high=700.0):
+    return np.where(((t / period + phase) % 1.0) < duty, high, 0.0)
+
+
+def test_contact_events_with_hysteresis():
+    f = np.array([0, 10, 30, 40, 8, 30, 3, 0, 25, 4])
+    strikes, offs = gait.contact_events(f, on_N=20, off_N=5)
+    np.testing.assert_array_equal(strikes, [2, 8])  # 8 N at index 4 is not an off (hysteresis)
+    np.testing.assert_array_equal(offs, [6, 9])
+    np.testing.assert_array_equal(gait.in_contact(f, 20, 5), [0, 0, 1, 1, 1, 1, 0, 0, 1, 0])
+
+
+def test_strides_and_steps_on_a_synthetic_walk():
+    t = np.arange(0, 10, 0.005)
+    speed, period = 0.4, 2.0
+    right = square_wave(t, period, 0.6, phase=-0.1)
+    left = square_wave(t, period, 0.6, phase=0.4)
+    rs, _ = gait.contact_events(right)
+    ls, _ = gait.contact_events(left)
+    # A heel lands where the body is then; it stays put while loaded.
+    right_x, left_x = speed * t, speed * t
+    strides = gait.strides(t, rs, right_x)
+    assert len(strides) == 4
+    for _, _, cycle, length in strides:
+        assert cycle == pytest.approx(period) and length == pytest.approx(speed * period)
+    assert gait.double_support_percent(gait.in_contact(right), gait.in_contact(left)) == pytest.approx(20.0, abs=0.5)
+    np.testing.assert_allclose(gait.step_lengths(rs, right_x + 0.3, left_x), 0.3)
+
+
+def test_rms_and_range_per_cycle():
+    signal = np.column_stack([np.ones(100), np.r_[np.full(50, 3.0), np.full(50, -3.0)]])
+    np.testing.assert_allclose(gait.rms_per_cycle(signal, [(0, 100)]), [[1.0, 3.0]])
+    angle = np.sin(np.linspace(0, 2 * np.pi, 201)) * 5 + 10
+    mean, excursion = gait.per_cycle_range(angle, [(0, 200)])[0]
+    assert mean == pytest.approx(10, abs=0.05) and excursion == pytest.approx(10, abs=1e-3)
+
+
+def test_resample_and_summary():
+    np.testing.assert_allclose(gait.resample_cycle(np.arange(11.0), 0, 10, n=3), [0, 5, 10])
+    assert gait.summarize([1.0, 3.0]) == {"mean": 2.0, "sd": 1.0, "count": 2}
+    assert gait.summarize([])["count"] == 0

@@ -1,0 +1,62 @@
+import numpy as np
+import pytest
+from pydrake.math import RollPitchYaw
+
+from biped_drake.hat_control import HatGains, HatPdController, hat_wrench, rotation_vector
+
+GAINS = HatGains(rotation_kp=1000, rotation_kd=100, lateral_kp=1000, lateral_kd=200, forward_kv=100, forward_v_ref=0.3)
+I3 = np.eye(3)
+
+
+def wrench(rpy=(0, 0, 0), w=(0, 0, 0), p=(0, 0, 1), v=(0.3, 0, 0)):
+    R = RollPitchYaw(rpy).ToRotationMatrix().matrix()
+    return hat_wrench(R, np.array(w, float), np.array(p, float), np.array(v, float), I3, 0.0, GAINS)
+
+
+def test_zero_at_reference():
+    m, f = wrench()
+    np.testing.assert_allclose(np.concatenate([m, f]), 0, atol=1e-12)
+
+
+@pytest.mark.parametrize("axis", [0, 1, 2])
+def test_tilt_gives_restoring_moment(axis):
+    rpy = np.zeros(3)
+    rpy[axis] = 0.1
+    m, _ = wrench(rpy=rpy)
+    expected = np.zeros(3)
+    expected[axis] = -1000 * 0.1
+    np.testing.assert_allclose(m, expected, atol=1e-9)
+
+
+def test_angular_velocity_damped():
+    m, _ = wrench(w=(0.0, 2.0, 0.0))
+    np.testing.assert_allclose(m, [0, -200, 0])
+
+
+def test_lateral_pd_and_forward_velocity_only():
+    _, f = wrench(p=(5.0, 0.02, 0.3), v=(0.5, -0.1, 0.7))
+    # x: -kv (0.5 - 0.3); y: -1000·0.02 - 200·(-0.1); z: none. x position has no effect.
+    np.testing.assert_allclose(f, [-20.0, 0.0, 0.0])
+    _, f = wrench(p=(0.0, -0.01, 1.0), v=(0.1, 0.0, 0.0))
+    np.testing.assert_allclose(f, [20.0, 10.0, 0.0])
+
+
+def test_rotation_vector():
+    R = RollPitchYaw(0, 0, 0.5).ToRotationMatrix().matrix()
+    np.testing.assert_allclose(rotation_vector(R), [0, 0, 0.5])
+    np.testing.assert_allclose(rotation_vector(I3), 0)
+
+
+def test_leaf_system_applies_at_centre_of_mass(plant):
+    system = HatPdController(plant, GAINS, [0, 0, 0], y_ref=0.0)
+    context = system.CreateDefaultContext()
+    pc = plant.CreateDefaultContext()
+    plant.SetVelocities(pc, np.r_[0, 0, 0, 1.3, 0, 0, np.zeros(13)])  # pelvis forward at 1.3 m/s
+    system.GetInputPort("state").FixValue(context, plant.GetPositionsAndVelocities(pc))
+    w = system.GetOutputPort("wrench").Eval(context)
+    np.testing.assert_allclose(w, [0, 0, 0, -100 * (1.3 - 0.3), 0, 0], atol=1e-9)
+    (force,) = system.GetOutputPort("spatial_forces").Eval(context)
+    assert force.body_index == plant.GetBodyByName("hat").index()
+    p_WCm = plant.CalcCenterOfMassPositionInWorld(pc)
+    X_WH = plant.GetBodyByName("hat").EvalPoseInWorld(pc)
+    np.testing.assert_allclose(X_WH.multiply(force.p_BoBq_B), p_WCm, atol=1e-12)

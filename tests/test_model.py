@@ -1,0 +1,81 @@
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from biped_drake import anthropometry, model
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_segments_and_dofs(plant):
+    massive = [plant.get_body(i).name() for i in plant.GetBodyIndices(plant.GetModelInstanceByName("biped"))
+               if plant.get_body(i).default_mass() > 0]
+    assert sorted(massive) == sorted(model.SEGMENT_NAMES)
+    assert plant.num_positions() == 20 and plant.num_velocities() == 19
+    assert plant.CalcTotalMass(plant.CreateDefaultContext()) == pytest.approx(anthropometry.BODY_MASS_KG)
+    names = plant.GetPositionNames(add_model_instance_prefix=False)
+    assert [n[:-2] for n in names[7:]] == list(model.JOINT_NAMES)
+    assert len(model.JOINT_NAMES) == 13
+
+
+def test_winter_mass_fractions_sum_to_one():
+    legs = 2 * sum(anthropometry.MASS_FRACTION[s] for s in ("thigh", "shank", "foot"))
+    assert legs + anthropometry.MASS_FRACTION["hat"] + anthropometry.MASS_FRACTION["pelvis"] == pytest.approx(1.0)
+
+
+def test_feet_are_ellipsoids_and_stand_on_the_ground(plant):
+    feet = model.foot_ellipsoids()
+    for foot, (X_FG, axes) in feet.items():
+        assert axes[0] > axes[1] > 0 and axes[2] > 0
+        low = model.ellipsoid_lowest_point(plant.GetBodyByName(foot).EvalPoseInWorld(plant.CreateDefaultContext()) @ X_FG, axes)
+        assert low[2] == pytest.approx(0.0, abs=1e-9)  # zero posture stands flat on z = 0
+
+
+def test_left_mirrors_right(plant):
+    context = plant.CreateDefaultContext()
+    for joint in ("hip_adduction", "knee"):
+        plant.GetJointByName(f"right_{joint}").set_angle(context, 0.3)
+        plant.GetJointByName(f"left_{joint}").set_angle(context, 0.3)
+    p_r = plant.GetBodyByName("right_foot").EvalPoseInWorld(context).translation()
+    p_l = plant.GetBodyByName("left_foot").EvalPoseInWorld(context).translation()
+    np.testing.assert_allclose(p_r * [1, -1, 1], p_l, atol=1e-12)
+    assert p_r[1] > -anthropometry.HIP_HALF_WIDTH_M  # adduction moved the right foot toward the midline
+
+
+def test_sign_conventions(plant):
+    context = plant.CreateDefaultContext()
+    foot0 = plant.GetBodyByName("right_foot").EvalPoseInWorld(context).translation()
+    plant.GetJointByName("right_hip_flexion").set_angle(context, 0.3)
+    assert plant.GetBodyByName("right_foot").EvalPoseInWorld(context).translation()[0] > foot0[0] + 0.1
+    plant.GetJointByName("right_hip_flexion").set_angle(context, 0.0)
+    plant.GetJointByName("right_knee").set_angle(context, 0.5)
+    assert plant.GetBodyByName("right_foot").EvalPoseInWorld(context).translation()[0] < foot0[0] - 0.1
+
+
+def test_distal_inertia_of_ankle_by_hand(plant):
+    seg = anthropometry.segments()["right_foot"]
+    c = np.array(seg.p_com)
+    by_hand = seg.inertia_diag[1] + seg.mass_kg * (c[0] ** 2 + c[2] ** 2)
+    assert model.distal_inertia(plant, plant.CreateDefaultContext(), "right_ankle") == pytest.approx(by_hand)
+
+
+def test_committed_sdf_matches_generator(tmp_path):
+    out = tmp_path / "biped.sdf"
+    subprocess.run([sys.executable, str(ROOT / "scripts" / "generate_model.py"), "--out", str(out)], check=True)
+    assert out.read_text() == (ROOT / "models" / "biped.sdf").read_text()
+
+
+def test_installed_wheel_finds_the_model(tmp_path):
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)], check=True)
+    (wheel,) = tmp_path.glob("biped_drake-*.whl")
+    target = tmp_path / "site"
+    with zipfile.ZipFile(wheel) as z:
+        z.extractall(target)
+    code = "from biped_drake import model; p = model.model_path(); print(p); assert p.is_file()"
+    result = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env={"PYTHONPATH": str(target)},
+                            capture_output=True, text=True, check=True)
+    assert str(target) in result.stdout
