@@ -5,7 +5,8 @@ place, so an interrupted run leaves no half-written file):
   log.npz       t, q, v, their names, and every LeafSystem's output (see `LOG_FIELDS`);
   metrics.json  simulated_s, wall_s, realtime_factor, fell, fall_time_s, ...;
   config.yaml   the complete resolved scenario (rerunning it reproduces the log);
-  replay.html   the Meshcat recording, self-contained (unless replay=False).
+  replay.html   the Meshcat recording, self-contained (unless replay=False);
+  joint_angles.png, hat_control.png   the paper's Figures 3 and 5.
 """
 
 import contextlib
@@ -22,6 +23,7 @@ from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
+from biped_drake import analysis, figures
 from biped_drake.config import Scenario, dump_scenario
 from biped_drake.diagram import build_diagram
 
@@ -80,6 +82,10 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False) 
 
     log = collect_log(w, root)
     simulated = float(root.get_time())
+    weight = w.plant.CalcTotalMass(w.plant.CreateDefaultContext()) * 9.81
+    gait_metrics = analysis.analyze(log, weight)
+    angles = figures.cycle_angles(log, gait_metrics["cycles"])
+    gait_metrics["summary"]["rms_to_normal_deg"] = figures.rms_to_normal(angles)
     metrics = {
         "simulated_s": simulated,
         "wall_s": wall,
@@ -88,6 +94,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False) 
         "fall_time_s": fall.get("time"),
         "fall_reason": fall.get("reason"),
         "samples": int(len(log["t"])),
+        "gait": gait_metrics,
     }
     return RunResult(log, metrics, scenario, html)
 
@@ -153,14 +160,20 @@ def atomic_write(path: Path, text: str):
 def write_outputs(result: RunResult, out_dir: Path):
     """Writes log.npz, metrics.json, config.yaml and replay.html (if recorded)."""
     out_dir = Path(out_dir)
+    metrics_text = json.dumps(result.metrics, indent=2)  # fails before anything is written
     buffer = io.BytesIO()
     np.savez_compressed(buffer, **result.log)
     with _atomic(out_dir / "log.npz", "wb") as f:
         f.write(buffer.getvalue())
-    with _atomic(out_dir / "metrics.json") as f:
-        json.dump(result.metrics, f, indent=2)
+    atomic_write(out_dir / "metrics.json", metrics_text)
     with _atomic(out_dir / "config.yaml") as f:
         f.write(dump_scenario(result.scenario))
     if result.replay_html is not None:
         with _atomic(out_dir / "replay.html") as f:
             f.write(result.replay_html)
+    cycles = result.metrics.get("gait", {}).get("cycles", [])
+    angles = figures.cycle_angles(result.log, cycles)
+    for name, draw in (("joint_angles.png", lambda p: figures.joint_angles_figure(angles, p)),
+                       ("hat_control.png", lambda p: figures.hat_control_figure(result.log, cycles, p))):
+        with _atomic(out_dir / name, "wb") as f:
+            draw(f)

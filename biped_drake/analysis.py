@@ -1,0 +1,97 @@
+"""Gait metrics of a run, from its log replayed through the SDF's geometry.
+
+A heel strike is where the lowest point of a foot ellipsoid goes below 2 mm after having
+been above 10 mm; cycles run from right heel strike to right heel strike. The first
+`skip_cycles` cycles are transient and left out of the summary.
+"""
+
+import numpy as np
+from pydrake.common.eigen_geometry import Quaternion
+from pydrake.math import RollPitchYaw, RotationMatrix
+
+from biped_drake import gait, model
+
+STRIKE_BELOW_M = 0.002
+LIFT_ABOVE_M = 0.010
+FLIGHT_ABOVE_M = 0.005
+
+
+def heel_strikes(height, below=STRIKE_BELOW_M, above=LIFT_ABOVE_M):
+    """Indices where `height` drops below `below` after having been above `above`."""
+    out, lifted = [], False
+    for i, z in enumerate(height):
+        if z > above:
+            lifted = True
+        elif lifted and z < below:
+            out.append(i)
+            lifted = False
+    return np.array(out, dtype=int)
+
+
+def pelvic_tilt_deg(q, position_names):
+    """Anterior pelvic tilt (deg): the pelvis's pitch about world y, forward +."""
+    names = list(position_names)
+    i = names.index("pelvis_qw")
+    quats = q[:, i : i + 4] / np.linalg.norm(q[:, i : i + 4], axis=1, keepdims=True)
+    return np.degrees([RollPitchYaw(RotationMatrix(Quaternion(w))).pitch_angle() for w in quats])
+
+
+def analyze(log, body_weight_N, skip_cycles=2):
+    """Per-stride lists and a summary, as saved in metrics.json["gait"]."""
+    t, q = log["t"], log["q"]
+    low = model.lowest_points(q)
+    right, left = low["right_foot"], low["left_foot"]
+    rs = heel_strikes(right[:, 2])
+    ls = heel_strikes(left[:, 2])
+    strides = gait.strides(t, rs, right[:, 0], skip=skip_cycles)
+    cycles = [(a, b) for a, b, _, _ in strides]
+    others = [name for name in model.SEGMENT_NAMES if name not in model.FOOT_NAMES]
+    lowest_other = min(low[name][:, 2].min() for name in others)
+    settled = t > 3.0
+    feet_low = np.minimum(right[:, 2], left[:, 2])
+    flight = float(np.mean(feet_low[settled] > FLIGHT_ABOVE_M)) if settled.any() else 0.0
+    right_steps = gait.step_lengths(rs, right[:, 0], left[:, 0])
+    left_steps = gait.step_lengths(ls, left[:, 0], right[:, 0])
+    in_r = gait.in_contact(log["right_foot_force"][:, 2])
+    in_l = gait.in_contact(log["left_foot_force"][:, 2])
+    hat = log["hat_wrench"]
+    effort = gait.rms_per_cycle(hat, cycles) if cycles else np.zeros((0, 6))
+    tilt = pelvic_tilt_deg(q, log["position_names"])
+    tilt_cycles = gait.per_cycle_range(tilt, cycles) if cycles else np.zeros((0, 2))
+    cycle_times = np.array([s[2] for s in strides])
+    lengths = np.array([s[3] for s in strides])
+    duration = t[-1] - t[0]
+    return {
+        "skipped_cycles": skip_cycles,
+        "strides": len(strides),
+        "stride_length_m": lengths.tolist(),
+        "cycle_time_s": cycle_times.tolist(),
+        "right_step_length_m": right_steps.tolist(),
+        "left_step_length_m": left_steps.tolist(),
+        "summary": {
+            "stride_length_m": gait.summarize(lengths),
+            "stride_cv": float(lengths.std() / lengths.mean()) if len(lengths) else None,
+            "cycle_time_s": gait.summarize(cycle_times),
+            "right_step_length_m": gait.summarize(right_steps[skip_cycles:]),
+            "left_step_length_m": gait.summarize(left_steps[skip_cycles:]),
+            "cadence_steps_per_min": 120.0 / cycle_times.mean() if len(cycle_times) else None,
+            "speed_m_per_s": float((q[-1, 4] - q[0, 4]) / duration) if duration > 0 else None,
+            "forward_progress_m": float(q[-1, 4] - q[0, 4]),
+            "lateral_drift_m": float(np.abs(q[:, 5] - q[0, 5]).max()),
+            "double_support_percent": gait.double_support_percent(in_r, in_l),
+            "flight_fraction_after_3s": flight,
+            "lowest_non_foot_point_m": float(lowest_other),
+            "hat_force_x_mean_N": float(hat[:, 3].mean()),
+            "hat_effort_rms": {
+                axis: gait.summarize(effort[:, k])
+                for k, axis in enumerate(["moment_x", "moment_y", "moment_z", "force_x", "force_y", "force_z"])
+            },
+            "hat_force_rms_percent_body_weight": {
+                axis: 100.0 * float(effort[:, k].mean()) / body_weight_N if len(effort) else None
+                for k, axis in ((3, "x"), (4, "y"))
+            },
+            "pelvic_tilt_mean_deg": gait.summarize(tilt_cycles[:, 0]),
+            "pelvic_tilt_excursion_deg": gait.summarize(tilt_cycles[:, 1]),
+        },
+        "cycles": [[int(a), int(b)] for a, b in cycles],
+    }
