@@ -118,7 +118,7 @@ class MeanPassiveInverse:
     Moments beyond the capped curve's range map to the range's ends.
     """
 
-    _NEWTON_STEPS = 12
+    _NEWTON_STEPS = 6  # round-off from any start over |M| <= 100 N·m (tests/test_passive.py)
 
     def __init__(self, p: PassiveParams):
         self._p = p

@@ -1,0 +1,71 @@
+"""Prints realtime factors (simulated s / wall s, median of 3 runs of 10 s) of
+(a) the plant alone with passive joints, (b) the full diagram with point contact,
+(c) the full diagram with hydroelastic contact, and a profile of (b)."""
+
+import argparse
+import cProfile
+import io
+import pstats
+import statistics
+import time
+
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+
+from biped_drake.config import load_scenario
+from biped_drake.diagram import build_diagram, initial_state, make_plant
+from biped_drake.passive import PassiveJointMoments
+
+
+def passive_only(scenario):
+    builder = DiagramBuilder()
+    plant, _, params = make_plant(scenario, builder)
+    passive = builder.AddSystem(PassiveJointMoments(plant, params))
+    builder.Connect(plant.get_state_output_port(), passive.GetInputPort("state"))
+    builder.Connect(passive.GetOutputPort("generalized_force"), plant.get_applied_generalized_force_input_port())
+    return builder.Build(), plant, initial_state(plant, scenario)[0]
+
+
+def full(scenario):
+    w = build_diagram(scenario)
+    return w.diagram, w.plant, w.initial_state
+
+
+def realtime_factor(make, scenario, duration, profile=None):
+    diagram, plant, x0 = make(scenario)
+    simulator = Simulator(diagram)
+    root = simulator.get_mutable_context()
+    plant.SetPositionsAndVelocities(plant.GetMyMutableContextFromRoot(root), x0)
+    simulator.Initialize()
+    start = time.perf_counter()
+    if profile:
+        profile.enable()
+    simulator.AdvanceTo(duration)
+    if profile:
+        profile.disable()
+    return duration / (time.perf_counter() - start)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--duration", type=float, default=10.0)
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    base = load_scenario()
+    hydro = load_scenario()
+    hydro.plant.contact_model = "hydroelastic_with_fallback"
+    cases = [("(a) plant + passive joints", passive_only, base), ("(b) full diagram, point contact", full, base),
+             ("(c) full diagram, hydroelastic", full, hydro)]
+    for label, make, scenario in cases:
+        rates = [realtime_factor(make, scenario, args.duration) for _ in range(args.repeats)]
+        print(f"{label}: {statistics.median(rates):.2f}x real time (runs: {', '.join(f'{r:.2f}' for r in rates)})")
+    profile = cProfile.Profile()
+    realtime_factor(full, base, min(args.duration, 3.0), profile)
+    text = io.StringIO()
+    pstats.Stats(profile, stream=text).sort_stats("tottime").print_stats(12)
+    print("\nWhere the time goes in (b), by own time:")
+    print("\n".join(text.getvalue().splitlines()[6:22]))
+
+
+if __name__ == "__main__":
+    main()
