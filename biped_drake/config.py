@@ -1,9 +1,8 @@
 """The typed scenario: dataclasses loaded with Drake's `yaml_load_typed`.
 
-Every default lives in `biped_drake/defaults.yaml`; the dataclass defaults below only
-give the types (and are what a field falls back to when a user file leaves it out of a
-nested block that it does mention — which is why `load_scenario` always starts from the
-shipped file). Units are SI and stated per field.
+Every default lives in `biped_drake/defaults.yaml`: `load_scenario` always starts from
+that file and overlays the user's, so the dataclass defaults below only give the types.
+Units are SI and stated per field.
 """
 
 import dataclasses as dc

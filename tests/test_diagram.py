@@ -62,3 +62,17 @@ def test_user_controller_takes_the_schedules_place(short):
     result = run.simulate(short, controller=HoldStill(n, 13))
     assert np.all(result.log["activation"] >= 50.0)
     assert np.ptp(result.log["activation"][:, 0]) > 0  # it reacted to the state
+
+
+@pytest.mark.parametrize("compliant_side", ["segments", "ground"])
+def test_hydroelastic_feet_carry_the_weight(scenario, compliant_side):
+    from biped_drake.config import load_scenario
+
+    s = load_scenario()
+    s.duration = 0.3
+    s.plant.contact_model = "hydroelastic_with_fallback"
+    s.contact.hydroelastic_compliant_side = compliant_side
+    log = run.simulate(s).log
+    weight = 75.0 * 9.81
+    total_z = log["right_foot_force"][-20:, 2] + log["left_foot_force"][-20:, 2]
+    assert np.all(total_z > 0.3 * weight) and np.all(np.isfinite(log["q"]))
