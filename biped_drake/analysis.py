@@ -44,14 +44,16 @@ def analyze(log, body_weight_N, skip_cycles=2):
     rs = heel_strikes(right[:, 2])
     ls = heel_strikes(left[:, 2])
     strides = gait.strides(t, rs, right[:, 0], skip=skip_cycles)
+    left_strides = gait.strides(t, ls, left[:, 0], skip=skip_cycles)
     cycles = [(a, b) for a, b, _, _ in strides]
     others = [name for name in model.SEGMENT_NAMES if name not in model.FOOT_NAMES]
     lowest_other = min(low[name][:, 2].min() for name in others)
     settled = t > 3.0
     feet_low = np.minimum(right[:, 2], left[:, 2])
     flight = float(np.mean(feet_low[settled] > FLIGHT_ABOVE_M)) if settled.any() else 0.0
-    right_steps = gait.step_lengths(rs, right[:, 0], left[:, 0])
-    left_steps = gait.step_lengths(ls, left[:, 0], right[:, 0])
+    # Steps after the transient: those at the strikes that start a counted cycle or later.
+    right_steps = gait.step_lengths(rs[skip_cycles:], right[:, 0], left[:, 0])
+    left_steps = gait.step_lengths(ls[skip_cycles:], left[:, 0], right[:, 0])
     in_r = gait.in_contact(log["right_foot_force"][:, 2])
     in_l = gait.in_contact(log["left_foot_force"][:, 2])
     hat = log["hat_wrench"]
@@ -68,12 +70,14 @@ def analyze(log, body_weight_N, skip_cycles=2):
         "cycle_time_s": cycle_times.tolist(),
         "right_step_length_m": right_steps.tolist(),
         "left_step_length_m": left_steps.tolist(),
+        "left_stride_length_m": [s[3] for s in left_strides],
+        "left_cycle_time_s": [s[2] for s in left_strides],
         "summary": {
             "stride_length_m": gait.summarize(lengths),
             "stride_cv": float(lengths.std() / lengths.mean()) if len(lengths) else None,
             "cycle_time_s": gait.summarize(cycle_times),
-            "right_step_length_m": gait.summarize(right_steps[skip_cycles:]),
-            "left_step_length_m": gait.summarize(left_steps[skip_cycles:]),
+            "right_step_length_m": gait.summarize(right_steps),
+            "left_step_length_m": gait.summarize(left_steps),
             "cadence_steps_per_min": 120.0 / cycle_times.mean() if len(cycle_times) else None,
             "speed_m_per_s": float((q[-1, 4] - q[0, 4]) / duration) if duration > 0 else None,
             "forward_progress_m": float(q[-1, 4] - q[0, 4]),

@@ -65,6 +65,32 @@ def _design(args):
     return 0
 
 
+def _tune(args):
+    import time
+
+    from biped_drake import design, tune
+    from biped_drake.config import dump_scenario
+    from biped_drake.run import atomic_write
+
+    for name in ("generations", "workers"):
+        if getattr(args, name) < 1:
+            raise UsageError(f"--{name} must be >= 1")
+    if args.duration <= 0:
+        raise UsageError("--duration must be positive")
+    base = load_scenario(args.config)
+    cfg = design.load_design_config(args.stiffness)
+    out = _writable_dir(Path(args.out))
+    start = time.perf_counter()
+    scenario, history = tune.tune(base, cfg, generations=args.generations, workers=args.workers, seed=args.seed,
+                                  duration=args.duration, popsize=args.popsize, extras=args.extras,
+                                  progress=(lambda _: None) if args.quiet else print)
+    atomic_write(out / "best.yaml", dump_scenario(scenario))
+    atomic_write(out / "history.csv", tune.history_csv(history))
+    if not args.quiet:
+        print(f"wrote {out / 'best.yaml'} and {out / 'history.csv'} in {time.perf_counter() - start:.0f} s")
+    return 0
+
+
 def parser():
     p = argparse.ArgumentParser(prog="biped-drake", description="3-D bipedal walking on Drake (Skelly & Chizeck 2001).")
     sub = p.add_subparsers(dest="command", required=True)
@@ -84,6 +110,19 @@ def parser():
     des.add_argument("--out", default="out/designed.yaml", help="scenario YAML to write")
     des.add_argument("--quiet", action="store_true")
     des.set_defaults(func=_design)
+
+    tun = sub.add_parser("tune", help="refine a designed pattern with CMA-ES over its design targets")
+    tun.add_argument("--config", type=Path, help="base scenario YAML (default: the shipped defaults)")
+    tun.add_argument("--stiffness", type=Path, help="design YAML to start from (default: biped_drake/design.yaml)")
+    tun.add_argument("--seed", type=int, default=1)
+    tun.add_argument("--generations", type=int, default=10)
+    tun.add_argument("--popsize", type=int, help="candidates per generation (default: CMA-ES's own)")
+    tun.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    tun.add_argument("--duration", type=float, default=20.0, help="simulated seconds per evaluation")
+    tun.add_argument("--extras", action="store_true", help="also search the initial speed and HAT gains")
+    tun.add_argument("--out", default="out/tune")
+    tun.add_argument("--quiet", action="store_true")
+    tun.set_defaults(func=_tune)
     return p
 
 

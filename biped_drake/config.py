@@ -134,20 +134,33 @@ def _first_line(error):
     return lines[0] if lines else type(error).__name__
 
 
-def load_scenario(path=None) -> Scenario:
-    """The shipped defaults, overlaid with the YAML file at `path` if given."""
+def _overlay(where, **source):
+    """The shipped defaults with a YAML file or text (`filename=` or `data=`) on top."""
     scenario = yaml_load_typed(filename=str(DEFAULTS_PATH), schema=Scenario)
-    if path is not None:
-        path = Path(path)
-        if not path.is_file():
-            raise ConfigError(f"config file not found: {path}")
-        try:
-            # Fields the file omits keep their current (default) values.
-            scenario = yaml_load_typed(filename=str(path), defaults=scenario, allow_schema_with_no_yaml=True)
-        except (RuntimeError, ValueError, TypeError) as e:
-            raise ConfigError(f"{path}: {_first_line(e)}") from None
+    try:
+        # Fields the source omits keep their default values.
+        scenario = yaml_load_typed(**source, defaults=scenario, allow_schema_with_no_yaml=True)
+    except (RuntimeError, ValueError, TypeError) as e:
+        raise ConfigError(f"{where}: {_first_line(e)}") from None
     validate(scenario)
     return scenario
+
+
+def load_scenario(path=None) -> Scenario:
+    """The shipped defaults, overlaid with the YAML file at `path` if given."""
+    if path is None:
+        scenario = yaml_load_typed(filename=str(DEFAULTS_PATH), schema=Scenario)
+        validate(scenario)
+        return scenario
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"config file not found: {path}")
+    return _overlay(path, filename=str(path))
+
+
+def load_scenario_text(text: str) -> Scenario:
+    """As `load_scenario`, from YAML text (a dumped scenario, say)."""
+    return _overlay("scenario text", data=text)
 
 
 def dump_scenario(scenario: Scenario) -> str:

@@ -32,12 +32,12 @@ def in_contact(force_z, on_N=20.0, off_N=5.0):
     return contact
 
 
-def strides(t, right_strikes, right_heel_x, skip=0):
-    """Per complete right cycle: (start index, end index, cycle time s, stride length m),
-    skipping the first `skip` cycles as transient."""
+def strides(t, strikes, heel_x, skip=0):
+    """Per complete cycle of one foot: (start index, end index, cycle time s, stride
+    length m), skipping the first `skip` cycles as transient."""
     out = []
-    for a, b in zip(right_strikes[:-1], right_strikes[1:]):
-        out.append((a, b, t[b] - t[a], right_heel_x[b] - right_heel_x[a]))
+    for a, b in zip(strikes[:-1], strikes[1:]):
+        out.append((a, b, t[b] - t[a], heel_x[b] - heel_x[a]))
     return out[skip:]
 
 

@@ -8,6 +8,7 @@ so the legs carry the whole weight.
 """
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.common.value import AbstractValue
@@ -33,11 +34,12 @@ class HatGains:
 
 def rotation_vector(R):
     """The axis·angle (rad) of the rotation matrix R (angle in [0, π))."""
-    cos_angle = np.clip(0.5 * (np.trace(R) - 1.0), -1.0, 1.0)
-    angle = np.arccos(cos_angle)
-    axis_sin = 0.5 * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    # axis_sin = sin(angle)·axis; angle/sin(angle) -> 1 as angle -> 0.
-    return axis_sin * (angle / np.sin(angle) if angle > 1e-9 else 1.0)
+    # Scalar arithmetic: this runs every step, and 3x3 numpy temporaries cost more.
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.tolist()
+    angle = math.acos(min(1.0, max(-1.0, 0.5 * (r00 + r11 + r22 - 1.0))))
+    # (R - Rᵀ)/2 holds sin(angle)·axis; angle/sin(angle) -> 1 as angle -> 0.
+    scale = 0.5 * (angle / math.sin(angle) if angle > 1e-9 else 1.0)
+    return np.array([scale * (r21 - r12), scale * (r02 - r20), scale * (r10 - r01)])
 
 
 def hat_wrench(R_WH, w_WH, p_WCm, v_WCm, R_WRef, y_ref, gains: HatGains):
@@ -48,7 +50,7 @@ def hat_wrench(R_WH, w_WH, p_WCm, v_WCm, R_WRef, y_ref, gains: HatGains):
     orientation; y_ref the reference lateral position (m).
     """
     error = rotation_vector(R_WH @ R_WRef.T)
-    moment = -gains.rotation_kp * error - gains.rotation_kd * w_WH
+    moment = -gains.rotation_kp * error - gains.rotation_kd * np.asarray(w_WH)
     force = np.array([
         -gains.forward_kv * (v_WCm[0] - gains.forward_v_ref),
         -gains.lateral_kp * (p_WCm[1] - y_ref) - gains.lateral_kd * v_WCm[1],

@@ -18,6 +18,7 @@ explicit exponential stiffness would destabilise a 1 ms step.
 """
 
 import dataclasses
+import functools
 
 import numpy as np
 from pydrake.systems.framework import LeafSystem
@@ -39,6 +40,13 @@ class PassiveParams:
     hysteresis_fraction: float  # 1
     velocity_band: float  # rad/s
     moment_cap: float  # N·m
+
+    @functools.cached_property
+    def saturation_angles(self):
+        """(lower, upper) rad: where the first and the second exponential reach the cap."""
+        lower = self.theta1 - np.log(self.moment_cap / self.a1) / self.k1
+        upper = self.theta2 - np.log(self.moment_cap / self.a2) / self.k2
+        return lower, upper
 
     @staticmethod
     def from_config(config, joint_names=model.JOINT_NAMES):
@@ -63,8 +71,9 @@ class PassiveParams:
 
 def _terms(theta, p: PassiveParams):
     """The two exponential magnitudes (both >= 0), each saturated at the cap."""
-    t1 = p.a1 * np.exp(np.minimum(-p.k1 * (theta - p.theta1), np.log(p.moment_cap / p.a1)))
-    t2 = p.a2 * np.exp(np.minimum(-p.k2 * (theta - p.theta2), np.log(p.moment_cap / p.a2)))
+    lower, upper = p.saturation_angles
+    t1 = p.a1 * np.exp(-p.k1 * (np.maximum(theta, lower) - p.theta1))
+    t2 = p.a2 * np.exp(-p.k2 * (np.minimum(theta, upper) - p.theta2))
     return t1, t2
 
 
@@ -77,9 +86,8 @@ def mean_passive_moment(theta, p: PassiveParams):
 def mean_passive_stiffness(theta, p: PassiveParams):
     """dM/dθ of the mean curve (N·m/rad, <= 0); zero where a term is saturated."""
     t1, t2 = _terms(theta, p)
-    free1 = -p.k1 * (theta - p.theta1) < np.log(p.moment_cap / p.a1)
-    free2 = -p.k2 * (theta - p.theta2) < np.log(p.moment_cap / p.a2)
-    return -p.k1 * t1 * free1 + p.k2 * t2 * free2
+    lower, upper = p.saturation_angles
+    return -p.k1 * t1 * (theta > lower) + p.k2 * t2 * (theta < upper)
 
 
 def branch_moments(theta, p: PassiveParams):
@@ -98,9 +106,7 @@ def passive_moment(theta, omega, p: PassiveParams):
 
 def joint_range(p: PassiveParams):
     """(lower, upper) angles (rad) where the exponentials reach the cap."""
-    lower = p.theta1 - np.log(p.moment_cap / p.a1) / p.k1
-    upper = p.theta2 - np.log(p.moment_cap / p.a2) / p.k2
-    return lower, upper
+    return p.saturation_angles
 
 
 def max_band_damping(p: PassiveParams):
@@ -126,8 +132,19 @@ class MeanPassiveInverse:
         self._log_a1, self._log_a2 = np.log(p.a1), np.log(p.a2)
         # The root for M = 0, where the two logarithms (linear in θ) cross.
         self._theta0 = (self._log_a1 - self._log_a2 + p.k1 * p.theta1 - p.k2 * p.theta2) / (p.k1 - p.k2)
+        # A one-entry memo of this pure function: block activations hold still for
+        # hundreds of steps, so most calls repeat the last moment. It changes no result.
+        self._memo = (None, None)
 
     def __call__(self, moment):
+        last_moment, last_theta = self._memo
+        if last_moment is not None and np.array_equal(moment, last_moment):
+            return last_theta
+        theta = self._solve(moment)
+        self._memo = (np.array(moment, copy=True), theta)
+        return theta
+
+    def _solve(self, moment):
         p = self._p
         with np.errstate(divide="ignore"):
             log_flexing = np.log(np.maximum(moment, 0.0))
