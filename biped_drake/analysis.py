@@ -1,7 +1,8 @@
 """Gait metrics of a run, from its log replayed through the SDF's geometry.
 
 A heel strike is where the lowest point of a foot ellipsoid goes below 2 mm after having
-been above 10 mm; cycles run from right heel strike to right heel strike. The first
+been above 10 mm; cycles run from right heel strike to right heel strike, and a stride
+is the distance between a foot's lowest points at two of its successive strikes. The first
 `skip_cycles` cycles are transient and left out of the summary.
 """
 
@@ -39,8 +40,11 @@ def pelvic_tilt_deg(q, position_names):
 def analyze(log, body_weight_N, skip_cycles=2):
     """Per-stride lists and a summary, as saved in metrics.json["gait"]."""
     t, q = log["t"], log["q"]
-    low = model.lowest_points(q)
+    low, origins = model.replay_points(q)
     right, left = low["right_foot"], low["left_foot"]
+    # Step lengths between the ankles (foot frame origins): a foot's lowest point rolls
+    # from heel to toe during stance, so it is no fixed landmark.
+    right_ankle, left_ankle = origins["right_foot"][:, 0], origins["left_foot"][:, 0]
     rs = heel_strikes(right[:, 2])
     ls = heel_strikes(left[:, 2])
     strides = gait.strides(t, rs, right[:, 0], skip=skip_cycles)
@@ -52,8 +56,8 @@ def analyze(log, body_weight_N, skip_cycles=2):
     feet_low = np.minimum(right[:, 2], left[:, 2])
     flight = float(np.mean(feet_low[settled] > FLIGHT_ABOVE_M)) if settled.any() else 0.0
     # Steps after the transient: those at the strikes that start a counted cycle or later.
-    right_steps = gait.step_lengths(rs[skip_cycles:], right[:, 0], left[:, 0])
-    left_steps = gait.step_lengths(ls[skip_cycles:], left[:, 0], right[:, 0])
+    right_steps = gait.step_lengths(rs[skip_cycles:], right_ankle, left_ankle)
+    left_steps = gait.step_lengths(ls[skip_cycles:], left_ankle, right_ankle)
     in_r = gait.in_contact(log["right_foot_force"][:, 2])
     in_l = gait.in_contact(log["left_foot_force"][:, 2])
     hat = log["hat_wrench"]

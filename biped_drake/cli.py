@@ -91,6 +91,81 @@ def _tune(args):
     return 0
 
 
+def _parse_levels(text):
+    try:
+        levels = [float(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise UsageError(f"--levels must be comma-separated numbers, got {text!r}") from None
+    if not levels:
+        raise UsageError("--levels is empty")
+    return levels
+
+
+def _executor(args):
+    if args.scheduler:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise UsageError("--scheduler needs the dask distributed package: pip install 'biped-drake[dask]'") from None
+        try:
+            client = Client(args.scheduler, timeout="10s")
+        except (OSError, TimeoutError) as e:
+            raise UsageError(f"cannot reach the Dask scheduler at {args.scheduler}: {e}") from None
+        return client.get_executor(), client.close
+    from concurrent.futures import ProcessPoolExecutor
+
+    executor = ProcessPoolExecutor(args.workers)
+    return executor, executor.shutdown
+
+
+def _sweep(args):
+    from biped_drake import sweep
+    from biped_drake.run import atomic_write, write_sweep_outputs
+
+    if args.workers < 1:
+        raise UsageError("--workers must be >= 1")
+    if args.duration <= 0:
+        raise UsageError("--duration must be positive")
+    levels = _parse_levels(args.levels)
+    scenario = load_scenario(args.config)
+    scenario = dataclasses.replace(scenario, duration=args.duration)
+    for level in levels:  # a bad path or value fails here, before any run starts
+        sweep.with_parameter(scenario, args.parameter, level)
+    out = _writable_dir(Path(args.out))
+    executor, close = _executor(args)
+    progress = None
+    bar = None
+    if not args.quiet:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(levels), unit="run")
+
+        def progress(result):
+            bar.update(1)
+            bar.set_postfix_str(f"level {result['level']:g}: " + ("ok" if result["ok"] else "crashed"))
+
+    try:
+        results = sweep.sweep(scenario, executor, parameter=args.parameter, levels=levels, replays=args.replays,
+                              progress=progress)
+    finally:
+        close()
+        if bar is not None:
+            bar.close()
+    summary = write_sweep_outputs(results, sweep.summarize(results, args.parameter, args.duration), out,
+                                  parameter_label=args.parameter)
+    if not args.quiet:
+        for e in summary["levels"]:
+            if not e["ok"]:
+                print(f"level {e['level']:g}: crashed ({e['error']})")
+                continue
+            s = e["stride_length_m"]
+            fell = f", fell at {e['fall_time_s']:.1f} s" if e["fell"] else ""
+            mean = f"{s['mean']:.3f}" if s["mean"] is not None else "-"
+            print(f"level {e['level']:g}: stride {mean} m over {s['count']} strides{fell}")
+        print(f"slope {summary['stride_slope_m_per_unit']} m per unit; outputs in {out}")
+    return 0
+
+
 def parser():
     p = argparse.ArgumentParser(prog="biped-drake", description="3-D bipedal walking on Drake (Skelly & Chizeck 2001).")
     sub = p.add_subparsers(dest="command", required=True)
@@ -123,6 +198,20 @@ def parser():
     tun.add_argument("--out", default="out/tune")
     tun.add_argument("--quiet", action="store_true")
     tun.set_defaults(func=_tune)
+
+    from biped_drake.sweep import DEFAULT_LEVELS, DEFAULT_PARAMETER
+
+    swp = sub.add_parser("sweep", help="one walk per level of one scenario parameter (Figs. 6 and 7)")
+    swp.add_argument("--config", type=Path, help="scenario YAML (default: the shipped defaults)")
+    swp.add_argument("--parameter", default=DEFAULT_PARAMETER, help=f"dotted path (default: {DEFAULT_PARAMETER})")
+    swp.add_argument("--levels", default=",".join(f"{x:g}" for x in DEFAULT_LEVELS))
+    swp.add_argument("--duration", type=float, default=40.0, help="simulated seconds per level")
+    swp.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local processes")
+    swp.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler instead of local processes")
+    swp.add_argument("--replays", action="store_true", help="write level_<L>/replay.html for each level")
+    swp.add_argument("--out", default="out/sweep")
+    swp.add_argument("--quiet", action="store_true")
+    swp.set_defaults(func=_sweep)
     return p
 
 

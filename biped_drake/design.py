@@ -1,10 +1,20 @@
 """Designing the block pattern: set-points plus stiffnesses (the equilibrium-point view).
 
 Because the actuator's stiffness pulls toward θ_ref = P⁻¹(-M_net), a block of flexor
-and extensor moments is a set-point and a stiffness: with c_f = c_e = c,
+and extensor moments is a set-point and a stiffness:
 
-    M_net = -P_mean(θ_ref),   M_f + M_e = K / c,
-    M_f = (K/c + M_net) / 2,  M_e = (K/c - M_net) / 2.
+    M_net = -P_mean(θ_ref),   c_f·M_f + c_e·M_e = K,
+    M_f = (K + c_e·M_net) / (c_f + c_e),  M_e = (K - c_f·M_net) / (c_f + c_e)
+
+(with c_f = c_e = c: M_f = (K/c + M_net)/2, M_e = (K/c - M_net)/2).
+
+One block is not a set-point: the hip's terminal-stance block is a push, the extensor
+alone at `hip_extensor_peak` (the paper's asterisk). Its θ_ref sits at the passive
+extension end range, where the curve is steep, so its level acts as a graded
+propulsive moment (about -1.1 N·m per N·m of level with the hip extensor's small c)
+instead of moving a mid-range set-point: with published, ligament-only passive curves
+the mid-range is so flat (|dP/dθ| ~ 1e-3 N·m/rad at the hip) that a 0.01 N·m change
+of a co-contracted block throws θ_ref to the joint limit.
 
 `design_pattern` takes target joint kinematics and a stance/swing stiffness schedule,
 averages both over each block, and returns the block levels. A blind search over raw
@@ -54,8 +64,11 @@ class DesignConfig:
     swing_bump: SwingBump = dc.field(default_factory=SwingBump)
     stiffness: Dict[str, StiffnessPair] = dc.field(default_factory=dict)
     setpoints: Dict[str, float] = dc.field(default_factory=dict)  # rad
-    stiffness_constant: float = 4.0  # 1/rad
+    stiffness_constant: float = 4.0  # 1/rad, every actuator but the hip's
+    hip_extensor_c: float = 0.1  # 1/rad
     hip_extensor_peak: float = 165.0  # N·m
+    hip_push: bool = True  # False: the terminal-stance hip block is a set-point like the rest
+    push_flexor_level: float = 0.0  # N·m, the hip flexor during the push block
     terminal_stance_percent: float = 40.0  # %
 
 
@@ -130,11 +143,11 @@ def stiffness_schedule(percent, cfg: DesignConfig):
     return {dof: np.where(stance, ks.stance, ks.swing) for dof, ks in cfg.stiffness.items()}
 
 
-def block_moments(theta_ref, stiffness, c, passive: PassiveParams):
+def block_moments(theta_ref, stiffness, c_f, c_e, passive: PassiveParams):
     """(M_f, M_e) in N·m for set-points θ_ref (rad) and stiffnesses K (N·m/rad)."""
     m_net = -mean_passive_moment(theta_ref, passive)
-    total = stiffness / c
-    m_f, m_e = 0.5 * (total + m_net), 0.5 * (total - m_net)
+    m_f = (stiffness + c_e * m_net) / (c_f + c_e)
+    m_e = (stiffness - c_f * m_net) / (c_f + c_e)
     if np.any(m_f < 0) or np.any(m_e < 0):
         warnings.warn("a block needs a negative moment: clipped to 0 (raise its stiffness)")
     return np.maximum(m_f, 0.0), np.maximum(m_e, 0.0)
@@ -169,17 +182,24 @@ def design_pattern(cfg: DesignConfig, passive_config, kinematics, samples_per_bl
         passive = PassiveParams.from_config(passive_config, joint_names=(joint,))
         theta = targets[dof].reshape(n, -1).mean(axis=1)
         k = stiffness[dof].reshape(n, -1).mean(axis=1)
-        c = cfg.stiffness_constant
+        c_f = c_e = cfg.stiffness_constant
         if dof == "hip_flexion":
-            # Choose the hip's c so that the terminal-stance extensor block is the peak level.
-            m_net = -mean_passive_moment(theta[terminal : terminal + 1], passive)[0]
-            c = float(k[terminal] / (2.0 * cfg.hip_extensor_peak + m_net))
-        m_f, m_e = block_moments(theta, k, c, passive)
+            # The flexor's c keeps every set-point block's extensor at or below the push's
+            # level: M_e <= peak  <=>  c_f >= (K - c_e·peak) / (peak + M_net).
+            c_e, peak = cfg.hip_extensor_c, cfg.hip_extensor_peak
+            m_net = -mean_passive_moment(theta, passive)
+            others = np.arange(n) != terminal
+            c_f = float(np.max((k - c_e * peak)[others] / (peak + m_net[others])))
+        m_f, m_e = block_moments(theta, k, c_f, c_e, passive)
+        if dof == "hip_flexion" and cfg.hip_push:
+            m_f[terminal], m_e[terminal] = cfg.push_flexor_level, cfg.hip_extensor_peak
+            theta[terminal : terminal + 1], k[terminal : terminal + 1] = block_setpoints(
+                m_f[terminal : terminal + 1], m_e[terminal : terminal + 1], c_f, c_e, passive)
 
         def blocks(levels):
             return [Block(float(a), float(b), float(m)) for a, b, m in zip(edges[:-1], edges[1:], levels)]
 
-        designed[dof] = DesignedDof(theta, k, ActuatorPattern(c, c, blocks(m_f), blocks(m_e)))
+        designed[dof] = DesignedDof(theta, k, ActuatorPattern(float(c_f), float(c_e), blocks(m_f), blocks(m_e)))
     return designed
 
 

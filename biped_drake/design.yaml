@@ -28,8 +28,14 @@ setpoints:
   lumbar_extension: 0.0
   lumbar_lateral_bending: 0.0
   lumbar_axial_rotation: 0.0
-# K = c·M: c (1/rad) of every actuator; the hip's is then chosen so that the
-# terminal-stance hip-extensor block peaks at this level (the paper's 165 N·m).
+# K = c·M: c (1/rad) of every actuator but the hip's (estimated; with designed K the
+# walk does not depend on it).
 stiffness_constant: 4.0
+# The hip's terminal-stance block is a push: the extensor alone at the paper's 165 N·m.
+# Its c is small (estimated), so the push is mostly moment; the hip flexor's c is then
+# chosen so that no other hip-extensor block exceeds the push.
+hip_extensor_c: 0.1  # 1/rad
 hip_extensor_peak: 165.0  # N·m
+hip_push: true
+push_flexor_level: 0.0  # N·m
 terminal_stance_percent: 40.0  # % at which the terminal-stance block is found

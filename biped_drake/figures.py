@@ -66,3 +66,40 @@ def hat_control_figure(log, cycles, path):
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
+
+
+def stride_figure(summary, rows, path, parameter_label):
+    """Fig. 6: a circle per stride, a line through the per-level means."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot([r["level"] for r in rows], [r["stride_length_m"] for r in rows], "o", mfc="none", color="tab:blue")
+    means = [(e["level"], e["stride_length_m"]["mean"]) for e in summary["levels"]
+             if e["ok"] and e["stride_length_m"]["count"]]
+    if means:
+        ax.plot(*zip(*means), "-", color="tab:blue")
+    ax.set_xlabel(parameter_label)
+    ax.set_ylabel("stride length (m)")
+    ax.set_title("Stride length vs hip-extensor activation")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def step_figure(summary, rows, path, parameter_label):
+    """Fig. 7: right steps as circles with a solid line through their means, left steps
+    as crosses with a dash-dot line."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for side, marker, line, color in (("right", "o", "-", "tab:blue"), ("left", "x", "-.", "tab:green")):
+        mine = [r for r in rows if r["side"] == side and np.isfinite(r["step_length_m"])]
+        ax.plot([r["level"] for r in mine], [r["step_length_m"] for r in mine], marker, mfc="none", color=color,
+                label=f"{side} steps")
+        means = [(e["level"], e[f"{side}_step_length_m"]["mean"]) for e in summary["levels"]
+                 if e["ok"] and e[f"{side}_step_length_m"]["count"]]
+        if means:
+            ax.plot(*zip(*means), line, color=color)
+    ax.set_xlabel(parameter_label)
+    ax.set_ylabel("step length (m)")
+    ax.set_title("Right and left step length vs hip-extensor activation")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

@@ -162,9 +162,10 @@ def foot_ellipsoids(sdf_path=None):
     return {foot: collision_ellipsoids(sdf_path)[foot] for foot in FOOT_NAMES}
 
 
-def lowest_points(q, sdf_path=None):
+def replay_points(q, sdf_path=None):
     """Replays positions q (N x nq, the plant's order) through the SDF's geometry:
-    {segment: (N, 3) the lowest point of its collision ellipsoid in world (m)}."""
+    ({segment: (N, 3) the lowest point of its collision ellipsoid}, {segment: (N, 3) its
+    frame's origin, i.e. its proximal joint}), in world (m)."""
     builder = DiagramBuilder()
     plant, _ = AddMultibodyPlantSceneGraph(builder, 0.0)
     add_biped(plant, sdf_path)
@@ -172,13 +173,16 @@ def lowest_points(q, sdf_path=None):
     context = plant.CreateDefaultContext()
     shapes = collision_ellipsoids(sdf_path)
     bodies = {name: plant.GetBodyByName(name) for name in SEGMENT_NAMES}
-    out = {name: np.zeros((len(q), 3)) for name in SEGMENT_NAMES}
+    lowest = {name: np.zeros((len(q), 3)) for name in SEGMENT_NAMES}
+    origins = {name: np.zeros((len(q), 3)) for name in SEGMENT_NAMES}
     for i, qi in enumerate(q):
         plant.SetPositions(context, qi)
         for name, body in bodies.items():
             X_BG, axes = shapes[name]
-            out[name][i] = ellipsoid_lowest_point(body.EvalPoseInWorld(context) @ X_BG, axes)
-    return out
+            X_WB = body.EvalPoseInWorld(context)
+            lowest[name][i] = ellipsoid_lowest_point(X_WB @ X_BG, axes)
+            origins[name][i] = X_WB.translation()
+    return lowest, origins
 
 
 def ellipsoid_lowest_point(X_WG: RigidTransform, semi_axes):

@@ -72,7 +72,13 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False) 
         meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=False)
     simulator.Initialize()
     start = time.perf_counter()
-    _advance(simulator, scenario.duration, progress)
+    try:
+        _advance(simulator, scenario.duration, progress)
+    except RuntimeError as e:
+        # A body that blows up (a violent fall the 1 ms step cannot resolve) has fallen.
+        if "failed to converge" not in str(e):
+            raise
+        fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")
     wall = time.perf_counter() - start
     html = None
     if meshcat is not None:
@@ -177,3 +183,25 @@ def write_outputs(result: RunResult, out_dir: Path):
                        ("hat_control.png", lambda p: figures.hat_control_figure(result.log, cycles, p))):
         with _atomic(out_dir / name, "wb") as f:
             draw(f)
+
+
+def write_sweep_outputs(results, summary, out_dir: Path, parameter_label):
+    """sweep.csv, sweep.json, Figures 6 and 7 and, if recorded, per-level replays.
+    Returns the summary as written."""
+    from biped_drake import sweep
+
+    out_dir = Path(out_dir)
+    rows = [row for r in results for row in r.get("rows", [])]
+    json_text = json.dumps(summary, indent=2)
+    atomic_write(out_dir / "sweep.csv", sweep.sweep_csv(results))
+    atomic_write(out_dir / "sweep.json", json_text)
+    for name, draw in (("stride_vs_hip_extensor.png", figures.stride_figure),
+                       ("step_vs_hip_extensor.png", figures.step_figure)):
+        with _atomic(out_dir / name, "wb") as f:
+            draw(summary, rows, f, parameter_label)
+    for r in results:
+        if r.get("replay_html"):
+            level_dir = out_dir / f"level_{r['level']:g}"
+            level_dir.mkdir(exist_ok=True)
+            atomic_write(level_dir / "replay.html", r["replay_html"])
+    return summary

@@ -38,8 +38,8 @@ def _walk_path(scenario, path):
             if name not in obj:
                 raise ConfigError(f"parameter {path!r}: no field {where!r}")
             container, key = obj, name
-        elif hasattr(obj, "__dataclass_fields__") and name in obj.__dataclass_fields__:
-            container, key = obj, name
+        elif not name.startswith("_") and hasattr(obj, name) and not callable(getattr(obj, name)):
+            container, key = obj, name  # a dataclass field, or a bound Drake config's attribute
         else:
             raise ConfigError(f"parameter {path!r}: no field {where!r}")
         if index is not None:

@@ -1,0 +1,120 @@
+"""Reproduces the paper's experiments with the shipped defaults and writes DIR/index.html.
+
+The 100 s walk (replay, Figures 3 and 5, metrics) and the hip-extensor sweep (Figures 6
+and 7), then one page that shows the four figures, embeds the replay and tables the
+paper's reported results beside ours. `--quick` shortens everything (for a test).
+The page works opened from disk with no network: the figures are inlined.
+"""
+
+import argparse
+import base64
+import dataclasses
+import html
+import json
+import os
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from biped_drake import run, sweep
+from biped_drake.config import load_scenario
+
+PAPER = {  # Skelly & Chizeck 2001, section 3
+    "cycles": "54 in 100 s",
+    "pelvic_tilt_mean": "near the normal 10°",
+    "pelvic_tilt_excursion": "7° (normal 4°)",
+    "stride_trend": "stride length increases with hip-extensor activation (Fig. 6)",
+    "asymmetry": "right and left steps differ, more so away from 165 N·m (Fig. 7)",
+}
+
+
+def _img(path, alt):
+    data = base64.b64encode(Path(path).read_bytes()).decode()
+    return (f'<figure><img alt="{alt}" src="data:image/png;base64,{data}" onload="figureLoaded()">'
+            f"<figcaption>{alt}</figcaption></figure>")
+
+
+def _fmt(x, unit="", digits=3):
+    return "—" if x is None else f"{x:.{digits}g}{unit}"
+
+
+def page(walk_dir, sweep_dir, walk_metrics, sweep_summary):
+    g = walk_metrics["gait"]
+    s = g["summary"]
+    levels = sweep_summary["levels"]
+    per_level = "".join(
+        f"<tr><td>{e['level']:g}</td><td>{'yes' if e['ok'] and not e['fell'] else 'no'}</td>"
+        f"<td>{_fmt(e.get('stride_length_m', {}).get('mean'), ' m')}</td>"
+        f"<td>{_fmt(e.get('right_step_length_m', {}).get('mean'), ' m')}</td>"
+        f"<td>{_fmt(e.get('left_step_length_m', {}).get('mean'), ' m')}</td>"
+        f"<td>{_fmt(e.get('step_asymmetry_right_minus_left_m'), ' m', 2)}</td></tr>"
+        for e in levels)
+    rows = [
+        ("Duration, gait cycles", PAPER["cycles"],
+         f"{walk_metrics['simulated_s']:.0f} s, {g['strides'] + g['skipped_cycles']} complete cycles"
+         + (f", fell at {walk_metrics['fall_time_s']:.1f} s" if walk_metrics["fell"] else ", no fall")),
+        ("Stride length", "Fig. 6", f"{_fmt(s['stride_length_m']['mean'], ' m')} (CV {_fmt(s['stride_cv'], '', 2)})"),
+        ("Cycle time", "1.85 s", _fmt(s["cycle_time_s"]["mean"], " s", 4)),
+        ("Pelvic tilt mean", PAPER["pelvic_tilt_mean"], _fmt(s["pelvic_tilt_mean_deg"]["mean"], "°", 2)),
+        ("Pelvic tilt excursion", PAPER["pelvic_tilt_excursion"], _fmt(s["pelvic_tilt_excursion_deg"]["mean"], "°", 2)),
+        ("Stride vs hip extensor", PAPER["stride_trend"],
+         f"slope {_fmt(sweep_summary['stride_slope_m_per_unit'], ' m per N·m')}; strictly increasing: "
+         f"{'yes' if sweep_summary['stride_increases_strictly'] else 'no'}"),
+        ("Step asymmetry", PAPER["asymmetry"], "per level below"),
+        ("HAT mean forward force", "checks the speed", _fmt(s["hat_force_x_mean_N"], " N")),
+    ]
+    table = "".join(f"<tr><td>{html.escape(a)}</td><td>{html.escape(b)}</td><td>{html.escape(c)}</td></tr>"
+                    for a, b, c in rows)
+    figures = "".join([
+        _img(walk_dir / "joint_angles.png", "Figure 3: joint angles against normal gait"),
+        _img(walk_dir / "hat_control.png", "Figure 5: HAT controller effort"),
+        _img(sweep_dir / "stride_vs_hip_extensor.png", "Figure 6: stride length vs hip-extensor activation"),
+        _img(sweep_dir / "step_vs_hip_extensor.png", "Figure 7: step lengths vs hip-extensor activation"),
+    ])
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>biped-drake: Skelly &amp; Chizeck 2001 reproduced</title>
+<style>body{{font-family:sans-serif;max-width:1000px;margin:2em auto}} table{{border-collapse:collapse}}
+td,th{{border:1px solid #bbb;padding:4px 8px}} figure{{display:inline-block;margin:8px}} img{{max-width:460px}}</style>
+<script>var loaded = 0; function figureLoaded() {{ loaded += 1;
+document.body.setAttribute("data-figures-loaded", String(loaded)); }}</script></head>
+<body data-figures-loaded="0">
+<h1>Simulation of Bipedal Walking (Skelly &amp; Chizeck 2001), reproduced with biped-drake</h1>
+<h2>Reported and reproduced</h2>
+<table><tr><th>result</th><th>paper</th><th>biped-drake</th></tr>{table}</table>
+<h2>Hip-extensor sweep ({html.escape(sweep_summary['parameter'])}, first
+{sweep_summary['transient_cycles_skipped']} cycles skipped)</h2>
+<table><tr><th>level (N·m)</th><th>walked</th><th>stride</th><th>right step</th><th>left step</th>
+<th>right − left</th></tr>{per_level}</table>
+<h2>Figures</h2>{figures}
+<h2>Replay</h2><p><a href="walk/replay.html">Open the Meshcat replay</a></p>
+<iframe src="walk/replay.html" width="960" height="540" title="replay"></iframe>
+</body></html>
+"""
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--out", type=Path, default=Path("out/paper"))
+    parser.add_argument("--quick", action="store_true", help="short runs, two sweep levels")
+    args = parser.parse_args()
+    out = args.out
+    (out / "walk").mkdir(parents=True, exist_ok=True)
+    (out / "sweep").mkdir(parents=True, exist_ok=True)
+    base = load_scenario()
+
+    walk_duration = 12.0 if args.quick else 100.0
+    result = run.simulate(dataclasses.replace(base, duration=walk_duration), replay=True, progress=not args.quick)
+    run.write_outputs(result, out / "walk")
+
+    levels = (145.0, 185.0) if args.quick else sweep.DEFAULT_LEVELS
+    sweep_duration = 10.0 if args.quick else 40.0
+    with ProcessPoolExecutor(os.cpu_count() or 1) as pool:
+        results = sweep.sweep(dataclasses.replace(base, duration=sweep_duration), pool, levels=levels)
+    summary = run.write_sweep_outputs(results, sweep.summarize(results, sweep.DEFAULT_PARAMETER, sweep_duration),
+                                      out / "sweep", parameter_label="terminal-stance hip extensor (N·m)")
+    run.atomic_write(out / "index.html", page(out / "walk", out / "sweep", result.metrics, summary))
+    print(json.dumps({"index": str(out / "index.html"), "fell": result.metrics["fell"],
+                      "stride_slope_m_per_unit": summary["stride_slope_m_per_unit"]}))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,111 @@
+import csv
+import io
+import json
+from concurrent.futures import Future
+from concurrent.futures.process import BrokenProcessPool
+
+import pytest
+
+from biped_drake import sweep
+from biped_drake.cli import main
+from biped_drake.config import ConfigError
+
+LEVELS = (150.0, 180.0)
+
+
+def test_dotted_path_override(scenario):
+    s = sweep.with_parameter(scenario, sweep.DEFAULT_PARAMETER, 185.0)
+    assert s.actuation.dofs["hip_flexion"].extensor[2].level == 185.0
+    assert scenario.actuation.dofs["hip_flexion"].extensor[2].level == 165.0  # the original is untouched
+    assert sweep.with_parameter(scenario, "hat_controller.forward_kv", 50).hat_controller.forward_kv == 50.0
+    assert sweep.with_parameter(scenario, "passive.dofs.knee.a1", 7).passive.dofs["knee"].a1 == 7.0
+
+
+@pytest.mark.parametrize(
+    "path, needle",
+    [
+        ("actuation.dofs.elbow.extensor[2].level", "actuation.dofs.elbow"),
+        ("hat_controller.gain", "hat_controller.gain"),
+        ("actuation.dofs.hip_flexion.extensor[9].level", "no such item"),
+        ("plant.contact_model", "not a numeric field"),
+        ("duration..x", "cannot parse"),
+    ],
+)
+def test_bad_paths_are_named(scenario, path, needle):
+    with pytest.raises(ConfigError, match=needle.replace("[", r"\[").replace("]", r"\]")):
+        sweep.with_parameter(scenario, path, 1.0)
+
+
+def test_cli_reports_an_unknown_path(tmp_path, capsys):
+    assert main(["sweep", "--parameter", "hat_controller.gain", "--out", str(tmp_path), "--quiet"]) == 2
+    assert "hat_controller.gain" in capsys.readouterr().err
+    assert not (tmp_path / "sweep.csv").exists()
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sweep")
+    args = ["sweep", "--levels", ",".join(map(str, LEVELS)), "--duration", "12", "--workers", "2", "--quiet"]
+    assert main([*args, "--out", str(out / "a")]) == 0
+    assert main([*args, "--out", str(out / "b")]) == 0
+    return out
+
+
+def test_outputs_schema(tiny):
+    rows = list(csv.DictReader(io.StringIO((tiny / "a" / "sweep.csv").read_text())))
+    assert rows and set(rows[0]) == set(sweep.CSV_FIELDS)
+    assert {float(r["level"]) for r in rows} == set(LEVELS)
+    assert {r["side"] for r in rows} == {"right", "left"}
+    summary = json.loads((tiny / "a" / "sweep.json").read_text())
+    assert summary["transient_cycles_skipped"] == sweep.TRANSIENT_CYCLES
+    assert [e["level"] for e in summary["levels"]] == list(LEVELS)
+    for e in summary["levels"]:
+        assert e["ok"] and not e["fell"]
+        for key in ("stride_length_m", "right_step_length_m", "left_step_length_m"):
+            assert set(e[key]) == {"mean", "sd", "count"}
+        assert "hat_effort_rms" in e and "fall_time_s" in e
+    for name in ("stride_vs_hip_extensor.png", "step_vs_hip_extensor.png"):
+        assert (tiny / "a" / name).read_bytes()[:4] == b"\x89PNG"
+
+
+def test_deterministic(tiny):
+    assert (tiny / "a" / "sweep.csv").read_text() == (tiny / "b" / "sweep.csv").read_text()
+
+
+class DyingWorkerExecutor:
+    """Runs jobs in this process, except that the worker for one level dies."""
+
+    def __init__(self, dying_level):
+        self._dying = dying_level
+
+    def submit(self, fn, job):
+        future = Future()
+        if job[1] == self._dying:
+            future.set_exception(BrokenProcessPool("worker killed"))
+        else:
+            future.set_result(fn(job))
+        return future
+
+
+def test_a_dead_worker_is_reported_and_the_other_levels_kept(scenario, tmp_path):
+    import dataclasses
+
+    short = dataclasses.replace(scenario, duration=0.3)
+    results = sweep.sweep(short, DyingWorkerExecutor(170.0), levels=[160.0, 170.0])
+    summary = sweep.summarize(results, sweep.DEFAULT_PARAMETER, 0.3)
+    assert [e["ok"] for e in summary["levels"]] == [True, False]
+    assert "worker crashed" in summary["levels"][1]["error"]
+
+
+def test_a_failing_run_never_raises():
+    result = sweep.run_level(("duration: -1\n", 1.0, False))
+    assert not result["ok"] and "duration" in result["error"]
+
+
+def test_dask_cluster_gives_the_pool_result(tiny, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  host="127.0.0.1") as cluster:
+        args = ["sweep", "--levels", ",".join(map(str, LEVELS)), "--duration", "12", "--quiet"]
+        assert main([*args, "--scheduler", cluster.scheduler_address, "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "sweep.csv").read_text() == (tiny / "a" / "sweep.csv").read_text()
