@@ -120,7 +120,7 @@ def _executor(args):
 
 def _sweep(args):
     from biped_drake import sweep
-    from biped_drake.run import atomic_write, write_sweep_outputs
+    from biped_drake.run import write_sweep_outputs
 
     if args.workers < 1:
         raise UsageError("--workers must be >= 1")

@@ -4,7 +4,9 @@ duration: 10.0  # s
 
 plant:  # Drake's MultibodyPlantConfig
   time_step: 0.001  # s; a discrete plant (a continuous one with Python systems is 100x slower)
-  discrete_contact_approximation: tamsi  # 1.7x faster than lagged or SAP here, same walk (README)
+  # TAMSI: 1.7x faster than lagged or SAP here with the same walk; Drake marks it
+  # deprecated, so on a newer Drake use lagged or sap (both walk the defaults).
+  discrete_contact_approximation: tamsi
   contact_model: point  # point | hydroelastic | hydroelastic_with_fallback
   penetration_allowance: 0.001
   stiction_tolerance: 0.0001

@@ -1,6 +1,7 @@
 """Prints realtime factors (simulated s / wall s, median of 3 runs of 10 s) of
 (a) the plant alone with passive joints, (b) the full diagram with point contact,
-(c) the full diagram with hydroelastic contact, and a profile of (b)."""
+(c) the full diagram with hydroelastic contact, a profile of (b), and the sweep's
+speed-up of a process pool over serial runs."""
 
 import argparse
 import cProfile
@@ -46,6 +47,27 @@ def realtime_factor(make, scenario, duration, profile=None):
     return duration / (time.perf_counter() - start)
 
 
+def sweep_speedup(scenario, duration):
+    """Wall time of a sweep of one level per core, serial against a process pool."""
+    import os
+    from concurrent.futures import ProcessPoolExecutor
+
+    from biped_drake import sweep
+
+    workers = os.cpu_count() or 1
+    levels = [150.0 + 10.0 * i for i in range(workers)]
+    scenario = load_scenario()
+    scenario.duration = duration
+    walls = {}
+    for n in (1, workers):
+        start = time.perf_counter()
+        with ProcessPoolExecutor(n) as pool:
+            sweep.sweep(scenario, pool, levels=levels)
+        walls[n] = time.perf_counter() - start
+    return (f"sweep of {workers} levels x {duration:g} s: serial {walls[1]:.1f} s, pool of {workers} "
+            f"{walls[workers]:.1f} s, speed-up {walls[1] / walls[workers]:.2f}x")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--duration", type=float, default=10.0)
@@ -59,6 +81,7 @@ def main():
     for label, make, scenario in cases:
         rates = [realtime_factor(make, scenario, args.duration) for _ in range(args.repeats)]
         print(f"{label}: {statistics.median(rates):.2f}x real time (runs: {', '.join(f'{r:.2f}' for r in rates)})")
+    print(sweep_speedup(base, args.duration))
     profile = cProfile.Profile()
     realtime_factor(full, base, min(args.duration, 3.0), profile)
     text = io.StringIO()

@@ -1,5 +1,4 @@
 import numpy as np
-import pytest
 
 from biped_drake import design
 from biped_drake.passive import PassiveParams
