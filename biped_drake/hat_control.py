@@ -15,7 +15,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RollPitchYaw
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.multibody.math import SpatialForce
-from pydrake.systems.framework import LeafSystem, ValueProducer
+from pydrake.systems.framework import LeafSystem
 
 
 @dataclasses.dataclass(frozen=True)
@@ -89,42 +89,38 @@ class HatPdController(LeafSystem):
         self._plant_context = plant.CreateDefaultContext()
         nx = plant.num_positions() + plant.num_velocities()
         self._state_port = self.DeclareVectorInputPort("state", nx)
-        # Both outputs derive from the same wrench; a cache entry computes it once.
-        self._wrench_cache = self.DeclareCacheEntry(
-            "wrench",
-            ValueProducer(allocate=lambda: AbstractValue.Make(np.zeros(9)), calc=self._calc_wrench_and_point),
-            prerequisites_of_calc={self._state_port.ticket()},
-        )
+        # Both outputs compute the wrench from the state; `wrench` is only read when
+        # logged, so a shared cache entry would cost more than it saves.
         self.DeclareAbstractOutputPort(
             "spatial_forces",
             lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
             self._calc_spatial_forces,
-            prerequisites_of_calc={self._wrench_cache.ticket()},
+            prerequisites_of_calc={self._state_port.ticket()},
         )
         self.DeclareVectorOutputPort(
-            "wrench", 6, self._calc_wrench, prerequisites_of_calc={self._wrench_cache.ticket()}
+            "wrench", 6, self._calc_wrench, prerequisites_of_calc={self._state_port.ticket()}
         )
 
-    def _calc_wrench_and_point(self, context, cache):
+    def _wrench_and_point(self, context):
+        """(moment_W, force_W, p_HoCm_H): the wrench and where it acts, in the HAT frame."""
         plant, ctx = self._plant, self._plant_context
         plant.SetPositionsAndVelocities(ctx, self._state_port.Eval(context))
         X_WH = self._hat.EvalPoseInWorld(ctx)
+        R_WH = X_WH.rotation().matrix()
         w_WH = self._hat.EvalSpatialVelocityInWorld(ctx).rotational()
         p_WCm = plant.CalcCenterOfMassPositionInWorld(ctx)
         v_WCm = plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx)
-        moment, force = hat_wrench(
-            X_WH.rotation().matrix(), w_WH, p_WCm, v_WCm, self._R_WRef, self._y_ref, self._gains
-        )
-        p_HoCm_H = X_WH.inverse().multiply(p_WCm)
-        cache.set_value(np.concatenate([moment, force, p_HoCm_H]))
+        moment, force = hat_wrench(R_WH, w_WH, p_WCm, v_WCm, self._R_WRef, self._y_ref, self._gains)
+        return moment, force, R_WH.T @ (p_WCm - X_WH.translation())
 
     def _calc_spatial_forces(self, context, output):
-        w = self._wrench_cache.Eval(context)
-        force = ExternallyAppliedSpatialForce()
-        force.body_index = self._hat.index()
-        force.p_BoBq_B = w[6:9]
-        force.F_Bq_W = SpatialForce(w[0:3], w[3:6])
-        output.set_value([force])
+        moment, force, p_HoCm_H = self._wrench_and_point(context)
+        applied = ExternallyAppliedSpatialForce()
+        applied.body_index = self._hat.index()
+        applied.p_BoBq_B = p_HoCm_H
+        applied.F_Bq_W = SpatialForce(moment, force)
+        output.set_value([applied])
 
     def _calc_wrench(self, context, output):
-        output.SetFromVector(self._wrench_cache.Eval(context)[:6])
+        moment, force, _ = self._wrench_and_point(context)
+        output.SetFromVector(np.concatenate([moment, force]))

@@ -47,7 +47,7 @@ def realtime_factor(make, scenario, duration, profile=None):
     return duration / (time.perf_counter() - start)
 
 
-def sweep_speedup(scenario, duration):
+def sweep_speedup(duration):
     """Wall time of a sweep of one level per core, serial against a process pool."""
     import os
     from concurrent.futures import ProcessPoolExecutor
@@ -72,6 +72,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--duration", type=float, default=10.0)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--sweep-duration", type=float, default=40.0, help="s per level (the sweep's default)")
     args = parser.parse_args()
     base = load_scenario()
     hydro = load_scenario()
@@ -81,7 +82,7 @@ def main():
     for label, make, scenario in cases:
         rates = [realtime_factor(make, scenario, args.duration) for _ in range(args.repeats)]
         print(f"{label}: {statistics.median(rates):.2f}x real time (runs: {', '.join(f'{r:.2f}' for r in rates)})")
-    print(sweep_speedup(base, args.duration))
+    print(sweep_speedup(args.sweep_duration))
     profile = cProfile.Profile()
     realtime_factor(full, base, min(args.duration, 3.0), profile)
     text = io.StringIO()
