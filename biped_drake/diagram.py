@@ -29,7 +29,7 @@ from biped_drake.contact import FootContactForces, add_ground_and_contact
 from biped_drake.hat_control import HatGains, HatPdController
 from biped_drake.passive import MeanPassiveInverse, PassiveJointMoments, PassiveParams, joint_range
 
-# Log name -> (system attribute, output port) of WalkingDiagram; the log's columns.
+# Log name -> (system, output port): the signals that log.npz holds besides the state.
 LOGGED_OUTPUTS = {
     "activation": ("controller", "activation"),
     "passive_moment": ("passive", "generalized_force"),
@@ -68,7 +68,8 @@ def make_plant(scenario: Scenario, builder):
 
 
 def initial_state(plant, scenario: Scenario):
-    """[q; v]: the scenario's posture and speed, the lowest foot point just below z = 0."""
+    """([q; v], a plant context holding it): the scenario's posture and speed, with the
+    lowest foot point `foot_penetration` below z = 0."""
     init = scenario.initial_state
     context = plant.CreateDefaultContext()
     for name, angle in init.joint_angles.items():
@@ -76,7 +77,7 @@ def initial_state(plant, scenario: Scenario):
     pelvis = plant.GetBodyByName("pelvis")
     plant.SetFreeBodyPose(context, pelvis, RigidTransform())
     lowest = min(
-        model.ellipsoid_lowest_z(plant.GetBodyByName(foot).EvalPoseInWorld(context) @ X_FG, axes)
+        model.ellipsoid_lowest_point(plant.GetBodyByName(foot).EvalPoseInWorld(context) @ X_FG, axes)[2]
         for foot, (X_FG, axes) in model.foot_ellipsoids().items()
     )
     plant.SetFreeBodyPose(context, pelvis, RigidTransform([0.0, 0.0, -lowest - init.foot_penetration]))
@@ -120,7 +121,7 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
         np.array([model.distal_inertia(plant, plant.CreateDefaultContext(), j) for j in joints]),
         scenario.actuation.damping_ratio,
     )
-    inverse = MeanPassiveInverse(_subset(passive_params, joints))
+    inverse = MeanPassiveInverse(PassiveParams.from_config(scenario.passive, joint_names=joints))
     actuator = builder.AddSystem(StiffnessFromMomentActuator(plant, actuator_params, inverse))
     passive = builder.AddSystem(PassiveJointMoments(plant, passive_params))
     y_ref = plant.CalcCenterOfMassPositionInWorld(context0)[1]
@@ -161,12 +162,3 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
     return WalkingDiagram(diagram, plant, scene_graph, controller, actuator, passive, hat, feet, state_logger,
                           loggers, x0)
 
-
-def _subset(params: PassiveParams, joints):
-    """The passive parameters of `joints` only."""
-    idx = [params.joint_names.index(j) for j in joints]
-    return dataclasses.replace(
-        params,
-        joint_names=tuple(joints),
-        **{f: getattr(params, f)[idx] for f in ("a1", "k1", "theta1", "a2", "k2", "theta2")},
-    )

@@ -191,12 +191,3 @@ def ellipsoid_lowest_point(X_WG: RigidTransform, semi_axes):
     R = X_WG.rotation().matrix()
     row = R[2, :] * semi_axes
     return X_WG.translation() - R @ (row * semi_axes) / np.linalg.norm(row)
-
-
-def ellipsoid_lowest_z(X_WG: RigidTransform, semi_axes) -> float:
-    """Height (m) of the lowest point of an ellipsoid with pose X_WG and semi-axes.
-
-    The support function of the ellipsoid along -z is |diag(semi_axes) R_WGᵀ ẑ|.
-    """
-    R = X_WG.rotation().matrix()
-    return X_WG.translation()[2] - np.linalg.norm(R[2, :] * semi_axes)

@@ -69,7 +69,9 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False) 
     fall = {}
     simulator.set_monitor(_fall_monitor(w, scenario, fall))
     if meshcat is not None:
-        meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=False)
+        # Visualizing while recording leaves the last pose in the scene, so the saved
+        # page opens on the body rather than on an empty floor.
+        meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=True)
     simulator.Initialize()
     start = time.perf_counter()
     try:
@@ -80,13 +82,14 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False) 
             raise
         fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")
     wall = time.perf_counter() - start
+    log = collect_log(w, root)
     html = None
     if meshcat is not None:
         meshcat.StopRecording()
+        _view_from_the_side(meshcat, log)
         meshcat.PublishRecording()
         html = meshcat.StaticHtml()
 
-    log = collect_log(w, root)
     simulated = float(root.get_time())
     weight = w.plant.CalcTotalMass(w.plant.CreateDefaultContext()) * 9.81
     gait_metrics = analysis.analyze(log, weight)
@@ -103,6 +106,12 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False) 
         "gait": gait_metrics,
     }
     return RunResult(log, metrics, scenario, html)
+
+
+def _view_from_the_side(meshcat, log):
+    """Points the replay's camera at the body's last position, from its right side."""
+    x = float(log["q"][-1, list(log["position_names"]).index("pelvis_x")])
+    meshcat.SetCameraPose(camera_in_world=[x + 1.0, -4.0, 1.4], target_in_world=[x, 0.0, 0.8])
 
 
 def _advance(simulator, duration, progress):

@@ -79,3 +79,14 @@ def test_installed_wheel_finds_the_model(tmp_path):
     result = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env={"PYTHONPATH": str(target)},
                             capture_output=True, text=True, check=True)
     assert str(target) in result.stdout
+
+
+@pytest.mark.parametrize("angle", [0.0, 0.3, np.pi / 2])
+def test_ellipsoid_lowest_point_by_hand(angle):
+    from pydrake.math import RigidTransform, RotationMatrix
+
+    a, b, c = 0.13, 0.05, 0.035
+    X = RigidTransform(RotationMatrix.MakeYRotation(angle), [1.0, 2.0, 0.5])
+    p = model.ellipsoid_lowest_point(X, np.array([a, b, c]))
+    assert p[2] == pytest.approx(0.5 - np.hypot(a * np.sin(angle), c * np.cos(angle)))
+    assert p[1] == pytest.approx(2.0)
