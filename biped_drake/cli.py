@@ -1,4 +1,7 @@
-"""Command line: `biped-drake walk` runs a scenario and writes its outputs."""
+"""Command line: `biped-drake walk | design | tune | sweep` (see `biped-drake -h`).
+
+Bad input ends in one line on stderr naming what is wrong, and exit status 2.
+"""
 
 import argparse
 import dataclasses
@@ -43,6 +46,8 @@ def _walk(args):
 
 def _design(args):
     from biped_drake import design
+    from biped_drake.config import dump_scenario
+    from biped_drake.run import atomic_write
 
     cfg = design.load_design_config(args.stiffness)
     if args.blocks is not None:
@@ -54,9 +59,6 @@ def _design(args):
     validate(scenario)
     out = Path(args.out)
     _writable_dir(out.parent)
-    from biped_drake.config import dump_scenario
-    from biped_drake.run import atomic_write
-
     atomic_write(out, dump_scenario(scenario))
     table = out.with_name(out.stem + "_setpoints.csv")
     atomic_write(table, design.designed_table(designed, cfg))
