@@ -149,7 +149,7 @@ def block_moments(theta_ref, stiffness, c_f, c_e, passive: PassiveParams):
     m_f = (stiffness + c_e * m_net) / (c_f + c_e)
     m_e = (stiffness - c_f * m_net) / (c_f + c_e)
     if np.any(m_f < 0) or np.any(m_e < 0):
-        warnings.warn("a block needs a negative moment: clipped to 0 (raise its stiffness)")
+        warnings.warn("a block needs a negative moment: clipped to 0 (raise its stiffness)", stacklevel=2)
     return np.maximum(m_f, 0.0), np.maximum(m_e, 0.0)
 
 

@@ -8,8 +8,8 @@ ends its evaluation early. The score rewards time walked and stride regularity, 
 penalises flight, a forward-pushing HAT and HAT effort.
 """
 
+import copy
 import csv
-import dataclasses as dc
 import io
 from concurrent.futures import ProcessPoolExecutor
 
@@ -29,13 +29,6 @@ TARGET_COORDINATES = [
 STIFFNESS_STEP = 0.25  # log-scale of each stance and swing stiffness
 EXTRA_COORDINATES = [("initial_state.forward_speed", 0.1), ("hat_controller.rotation_kp", 200.0),
                      ("hat_controller.forward_kv", 30.0)]
-
-
-@dc.dataclass(frozen=True)
-class Candidate:
-    scenario_yaml: str
-    design_config: design.DesignConfig
-    x: tuple
 
 
 def coordinate_names(cfg: design.DesignConfig, extras: bool):
@@ -59,8 +52,6 @@ def _get_dotted(obj, path):
 
 def apply(x, base_cfg, base_scenario_yaml, extras):
     """(design config, scenario) of search point x."""
-    import copy
-
     cfg = copy.deepcopy(base_cfg)
     scenario = load_scenario_text(base_scenario_yaml)
     steps = dict(TARGET_COORDINATES)
