@@ -54,10 +54,10 @@ actuation:
   # The hip extensor's terminal-stance block (33-50 %) is a push at the paper's 165 N·m.
   dofs:
     hip_flexion:
-      flexor_c: 3.536355987089201
+      flexor_c: 3.5363451644274355
       extensor_c: 0.1
-      flexor: [{start_percent: 0.0, end_percent: 16.666666666666668, level: 165.00037186766613}, {start_percent: 16.666666666666668, end_percent: 33.333333333333336, level: 165.00035690136582}, {start_percent: 33.333333333333336, end_percent: 50.0, level: 0.0}, {start_percent: 50.0, end_percent: 66.66666666666667, level: 141.90030175125756}, {start_percent: 66.66666666666667, end_percent: 83.33333333333334, level: 82.50019459938105}, {start_percent: 83.33333333333334, end_percent: 100.0, level: 82.50023358148428}]
-      extensor: [{start_percent: 0.0, end_percent: 16.666666666666668, level: 164.999470738343}, {start_percent: 16.666666666666668, end_percent: 33.333333333333336, level: 165.0}, {start_percent: 33.333333333333336, end_percent: 50.0, level: 165.0}, {start_percent: 50.0, end_percent: 66.66666666666667, level: 141.90018332176086}, {start_percent: 66.66666666666667, end_percent: 83.33333333333334, level: 82.4994289245467}, {start_percent: 83.33333333333334, end_percent: 100.0, level: 82.49805037860547}]
+      flexor: [{start_percent: 0.0, end_percent: 16.666666666666668, level: 165.00089799659602}, {start_percent: 16.666666666666668, end_percent: 33.333333333333336, level: 165.0008618699056}, {start_percent: 33.333333333333336, end_percent: 50.0, level: 0.0}, {start_percent: 50.0, end_percent: 66.66666666666667, level: 141.9007292243284}, {start_percent: 66.66666666666667, end_percent: 83.33333333333334, level: 82.50046991937965}, {start_percent: 83.33333333333334, end_percent: 100.0, level: 82.50056403222845}]
+      extensor: [{start_percent: 0.0, end_percent: 16.666666666666668, level: 164.99872243553173}, {start_percent: 16.666666666666668, end_percent: 33.333333333333336, level: 165.0}, {start_percent: 33.333333333333336, end_percent: 50.0, level: 165.0}, {start_percent: 50.0, end_percent: 66.66666666666667, level: 141.90042378819354}, {start_percent: 66.66666666666667, end_percent: 83.33333333333334, level: 82.49862137610639}, {start_percent: 83.33333333333334, end_percent: 100.0, level: 82.49529322092876}]
     hip_adduction:
       flexor_c: 4.0
       extensor_c: 4.0
@@ -81,8 +81,8 @@ actuation:
     lumbar_extension:
       flexor_c: 4.0
       extensor_c: 4.0
-      flexor: [{start_percent: 0.0, end_percent: 16.666666666666668, level: 375.0009410825697}, {start_percent: 16.666666666666668, end_percent: 33.333333333333336, level: 375.0009410825697}, {start_percent: 33.333333333333336, end_percent: 50.0, level: 375.0009410825697}, {start_percent: 50.0, end_percent: 66.66666666666667, level: 375.0009410825697}, {start_percent: 66.66666666666667, end_percent: 83.33333333333334, level: 375.0009410825697}, {start_percent: 83.33333333333334, end_percent: 100.0, level: 375.0009410825697}]
-      extensor: [{start_percent: 0.0, end_percent: 16.666666666666668, level: 374.9990589174303}, {start_percent: 16.666666666666668, end_percent: 33.333333333333336, level: 374.9990589174303}, {start_percent: 33.333333333333336, end_percent: 50.0, level: 374.9990589174303}, {start_percent: 50.0, end_percent: 66.66666666666667, level: 374.9990589174303}, {start_percent: 66.66666666666667, end_percent: 83.33333333333334, level: 374.9990589174303}, {start_percent: 83.33333333333334, end_percent: 100.0, level: 374.9990589174303}]
+      flexor: [{start_percent: 0.0, end_percent: 16.666666666666668, level: 375.20094385808324}, {start_percent: 16.666666666666668, end_percent: 33.333333333333336, level: 375.20094385808324}, {start_percent: 33.333333333333336, end_percent: 50.0, level: 375.20094385808324}, {start_percent: 50.0, end_percent: 66.66666666666667, level: 375.20094385808324}, {start_percent: 66.66666666666667, end_percent: 83.33333333333334, level: 375.20094385808324}, {start_percent: 83.33333333333334, end_percent: 100.0, level: 375.20094385808324}]
+      extensor: [{start_percent: 0.0, end_percent: 16.666666666666668, level: 374.79905614191676}, {start_percent: 16.666666666666668, end_percent: 33.333333333333336, level: 374.79905614191676}, {start_percent: 33.333333333333336, end_percent: 50.0, level: 374.79905614191676}, {start_percent: 50.0, end_percent: 66.66666666666667, level: 374.79905614191676}, {start_percent: 66.66666666666667, end_percent: 83.33333333333334, level: 374.79905614191676}, {start_percent: 83.33333333333334, end_percent: 100.0, level: 374.79905614191676}]
     lumbar_lateral_bending:
       flexor_c: 4.0
       extensor_c: 4.0
@@ -106,12 +106,12 @@ hat_controller:  # estimated (the paper gives no gains)
 initial_state:
   # The designed posture at right heel strike (left leg at 50 %), rad.
   joint_angles:
-    right_hip_flexion: 0.3184737192699093
+    right_hip_flexion: 0.4930066444693422
     right_hip_adduction: 0.0
     right_hip_rotation: 0.0
     right_knee: 0.0844547371747536
     right_ankle: -0.0492147942477361
-    left_hip_flexion: -0.15482815794441698
+    left_hip_flexion: 0.019704767255015982
     left_hip_adduction: 0.0
     left_hip_rotation: 0.0
     left_knee: 0.16019679072355153

@@ -3,7 +3,11 @@
 # "very slow") with the adjustments an ellipsoid-footed, pelvis-upright model needs.
 blocks: 6  # equal blocks per actuator over the cycle, in each leg's own phase
 stance_end_percent: 62.0  # %, stance -> swing stiffness (Schwartz 2008 foot off ~62-68 %)
-hip_offset_deg: -12.0  # the data's mean pelvic tilt, since the model's pelvis is upright
+# The data's hip angles are relative to a pelvis tilted 12° forward. The lumbar set-point
+# below tilts the model's pelvis forward too (mean about 4° in walking), so the data
+# apply almost as they are: -2° was found by trial (with an upright pelvis, -12° walks
+# as well, with a 7° posterior pelvic tilt and a 15° hip RMS from normal).
+hip_offset_deg: -2.0
 swing_bump:  # toe clearance for the ellipsoid foot, raised-cosine ramps
   start_percent: 62.0
   end_percent: 100.0
@@ -25,7 +29,7 @@ stiffness:
 setpoints:
   hip_adduction: 0.0
   hip_rotation: 0.0
-  lumbar_extension: 0.0
+  lumbar_extension: 0.1745  # 10°: the HAT is held upright, so the pelvis tilts forward (estimated)
   lumbar_lateral_bending: 0.0
   lumbar_axial_rotation: 0.0
 # K = c·M: c (1/rad) of every actuator but the hip's (estimated; with designed K the

@@ -69,9 +69,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False) 
     fall = {}
     simulator.set_monitor(_fall_monitor(w, scenario, fall))
     if meshcat is not None:
-        # Visualizing while recording leaves the last pose in the scene, so the saved
-        # page opens on the body rather than on an empty floor.
-        meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=True)
+        meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=False)
     simulator.Initialize()
     start = time.perf_counter()
     try:
@@ -86,6 +84,9 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False) 
     html = None
     if meshcat is not None:
         meshcat.StopRecording()
+        # One live publish of the last pose, so the saved page opens on the body rather
+        # than on an empty floor (the log is already copied out).
+        w.diagram.ForcedPublish(root)
         _view_from_the_side(meshcat, log)
         meshcat.PublishRecording()
         html = meshcat.StaticHtml()
@@ -135,8 +136,8 @@ def collect_log(w, root_context):
     """Every logged signal, sampled at the scenario's log rate, as arrays."""
     plant = w.plant
     state = w.state_logger.FindLog(root_context)
-    t = state.sample_times()
-    x = state.data().T
+    t = np.array(state.sample_times())
+    x = np.array(state.data().T)
     nq = plant.num_positions()
     log = {
         "t": t,
@@ -147,7 +148,7 @@ def collect_log(w, root_context):
         "actuated_joints": np.array(w.actuator.joint_names),
     }
     for name, logger in w.loggers.items():
-        log[name] = logger.FindLog(root_context).data().T
+        log[name] = np.array(logger.FindLog(root_context).data().T)
     forces = log.pop("foot_forces")
     log["right_foot_force"], log["left_foot_force"] = forces[:, :3], forces[:, 3:]
     return log
