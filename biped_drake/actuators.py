@@ -14,6 +14,7 @@ motion. Moments are positive in the flexing direction of `model.py`.
 """
 
 import dataclasses
+import functools
 
 import numpy as np
 from pydrake.systems.framework import LeafSystem
@@ -32,13 +33,21 @@ class ActuatorParams:
     distal_inertia: np.ndarray  # J0, kg·m²
     damping_ratio: float  # ζ
 
+    @functools.cached_property
+    def damping_coefficients(self):
+        """(b_f, b_e) = 2ζ√(c·J0) of the flexors and extensors, N·m·s/rad per √(N·m)."""
+        scale = 2.0 * self.damping_ratio * np.sqrt(self.distal_inertia)
+        return scale * np.sqrt(self.flexor_c), scale * np.sqrt(self.extensor_c)
+
 
 def actuator_gains(flexor_moment, extensor_moment, p: ActuatorParams):
-    """(K, B): the summed stiffness (N·m/rad) and damping (N·m·s/rad) of both actuators."""
-    k_f = p.flexor_c * flexor_moment
-    k_e = p.extensor_c * extensor_moment
-    stiffness = k_f + k_e
-    damping = 2.0 * p.damping_ratio * (np.sqrt(k_f * p.distal_inertia) + np.sqrt(k_e * p.distal_inertia))
+    """(K, B): the summed stiffness (N·m/rad) and damping (N·m·s/rad) of both actuators.
+
+    B = 2ζ√(K_f·J0) + 2ζ√(K_e·J0) = b_f·√M_f + b_e·√M_e with b = 2ζ√(c·J0).
+    """
+    b_f, b_e = p.damping_coefficients
+    stiffness = p.flexor_c * flexor_moment + p.extensor_c * extensor_moment
+    damping = b_f * np.sqrt(flexor_moment) + b_e * np.sqrt(extensor_moment)
     return stiffness, damping
 
 

@@ -100,7 +100,7 @@ def branch_moments(theta, p: PassiveParams):
 def passive_moment(theta, omega, p: PassiveParams):
     """Passive moment (N·m) at angle θ (rad) and velocity ω (rad/s)."""
     t1, t2 = _terms(theta, p)
-    s = np.clip(omega / p.velocity_band, -1.0, 1.0)
+    s = np.minimum(np.maximum(omega * (1.0 / p.velocity_band), -1.0), 1.0)  # np.clip costs more
     return t1 - t2 - s * p.hysteresis_fraction * (t1 + t2)
 
 
@@ -137,11 +137,12 @@ class MeanPassiveInverse:
         self._memo = (None, None)
 
     def __call__(self, moment):
-        last_moment, last_theta = self._memo
-        if last_moment is not None and np.array_equal(moment, last_moment):
+        key = np.ascontiguousarray(moment, dtype=float).tobytes()  # cheaper than array_equal
+        last_key, last_theta = self._memo
+        if key == last_key:
             return last_theta
         theta = self._solve(moment)
-        self._memo = (np.array(moment, copy=True), theta)
+        self._memo = (key, theta)
         return theta
 
     def _solve(self, moment):
