@@ -59,9 +59,14 @@ def _fall_monitor(w, scenario, fall):
     return monitor
 
 
-def simulate(scenario: Scenario, controller=None, replay=False, progress=False) -> RunResult:
-    """Runs `scenario` for its duration or until the body falls."""
-    meshcat = Meshcat(MeshcatParams(host="localhost")) if replay else None
+def simulate(scenario: Scenario, controller=None, replay=False, progress=False, meshcat=None) -> RunResult:
+    """Runs `scenario` for its duration or until the body falls.
+
+    replay: record a Meshcat replay (RunResult.replay_html). meshcat: a Meshcat of your
+    own to watch live in a browser while it records (implies replay)."""
+    live = meshcat is not None
+    if meshcat is None and replay:
+        meshcat = Meshcat(MeshcatParams(host="localhost"))
     w = build_diagram(scenario, controller=controller, meshcat=meshcat)
     simulator = Simulator(w.diagram)
     root = simulator.get_mutable_context()
@@ -69,7 +74,8 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False) 
     fall = {}
     simulator.set_monitor(_fall_monitor(w, scenario, fall))
     if meshcat is not None:
-        meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=False)
+        # Drawing every frame live costs time; only a caller's own Meshcat is watched.
+        meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=live)
     simulator.Initialize()
     start = time.perf_counter()
     try:

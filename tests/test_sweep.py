@@ -46,7 +46,7 @@ def test_cli_reports_an_unknown_path(tmp_path, capsys):
 def tiny(tmp_path_factory):
     out = tmp_path_factory.mktemp("sweep")
     args = ["sweep", "--levels", ",".join(map(str, LEVELS)), "--duration", "12", "--workers", "2", "--quiet"]
-    assert main([*args, "--out", str(out / "a")]) == 0
+    assert main([*args, "--replays", "--out", str(out / "a")]) == 0
     assert main([*args, "--out", str(out / "b")]) == 0
     return out
 
@@ -66,6 +66,9 @@ def test_outputs_schema(tiny):
         assert "hat_effort_rms" in e and "fall_time_s" in e
     for name in ("stride_vs_hip_extensor.png", "step_vs_hip_extensor.png"):
         assert (tiny / "a" / name).read_bytes()[:4] == b"\x89PNG"
+    for level in LEVELS:
+        assert (tiny / "a" / f"level_{level:g}" / "replay.html").stat().st_size > 0
+    assert not list((tiny / "b").glob("level_*"))  # replays only when asked
 
 
 def test_deterministic(tiny):
