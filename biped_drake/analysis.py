@@ -58,6 +58,8 @@ def analyze(log, body_weight_N, skip_cycles=2):
     # Steps after the transient: those at the strikes that start a counted cycle or later.
     right_steps = gait.step_lengths(rs[skip_cycles:], right_ankle, left_ankle)
     left_steps = gait.step_lengths(ls[skip_cycles:], left_ankle, right_ankle)
+    _, right_offs = gait.contact_events(log["right_foot_force"][:, 2])
+    toe_off = gait.event_percent(right_offs, cycles)
     in_r = gait.in_contact(log["right_foot_force"][:, 2])
     in_l = gait.in_contact(log["left_foot_force"][:, 2])
     hat = log["hat_wrench"]
@@ -87,6 +89,7 @@ def analyze(log, body_weight_N, skip_cycles=2):
             "forward_progress_m": float(q[-1, 4] - q[0, 4]),
             "lateral_drift_m": float(np.abs(q[:, 5] - q[0, 5]).max()),
             "double_support_percent": gait.double_support_percent(in_r, in_l),
+            "right_toe_off_percent": gait.summarize(toe_off[np.isfinite(toe_off)]),
             "flight_fraction_after_3s": flight,
             "lowest_non_foot_point_m": float(lowest_other),
             "hat_force_x_mean_N": float(hat[:, 3].mean()),

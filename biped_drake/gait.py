@@ -71,3 +71,13 @@ def summarize(values):
     if len(values) == 0:
         return {"mean": None, "sd": None, "count": 0}
     return {"mean": float(values.mean()), "sd": float(values.std()), "count": int(len(values))}
+
+
+def event_percent(events, cycles):
+    """Where in each (start, end) cycle the first of `events` falls, in % of the cycle
+    (NaN for a cycle without one): e.g. toe-off, normally near 60-68 %."""
+    out = []
+    for a, b in cycles:
+        inside = events[(events > a) & (events < b)]
+        out.append(100.0 * (inside[0] - a) / (b - a) if len(inside) else float("nan"))
+    return np.array(out)

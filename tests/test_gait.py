@@ -45,3 +45,9 @@ def test_resample_and_summary():
     np.testing.assert_allclose(gait.resample_cycle(np.arange(11.0), 0, 10, n=3), [0, 5, 10])
     assert gait.summarize([1.0, 3.0]) == {"mean": 2.0, "sd": 1.0, "count": 2}
     assert gait.summarize([])["count"] == 0
+
+
+def test_event_percent():
+    cycles = [(0, 100), (100, 200), (200, 300)]
+    np.testing.assert_allclose(gait.event_percent(np.array([62, 165, 310]), cycles)[:2], [62.0, 65.0])
+    assert np.isnan(gait.event_percent(np.array([62, 165, 310]), cycles)[2])
