@@ -83,13 +83,6 @@ def mean_passive_moment(theta, p: PassiveParams):
     return t1 - t2
 
 
-def mean_passive_stiffness(theta, p: PassiveParams):
-    """dM/dθ of the mean curve (N·m/rad, <= 0); zero where a term is saturated."""
-    t1, t2 = _terms(theta, p)
-    lower, upper = p.saturation_angles
-    return -p.k1 * t1 * (theta > lower) + p.k2 * t2 * (theta < upper)
-
-
 def branch_moments(theta, p: PassiveParams):
     """(M_ext→flex, M_flex→ext) in N·m: the branches for ω > 0 and ω < 0."""
     t1, t2 = _terms(theta, p)
