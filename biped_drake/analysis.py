@@ -69,6 +69,8 @@ def analyze(log, body_weight_N, skip_cycles=2):
     cycle_times = np.array([s[2] for s in strides])
     lengths = np.array([s[3] for s in strides])
     duration = t[-1] - t[0]
+    names = list(log["position_names"])
+    x, y = q[:, names.index("pelvis_x")], q[:, names.index("pelvis_y")]
     return {
         "skipped_cycles": skip_cycles,
         "strides": len(strides),
@@ -85,9 +87,9 @@ def analyze(log, body_weight_N, skip_cycles=2):
             "right_step_length_m": gait.summarize(right_steps),
             "left_step_length_m": gait.summarize(left_steps),
             "cadence_steps_per_min": 120.0 / cycle_times.mean() if len(cycle_times) else None,
-            "speed_m_per_s": float((q[-1, 4] - q[0, 4]) / duration) if duration > 0 else None,
-            "forward_progress_m": float(q[-1, 4] - q[0, 4]),
-            "lateral_drift_m": float(np.abs(q[:, 5] - q[0, 5]).max()),
+            "speed_m_per_s": float((x[-1] - x[0]) / duration) if duration > 0 else None,
+            "forward_progress_m": float(x[-1] - x[0]),
+            "lateral_drift_m": float(np.abs(y - y[0]).max()),
             "double_support_percent": gait.double_support_percent(in_r, in_l),
             "right_toe_off_percent": gait.summarize(toe_off[np.isfinite(toe_off)]),
             "flight_fraction_after_3s": flight,

@@ -55,9 +55,9 @@ def add_ground_and_contact(plant, scene_graph, instance, config, contact_model):
     elif hydro:
         AddRigidHydroelasticProperties(ground)
     plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform(), HalfSpace(), "ground", ground)
-    # Meshcat cannot draw a half space: a wide thin box shows the ground.
+    # Meshcat cannot draw a half space: a long thin box (a 600 s walk's length) shows it.
     plant.RegisterVisualGeometry(
-        plant.world_body(), RigidTransform([40.0, 0.0, -0.01]), Box(200.0, 4.0, 0.02), "ground_visual",
+        plant.world_body(), RigidTransform([490.0, 0.0, -0.01]), Box(1000.0, 4.0, 0.02), "ground_visual",
         np.array([0.6, 0.6, 0.55, 1.0]),
     )
 

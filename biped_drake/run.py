@@ -2,7 +2,7 @@
 
 `walk(scenario, out_dir)` writes, each file atomically (a temporary file renamed into
 place, so an interrupted run leaves no half-written file):
-  log.npz       t, q, v, their names, and every LeafSystem's output (see `LOG_FIELDS`);
+  log.npz       t, q, v, their names, and every LeafSystem's output (diagram.LOGGED_OUTPUTS);
   metrics.json  simulated_s, wall_s, realtime_factor, fell, fall_time_s, ...;
   config.yaml   the complete resolved scenario (rerunning it reproduces the log);
   replay.html   the Meshcat recording, self-contained (unless replay=False);
@@ -59,11 +59,13 @@ def _fall_monitor(w, scenario, fall):
     return monitor
 
 
-def simulate(scenario: Scenario, controller=None, replay=False, progress=False, meshcat=None) -> RunResult:
+def simulate(scenario: Scenario, controller=None, replay=False, progress=False, meshcat=None,
+             skip_cycles=2) -> RunResult:
     """Runs `scenario` for its duration or until the body falls.
 
     replay: record a Meshcat replay (RunResult.replay_html). meshcat: a Meshcat of your
-    own to watch live in a browser while it records (implies replay)."""
+    own to watch live in a browser while it records (implies replay). skip_cycles: the
+    first gait cycles left out of the gait metrics as transient."""
     live = meshcat is not None
     if meshcat is None and replay:
         meshcat = Meshcat(MeshcatParams(host="localhost"))
@@ -99,7 +101,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
 
     simulated = float(root.get_time())
     weight = w.plant.CalcTotalMass(w.plant.CreateDefaultContext()) * 9.81
-    gait_metrics = analysis.analyze(log, weight)
+    gait_metrics = analysis.analyze(log, weight, skip_cycles=skip_cycles)
     angles = figures.cycle_angles(log, gait_metrics["cycles"])
     gait_metrics["summary"]["rms_to_normal_deg"] = figures.rms_to_normal(angles)
     metrics = {
@@ -188,11 +190,9 @@ def write_outputs(result: RunResult, out_dir: Path):
     with _atomic(out_dir / "log.npz", "wb") as f:
         f.write(buffer.getvalue())
     atomic_write(out_dir / "metrics.json", metrics_text)
-    with _atomic(out_dir / "config.yaml") as f:
-        f.write(dump_scenario(result.scenario))
+    atomic_write(out_dir / "config.yaml", dump_scenario(result.scenario))
     if result.replay_html is not None:
-        with _atomic(out_dir / "replay.html") as f:
-            f.write(result.replay_html)
+        atomic_write(out_dir / "replay.html", result.replay_html)
     cycles = result.metrics.get("gait", {}).get("cycles", [])
     angles = figures.cycle_angles(result.log, cycles)
     for name, draw in (("joint_angles.png", lambda p: figures.joint_angles_figure(angles, p)),

@@ -79,7 +79,7 @@ def run_level(job):
         from biped_drake import run
 
         scenario = load_scenario_text(scenario_yaml)
-        result = run.simulate(scenario, replay=replay)
+        result = run.simulate(scenario, replay=replay, skip_cycles=TRANSIENT_CYCLES)
         g = result.metrics["gait"]
         rows = []
         for side in ("right", "left"):
@@ -104,7 +104,6 @@ def sweep(scenario: Scenario, executor, *, parameter=DEFAULT_PARAMETER, levels=D
     """Runs one walk per level on `executor`; returns the results sorted by level."""
     from concurrent.futures import as_completed
 
-    scenario = copy.deepcopy(scenario)
     jobs = [(dump_scenario(with_parameter(scenario, parameter, level)), float(level), replays) for level in levels]
     futures = [executor.submit(run_level, job) for job in jobs]
     results = []

@@ -1,4 +1,5 @@
 import json
+import re
 import os
 import subprocess
 import sys
@@ -23,7 +24,9 @@ def test_walk_writes_all_four_files_and_config_reproduces(tmp_path):
     for key in ("wall_s", "realtime_factor", "fell", "fall_time_s"):
         assert key in metrics
     html = (out / "replay.html").read_text()
-    assert "<html" in html.lower() and "http://" not in html.split("<script")[0]
+    assert "<html" in html.lower()
+    # Self-contained: no script, style sheet or image is fetched from anywhere.
+    assert not re.search(r"<(script|link|img)[^>]+(src|href)=[\"']?https?:", html)
     again = tmp_path / "again"
     assert main(["walk", "--config", str(out / "config.yaml"), "--out", str(again), "--quiet", "--no-replay"]) == 0
     a, b = np.load(out / "log.npz"), np.load(again / "log.npz")

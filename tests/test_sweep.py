@@ -56,6 +56,9 @@ def test_outputs_schema(tiny):
     assert rows and set(rows[0]) == set(sweep.CSV_FIELDS)
     assert {float(r["level"]) for r in rows} == set(LEVELS)
     assert {r["side"] for r in rows} == {"right", "left"}
+    # 12 s hold 7 right heel strikes (0.11 s, then every 1.85 s), so 6 strides; 3 are transient.
+    for level in LEVELS:
+        assert len([r for r in rows if float(r["level"]) == level and r["side"] == "right"]) == 6 - 3
     summary = json.loads((tiny / "a" / "sweep.json").read_text())
     assert summary["transient_cycles_skipped"] == sweep.TRANSIENT_CYCLES
     assert [e["level"] for e in summary["levels"]] == list(LEVELS)
