@@ -193,7 +193,7 @@ def write_outputs(result: RunResult, out_dir: Path):
     atomic_write(out_dir / "config.yaml", dump_scenario(result.scenario))
     if result.replay_html is not None:
         atomic_write(out_dir / "replay.html", result.replay_html)
-    cycles = result.metrics.get("gait", {}).get("cycles", [])
+    cycles = result.metrics["gait"]["cycles"]
     angles = figures.cycle_angles(result.log, cycles)
     for name, draw in (("joint_angles.png", lambda p: figures.joint_angles_figure(angles, p)),
                        ("hat_control.png", lambda p: figures.hat_control_figure(result.log, cycles, p))):
