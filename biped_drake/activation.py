@@ -6,7 +6,9 @@ its own phase; the left leg plays the same pattern `left_phase_offset` of a cycl
 Lumbar DOFs play their pattern in the right leg's phase.
 """
 
+import bisect
 import dataclasses
+import functools
 
 import numpy as np
 from pydrake.systems.framework import LeafSystem
@@ -24,6 +26,11 @@ class BlockTable:
     edges: np.ndarray  # (rows + 1,), from 0 to 1
     levels: np.ndarray  # (rows, 2n) N·m, the n flexors then the n extensors
     period: float  # s
+
+    @functools.cached_property
+    def edge_list(self):
+        # bisect on a list costs a tenth of np.searchsorted for one scalar, every step.
+        return self.edges.tolist()
 
 
 def _joint_blocks(blocks, shift):
@@ -61,7 +68,7 @@ def block_table(config, joint_names):
 def activation_at(t, table: BlockTable):
     """Every actuator's moment (N·m) at time t (s)."""
     phase = (t / table.period) % 1.0
-    row = np.searchsorted(table.edges, phase, side="right") - 1
+    row = bisect.bisect_right(table.edge_list, phase) - 1
     return table.levels[min(row, len(table.levels) - 1)]
 
 

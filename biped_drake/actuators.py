@@ -51,10 +51,18 @@ def actuator_gains(flexor_moment, extensor_moment, p: ActuatorParams):
     return stiffness, damping
 
 
+def activation_terms(flexor_moment, extensor_moment, theta_ref, p: ActuatorParams):
+    """(M0, K, B): the joint moment is M = M0 - K·θ - B·ω, M0 = M_f - M_e + K·θ_ref.
+
+    They depend on the activation alone, which holds still between block edges."""
+    stiffness, damping = actuator_gains(flexor_moment, extensor_moment, p)
+    return flexor_moment - extensor_moment + stiffness * theta_ref, stiffness, damping
+
+
 def actuator_moment(flexor_moment, extensor_moment, theta, omega, theta_ref, p: ActuatorParams):
     """The joint moment (N·m) of the flexor-extensor pair, given θ_ref (rad)."""
-    stiffness, damping = actuator_gains(flexor_moment, extensor_moment, p)
-    return flexor_moment - extensor_moment + stiffness * (theta_ref - theta) - damping * omega
+    offset, stiffness, damping = activation_terms(flexor_moment, extensor_moment, theta_ref, p)
+    return offset - stiffness * theta - damping * omega
 
 
 class StiffnessFromMomentActuator(LeafSystem):
@@ -78,12 +86,14 @@ class StiffnessFromMomentActuator(LeafSystem):
         super().__init__()
         self._params = params
         self._inverse = passive_inverse
+        self._memo = (None, None)
         n = len(params.joint_names)
         self._n = n
         self._nq = plant.num_positions()
         self._nv = plant.num_velocities()
         self._q_index = model.joint_position_indices(plant, params.joint_names)
         self._v_index = model.joint_velocity_indices(plant, params.joint_names)
+        self._rate_index = self._nq + self._v_index  # the joint rates' places in [q; v]
         self._activation_port = self.DeclareVectorInputPort("activation", 2 * n)
         self._state_port = self.DeclareVectorInputPort("state", self._nq + self._nv)
         self.DeclareVectorOutputPort(
@@ -97,14 +107,21 @@ class StiffnessFromMomentActuator(LeafSystem):
     def joint_names(self):
         return self._params.joint_names
 
+    def _activation_terms(self, activation):
+        """`activation_terms` of this activation, with θ_ref(M_net) solved."""
+        # A one-entry memo of a pure function: the schedule's activation holds still for
+        # hundreds of steps, so most calls repeat the last one. It changes no result.
+        key = activation.tobytes()
+        if key != self._memo[0]:
+            flexor, extensor = activation[: self._n], activation[self._n :]
+            # θ_ref balances the net moment with the passive one: P(θ_ref) = -(M_f - M_e).
+            theta_ref = self._inverse(extensor - flexor)
+            self._memo = (key, activation_terms(flexor, extensor, theta_ref, self._params))
+        return self._memo[1]
+
     def _calc_generalized_force(self, context, output):
-        a = self._activation_port.Eval(context)
+        offset, stiffness, damping = self._activation_terms(self._activation_port.Eval(context))
         x = self._state_port.Eval(context)
-        flexor, extensor = a[: self._n], a[self._n :]
-        # θ_ref balances the net moment with the passive one: P(θ_ref) = -(M_f - M_e).
-        theta_ref = self._inverse(extensor - flexor)
         tau = np.zeros(self._nv)
-        tau[self._v_index] = actuator_moment(
-            flexor, extensor, x[self._q_index], x[self._nq + self._v_index], theta_ref, self._params
-        )
+        tau[self._v_index] = offset - stiffness * x[self._q_index] - damping * x[self._rate_index]
         output.SetFromVector(tau)

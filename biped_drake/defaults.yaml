@@ -10,6 +10,9 @@ plant:  # Drake's MultibodyPlantConfig
   contact_model: point  # point | hydroelastic | hydroelastic_with_fallback
   penetration_allowance: 0.001
   stiction_tolerance: 0.0001
+  # Output ports (contact results, for the foot forces) computed from the current state
+  # reuse that step's contact solve; sampled ones cost 10 % more, every step.
+  use_sampled_output_ports: false
 
 contact:  # estimated: soft enough for 1 ms steps, stiff enough to keep penetration ~3 mm
   friction: 0.9

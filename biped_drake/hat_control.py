@@ -33,30 +33,33 @@ class HatGains:
 
 
 def rotation_vector(R):
-    """The axis·angle (rad) of the rotation matrix R (angle in [0, π))."""
+    """The axis·angle (rad) of the rotation matrix R (angle in [0, π)), as 3 floats."""
     # Scalar arithmetic: this runs every step, and 3x3 numpy temporaries cost more.
     (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.tolist()
     angle = math.acos(min(1.0, max(-1.0, 0.5 * (r00 + r11 + r22 - 1.0))))
     # (R - Rᵀ)/2 holds sin(angle)·axis; angle/sin(angle) -> 1 as angle -> 0.
     scale = 0.5 * (angle / math.sin(angle) if angle > 1e-9 else 1.0)
-    return np.array([scale * (r21 - r12), scale * (r02 - r20), scale * (r10 - r01)])
+    return scale * (r21 - r12), scale * (r02 - r20), scale * (r10 - r01)
 
 
-def hat_wrench(R_WH, w_WH, p_WCm, v_WCm, R_WRef, y_ref, gains: HatGains):
-    """(moment, force) in world (N·m, N) on the HAT, both applied at the centre of mass.
+def hat_wrench(R_error, w_WH, p_WCm, v_WCm, y_ref, gains: HatGains):
+    """[moment; force] in world (N·m, N) on the HAT, both applied at the centre of mass.
 
-    R_WH, w_WH: the HAT's orientation and angular velocity (rad/s); p_WCm, v_WCm: the
-    whole-body centre of mass position (m) and velocity (m/s); R_WRef the reference
-    orientation; y_ref the reference lateral position (m).
+    R_error = R_WH·R_WRefᵀ: the HAT's orientation relative to its reference, in world;
+    w_WH: the HAT's angular velocity (rad/s); p_WCm, v_WCm: the whole-body centre of mass
+    position (m) and velocity (m/s); y_ref the reference lateral position (m).
     """
-    error = rotation_vector(R_WH @ R_WRef.T)
-    moment = -gains.rotation_kp * error - gains.rotation_kd * np.asarray(w_WH)
-    force = np.array([
-        -gains.forward_kv * (v_WCm[0] - gains.forward_v_ref),
-        -gains.lateral_kp * (p_WCm[1] - y_ref) - gains.lateral_kd * v_WCm[1],
+    ex, ey, ez = rotation_vector(R_error)
+    wx, wy, wz = w_WH.tolist()
+    kp, kd = gains.rotation_kp, gains.rotation_kd
+    return np.array([
+        -kp * ex - kd * wx,
+        -kp * ey - kd * wy,
+        -kp * ez - kd * wz,
+        -gains.forward_kv * (float(v_WCm[0]) - gains.forward_v_ref),
+        -gains.lateral_kp * (float(p_WCm[1]) - y_ref) - gains.lateral_kd * float(v_WCm[1]),
         0.0,
     ])
-    return moment, force
 
 
 class HatPdController(LeafSystem):
@@ -81,7 +84,7 @@ class HatPdController(LeafSystem):
         super().__init__()
         self._plant = plant
         self._gains = gains
-        self._R_WRef = RollPitchYaw(reference_rpy).ToRotationMatrix().matrix()
+        self._R_RefW = RollPitchYaw(reference_rpy).ToRotationMatrix().inverse()
         self._y_ref = float(y_ref)
         self._hat = plant.GetBodyByName("hat")
         # A scratch plant context, overwritten from the input at every evaluation (it
@@ -89,38 +92,33 @@ class HatPdController(LeafSystem):
         self._plant_context = plant.CreateDefaultContext()
         nx = plant.num_positions() + plant.num_velocities()
         self._state_port = self.DeclareVectorInputPort("state", nx)
-        # Both outputs compute the wrench from the state; `wrench` is only read when
-        # logged, so a shared cache entry would cost more than it saves.
-        self.DeclareAbstractOutputPort(
+        self._spatial_forces_port = self.DeclareAbstractOutputPort(
             "spatial_forces",
             lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
             self._calc_spatial_forces,
             prerequisites_of_calc={self._state_port.ticket()},
         )
+        # Read from the cached spatial force (a function of the state alone), so logging it
+        # costs no second evaluation.
         self.DeclareVectorOutputPort(
             "wrench", 6, self._calc_wrench, prerequisites_of_calc={self._state_port.ticket()}
         )
 
-    def _wrench_and_point(self, context):
-        """(moment_W, force_W, p_HoCm_H): the wrench and where it acts, in the HAT frame."""
+    def _calc_spatial_forces(self, context, output):
         plant, ctx = self._plant, self._plant_context
         plant.SetPositionsAndVelocities(ctx, self._state_port.Eval(context))
         X_WH = self._hat.EvalPoseInWorld(ctx)
-        R_WH = X_WH.rotation().matrix()
+        # Drake's own 3x3 products: numpy's matmul would wake its BLAS threads every step.
+        R_error = (X_WH.rotation() @ self._R_RefW).matrix()
         w_WH = self._hat.EvalSpatialVelocityInWorld(ctx).rotational()
         p_WCm = plant.CalcCenterOfMassPositionInWorld(ctx)
         v_WCm = plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx)
-        moment, force = hat_wrench(R_WH, w_WH, p_WCm, v_WCm, self._R_WRef, self._y_ref, self._gains)
-        return moment, force, R_WH.T @ (p_WCm - X_WH.translation())
-
-    def _calc_spatial_forces(self, context, output):
-        moment, force, p_HoCm_H = self._wrench_and_point(context)
         applied = ExternallyAppliedSpatialForce()
         applied.body_index = self._hat.index()
-        applied.p_BoBq_B = p_HoCm_H
-        applied.F_Bq_W = SpatialForce(moment, force)
+        applied.p_BoBq_B = X_WH.inverse().multiply(p_WCm)  # the centre of mass, in the HAT frame
+        applied.F_Bq_W = SpatialForce(hat_wrench(R_error, w_WH, p_WCm, v_WCm, self._y_ref, self._gains))
         output.set_value([applied])
 
     def _calc_wrench(self, context, output):
-        moment, force, _ = self._wrench_and_point(context)
-        output.SetFromVector(np.concatenate([moment, force]))
+        (applied,) = self._spatial_forces_port.Eval(context)
+        output.SetFromVector(applied.F_Bq_W.get_coeffs())

@@ -48,6 +48,12 @@ class PassiveParams:
         upper = self.theta2 - np.log(self.moment_cap / self.a2) / self.k2
         return lower, upper
 
+    @functools.cached_property
+    def exponent_coefficients(self):
+        """(offset, slope, ln cap) with ln T_i = offset_i + slope_i·θ for both terms i."""
+        offset = np.stack([np.log(self.a1) + self.k1 * self.theta1, np.log(self.a2) + self.k2 * self.theta2])
+        return offset, -np.stack([self.k1, self.k2]), np.log(self.moment_cap)
+
     @staticmethod
     def from_config(config, joint_names=model.JOINT_NAMES):
         dofs = [config.dofs[model.generic_dof(j)] for j in joint_names]
@@ -71,10 +77,10 @@ class PassiveParams:
 
 def _terms(theta, p: PassiveParams):
     """The two exponential magnitudes (both >= 0), each saturated at the cap."""
-    lower, upper = p.saturation_angles
-    t1 = p.a1 * np.exp(-p.k1 * (np.maximum(theta, lower) - p.theta1))
-    t2 = p.a2 * np.exp(-p.k2 * (np.minimum(theta, upper) - p.theta2))
-    return t1, t2
+    # Both terms in one exp: T = exp(min(ln a + k·θ0 - k·θ, ln cap)); the min in the
+    # exponent is the cap, and it also keeps exp from overflowing far past the range.
+    offset, slope, log_cap = p.exponent_coefficients
+    return np.exp(np.minimum(offset + slope * theta, log_cap))
 
 
 def mean_passive_moment(theta, p: PassiveParams):
@@ -93,8 +99,10 @@ def branch_moments(theta, p: PassiveParams):
 def passive_moment(theta, omega, p: PassiveParams):
     """Passive moment (N·m) at angle θ (rad) and velocity ω (rad/s)."""
     t1, t2 = _terms(theta, p)
-    s = np.minimum(np.maximum(omega * (1.0 / p.velocity_band), -1.0), 1.0)  # np.clip costs more
-    return t1 - t2 - s * p.hysteresis_fraction * (t1 + t2)
+    h = p.hysteresis_fraction
+    # s·h with s = clip(ω/ω_band, -1, 1); np.clip costs more than the two bounds.
+    sh = np.minimum(np.maximum(omega * (h / p.velocity_band), -h), h)
+    return t1 - t2 - sh * (t1 + t2)
 
 
 def joint_range(p: PassiveParams):
@@ -125,20 +133,8 @@ class MeanPassiveInverse:
         self._log_a1, self._log_a2 = np.log(p.a1), np.log(p.a2)
         # The root for M = 0, where the two logarithms (linear in θ) cross.
         self._theta0 = (self._log_a1 - self._log_a2 + p.k1 * p.theta1 - p.k2 * p.theta2) / (p.k1 - p.k2)
-        # A one-entry memo of this pure function: block activations hold still for
-        # hundreds of steps, so most calls repeat the last moment. It changes no result.
-        self._memo = (None, None)
 
     def __call__(self, moment):
-        key = np.ascontiguousarray(moment, dtype=float).tobytes()  # cheaper than array_equal
-        last_key, last_theta = self._memo
-        if key == last_key:
-            return last_theta
-        theta = self._solve(moment)
-        self._memo = (key, theta)
-        return theta
-
-    def _solve(self, moment):
         p = self._p
         with np.errstate(divide="ignore"):
             log_flexing = np.log(np.maximum(moment, 0.0))
@@ -176,6 +172,7 @@ class PassiveJointMoments(LeafSystem):
         self._nv = plant.num_velocities()
         self._q_index = model.joint_position_indices(plant, params.joint_names)
         self._v_index = model.joint_velocity_indices(plant, params.joint_names)
+        self._rate_index = self._nq + self._v_index  # the joint rates' places in [q; v]
         self._state_port = self.DeclareVectorInputPort("state", self._nq + self._nv)
         self.DeclareVectorOutputPort(
             "generalized_force",
@@ -187,5 +184,5 @@ class PassiveJointMoments(LeafSystem):
     def _calc_generalized_force(self, context, output):
         x = self._state_port.Eval(context)
         tau = np.zeros(self._nv)
-        tau[self._v_index] = passive_moment(x[self._q_index], x[self._nq + self._v_index], self._params)
+        tau[self._v_index] = passive_moment(x[self._q_index], x[self._rate_index], self._params)
         output.SetFromVector(tau)

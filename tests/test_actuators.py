@@ -69,3 +69,24 @@ def test_leaf_system(plant, setup):
     idx = [plant.GetJointByName(j).velocity_start() for j in JOINTS]
     np.testing.assert_allclose(tau[idx], m_f - m_e + k * theta_ref)
     assert np.count_nonzero(tau) == 2
+
+
+def test_leaf_system_follows_a_changing_activation(plant, setup):
+    """The system memoizes the activation's terms: a new activation must not reuse them."""
+    _, ap, inverse = setup
+    system = StiffnessFromMomentActuator(plant, ap, inverse)
+    context = system.CreateDefaultContext()
+    x = np.zeros(39)
+    x[0] = 1.0
+    idx = [plant.GetJointByName(j).velocity_start() for j in JOINTS]
+    q_idx = [plant.GetJointByName(j).position_start() for j in JOINTS]
+    x[q_idx] = [0.2, -0.1]
+    x[[20 + i for i in idx]] = [0.5, -1.5]  # v follows the 20 positions
+    system.GetInputPort("state").FixValue(context, x)
+    for m_f, m_e in [([12.0, 3.0], [10.0, 9.0]), ([0.0, 40.0], [25.0, 0.0]), ([12.0, 3.0], [10.0, 9.0])]:
+        m_f, m_e = np.array(m_f), np.array(m_e)
+        system.GetInputPort("activation").FixValue(context, np.concatenate([m_f, m_e]))
+        tau = system.GetOutputPort("generalized_force").Eval(context)
+        k, b = actuators.actuator_gains(m_f, m_e, ap)
+        expected = m_f - m_e + k * (inverse(m_e - m_f) - x[q_idx]) - b * x[[20 + i for i in idx]]
+        np.testing.assert_allclose(tau[idx], expected, rtol=1e-12)

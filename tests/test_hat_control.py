@@ -10,7 +10,8 @@ I3 = np.eye(3)
 
 def wrench(rpy=(0, 0, 0), w=(0, 0, 0), p=(0, 0, 1), v=(0.3, 0, 0)):
     R = RollPitchYaw(rpy).ToRotationMatrix().matrix()
-    return hat_wrench(R, np.array(w, float), np.array(p, float), np.array(v, float), I3, 0.0, GAINS)
+    w = hat_wrench(R, np.array(w, float), np.array(p, float), np.array(v, float), 0.0, GAINS)
+    return w[:3], w[3:]
 
 
 def test_zero_at_reference():
@@ -60,3 +61,14 @@ def test_leaf_system_applies_at_centre_of_mass(plant):
     p_WCm = plant.CalcCenterOfMassPositionInWorld(pc)
     X_WH = plant.GetBodyByName("hat").EvalPoseInWorld(pc)
     np.testing.assert_allclose(X_WH.multiply(force.p_BoBq_B), p_WCm, atol=1e-12)
+
+
+def test_leaf_system_turns_toward_its_reference(plant):
+    """An upright HAT with a reference pitched 0.2 rad forward is pushed to pitch forward."""
+    system = HatPdController(plant, GAINS, [0, 0.2, 0], y_ref=0.0)
+    context = system.CreateDefaultContext()
+    pc = plant.CreateDefaultContext()
+    np.testing.assert_allclose(plant.GetBodyByName("hat").EvalPoseInWorld(pc).rotation().matrix(), I3, atol=1e-12)
+    system.GetInputPort("state").FixValue(context, plant.GetPositionsAndVelocities(pc))
+    w = system.GetOutputPort("wrench").Eval(context)
+    np.testing.assert_allclose(w[:3], [0, 1000 * 0.2, 0], atol=1e-9)
