@@ -13,8 +13,8 @@ import math
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.math import RollPitchYaw
-from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.framework import LeafSystem
 
 
