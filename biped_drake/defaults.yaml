@@ -9,9 +9,11 @@ plant:  # Drake's MultibodyPlantConfig
   discrete_contact_approximation: tamsi
   contact_model: point  # point | hydroelastic | hydroelastic_with_fallback
   penetration_allowance: 0.001
-  stiction_tolerance: 0.0001
+  # m/s: TAMSI's slip speed under static friction. 1 mm/s takes 12 % fewer instructions
+  # per step than Drake's 1e-4 and leaves the 100 s walk unchanged (stride 1.369 m).
+  stiction_tolerance: 0.001
   # Output ports (contact results, for the foot forces) computed from the current state
-  # reuse that step's contact solve; sampled ones cost 10 % more, every step.
+  # reuse that step's contact solve; sampled ones cost 10 % more instructions per step.
   use_sampled_output_ports: false
 
 contact:  # estimated: soft enough for 1 ms steps, stiff enough to keep penetration ~3 mm
