@@ -11,7 +11,7 @@ import dataclasses
 import functools
 
 import numpy as np
-from pydrake.systems.framework import LeafSystem
+from pydrake.systems.framework import EventStatus, LeafSystem
 
 from biped_drake import model
 
@@ -86,18 +86,23 @@ class ActivationSchedule(LeafSystem):
     ``state`` (the plant's [q; v]) is declared so that a feedback controller can take
     this system's place on the same ports; the open-loop schedule does not read it.
     ``activation``: 2n moments (N·m, >= 0), the n flexors then the n extensors.
+
+    The moments change only at block edges, so they are held as discrete state that one
+    periodic event per edge sets: no Python runs on the plant steps in between. A plant
+    step at the very time of an edge still sees the moments before it.
     """
 
     def __init__(self, plant, table: BlockTable):
         super().__init__()
         self._table = table
         self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
-        self.DeclareVectorOutputPort(
-            "activation",
-            table.levels.shape[1],
-            self._calc_activation,
-            prerequisites_of_calc={self.time_ticket()},
-        )
+        levels = self.DeclareDiscreteState(table.levels[0])
+        for row, edge in enumerate(table.edges[:-1]):
+            self.DeclarePeriodicDiscreteUpdateEvent(
+                table.period, edge * table.period, functools.partial(self._enter_row, row)
+            )
+        self.DeclareStateOutputPort("activation", levels)
 
-    def _calc_activation(self, context, output):
-        output.SetFromVector(activation_at(context.get_time(), self._table))
+    def _enter_row(self, row, context, discrete_state):
+        discrete_state.set_value(self._table.levels[row])
+        return EventStatus.Succeeded()

@@ -1,14 +1,25 @@
 """Prints realtime factors (simulated s / wall s, median of 3 runs of 10 s) of
 (a) the plant alone with passive joints, (b) the full diagram with point contact,
 (c) the full diagram with hydroelastic contact, a profile of (b), and the sweep's
-speed-up of a process pool over serial runs."""
+speed-up of a process pool over serial runs.
+
+Wall time on a shared virtual machine varies by up to 2x between minutes; with
+--instructions it also counts the instructions per step of (b) under valgrind's
+callgrind, which gives the same count on every run of the same code.
+"""
 
 import argparse
 import cProfile
 import io
+import os
 import pstats
+import re
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
@@ -68,12 +79,53 @@ def sweep_speedup(duration):
             f"{walls[workers]:.1f} s, speed-up {walls[1] / walls[workers]:.2f}x")
 
 
+# Where the instructions of a step go: (label, a Drake or CPython function, inclusive).
+INSTRUCTION_SHARES = [
+    ("contact solver (TAMSI)", "TamsiDriver<double>::CalcContactSolverResults("),
+    ("Python called back from Drake (the LeafSystems)", "_PyEval_EvalFrameDefault'2 "),
+    ("HAT controller input", "MultibodyPlant<double>::AddAppliedExternalSpatialForces("),
+    ("joint moment input (schedule, actuator, passive)", "MultibodyPlant<double>::AddAppliedExternalGeneralizedForces("),
+]
+
+
+def advance(steps):
+    """Runs (b) for `steps` steps: the target that --instructions counts."""
+    diagram, plant, x0 = full(load_scenario())
+    simulator = Simulator(diagram)
+    plant.SetPositionsAndVelocities(plant.GetMyMutableContextFromRoot(simulator.get_mutable_context()), x0)
+    simulator.Initialize()
+    simulator.AdvanceTo(steps * plant.time_step())
+
+
+def instructions_per_step(steps):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "callgrind.out"
+        command = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--toggle-collect=*Simulator*AdvanceTo*",
+                   f"--callgrind-out-file={out}", sys.executable, __file__, "--advance-steps", str(steps)]
+        env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+        run = subprocess.run(command, capture_output=True, text=True, check=True, env=env)
+        total = int(re.search(r"Collected : (\d+)", run.stderr).group(1))
+        annotated = subprocess.run(["callgrind_annotate", "--inclusive=yes", str(out)], capture_output=True,
+                                   text=True, check=True).stdout
+    lines = [f"(b) under callgrind, {steps} steps of 1 ms: {total / steps / 1e3:.0f} k instructions per step"]
+    for label, function in INSTRUCTION_SHARES:
+        match = re.search(r"^\s*([\d,]+) .*" + re.escape(function), annotated, re.MULTILINE)
+        if match:
+            lines.append(f"  {100 * int(match.group(1).replace(',', '')) / total:5.1f} %  {label}")
+    return "\n".join(lines)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--duration", type=float, default=10.0)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--sweep-duration", type=float, default=40.0, help="s per level (the sweep's default)")
+    parser.add_argument("--instructions", action="store_true", help="also count instructions per step (valgrind)")
+    parser.add_argument("--advance-steps", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.advance_steps:
+        advance(args.advance_steps)
+        return
     base = load_scenario()
     hydro = load_scenario()
     hydro.plant.contact_model = "hydroelastic_with_fallback"
@@ -89,6 +141,9 @@ def main():
     pstats.Stats(profile, stream=text).sort_stats("tottime").print_stats(12)
     print("\nWhere the time goes in (b), by own time:")
     print("\n".join(text.getvalue().splitlines()[6:22]))
+    if args.instructions:
+        print()
+        print(instructions_per_step(500))
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 import numpy as np
 import pytest
+from pydrake.systems.analysis import Simulator
 
 from biped_drake.activation import ActivationSchedule, activation_at, block_table
 from biped_drake.config import ActuationConfig, ActuatorPattern, Block
@@ -34,8 +35,25 @@ def test_left_leg_lags_by_offset(config):
 
 
 def test_leaf_system(plant, config):
-    system = ActivationSchedule(plant, block_table(config, JOINTS))
-    context = system.CreateDefaultContext()
-    context.SetTime(0.5)
+    table = block_table(config, JOINTS)
+    system = ActivationSchedule(plant, table)
     assert system.GetInputPort("state").size() == 39
+    simulator = Simulator(system)
+    context = simulator.get_context()
+    simulator.AdvanceTo(0.5)  # the 50 + 5 N·m overlap of the right flexor
     np.testing.assert_array_equal(system.GetOutputPort("activation").Eval(context), [55, 0, 0, 0])
+    # Between edges the held moments equal the table's.
+    for t in (0.7, 1.3, 1.95, 2.5, 6.95):
+        simulator.AdvanceTo(t)
+        np.testing.assert_array_equal(system.GetOutputPort("activation").Eval(context), activation_at(t, table))
+
+
+def test_leaf_system_changes_only_at_edges(plant, config):
+    """The output is held state: it changes at each block edge, one period after another."""
+    table = block_table(config, JOINTS)
+    simulator = Simulator(ActivationSchedule(plant, table))
+    edge_times = [k * table.period + e * table.period for k in range(3) for e in table.edges[:-1]]
+    for t in edge_times:
+        simulator.AdvanceTo(t + 1e-9)
+        value = simulator.get_system().GetOutputPort("activation").Eval(simulator.get_context())
+        np.testing.assert_array_equal(value, activation_at(t + 1e-6, table))
