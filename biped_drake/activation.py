@@ -6,7 +6,6 @@ its own phase; the left leg plays the same pattern `left_phase_offset` of a cycl
 Lumbar DOFs play their pattern in the right leg's phase.
 """
 
-import bisect
 import dataclasses
 import functools
 
@@ -26,11 +25,6 @@ class BlockTable:
     edges: np.ndarray  # (rows + 1,), from 0 to 1
     levels: np.ndarray  # (rows, 2n) N·m, the n flexors then the n extensors
     period: float  # s
-
-    @functools.cached_property
-    def edge_list(self):
-        # bisect on a list costs a tenth of np.searchsorted for one scalar, every step.
-        return self.edges.tolist()
 
 
 def _joint_blocks(blocks, shift):
@@ -68,7 +62,7 @@ def block_table(config, joint_names):
 def activation_at(t, table: BlockTable):
     """Every actuator's moment (N·m) at time t (s)."""
     phase = (t / table.period) % 1.0
-    row = bisect.bisect_right(table.edge_list, phase) - 1
+    row = np.searchsorted(table.edges, phase, side="right") - 1
     return table.levels[min(row, len(table.levels) - 1)]
 
 

@@ -79,12 +79,13 @@ def sweep_speedup(duration):
             f"{walls[workers]:.1f} s, speed-up {walls[1] / walls[workers]:.2f}x")
 
 
-# Where the instructions of a step go: (label, a Drake or CPython function, inclusive).
+# Where the instructions of a step go: (label, a Drake function whose inclusive count it is).
+# The two inputs include the Python systems behind them and the Drake calls they make.
 INSTRUCTION_SHARES = [
-    ("contact solver (TAMSI)", "TamsiDriver<double>::CalcContactSolverResults("),
-    ("Python called back from Drake (the LeafSystems)", "_PyEval_EvalFrameDefault'2 "),
-    ("HAT controller input", "MultibodyPlant<double>::AddAppliedExternalSpatialForces("),
-    ("joint moment input (schedule, actuator, passive)", "MultibodyPlant<double>::AddAppliedExternalGeneralizedForces("),
+    ("contact solver iterations (TAMSI)", "TamsiSolver<double>::SolveWithGuess("),
+    ("HAT controller, through the applied spatial force input", "AddAppliedExternalSpatialForces("),
+    ("schedule, actuator and passive moments, through the Adder", "AddAppliedExternalGeneralizedForces("),
+    ("loggers, with the outputs they are first to evaluate", "VectorLogSink<double>::WriteToLog("),
 ]
 
 
