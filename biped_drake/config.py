@@ -117,6 +117,13 @@ class LogConfig:
 
 
 @dc.dataclass
+class NumericsConfig:
+    # A joint damping D inside the plant, cancelled by +D·ω in the applied moments, so
+    # that SAP or lagged integrate the explicit damping implicitly (stepping.py).
+    implicit_damping: bool = True
+
+
+@dc.dataclass
 class Scenario:
     duration: float = 10.0  # s
     plant: MultibodyPlantConfig = dc.field(default_factory=MultibodyPlantConfig)
@@ -127,6 +134,7 @@ class Scenario:
     initial_state: InitialState = dc.field(default_factory=InitialState)
     fall: FallConfig = dc.field(default_factory=FallConfig)
     log: LogConfig = dc.field(default_factory=LogConfig)
+    numerics: NumericsConfig = dc.field(default_factory=NumericsConfig)
 
 
 def _first_line(error):
@@ -178,6 +186,11 @@ def validate(s: Scenario):
     _require(s.plant.time_step > 0, f"plant.time_step must be positive (a discrete plant), got {s.plant.time_step}")
     known_models = ("point", "hydroelastic", "hydroelastic_with_fallback")
     _require(s.plant.contact_model in known_models, f"plant.contact_model must be one of {known_models}")
+    _require(
+        not (s.numerics.implicit_damping and s.plant.discrete_contact_approximation == "tamsi"),
+        "numerics.implicit_damping needs plant.discrete_contact_approximation sap, lagged or similar "
+        "(TAMSI integrates joint damping explicitly)",
+    )
     _require(
         s.contact.hydroelastic_compliant_side in ("segments", "ground"),
         "contact.hydroelastic_compliant_side must be 'segments' or 'ground'",

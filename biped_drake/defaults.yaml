@@ -3,18 +3,24 @@
 duration: 10.0  # s
 
 plant:  # Drake's MultibodyPlantConfig
-  time_step: 0.001  # s; a discrete plant (a continuous one with Python systems is 100x slower)
-  # TAMSI: 1.7x faster than lagged or SAP here with the same walk; Drake marks it
-  # deprecated, so on a newer Drake use lagged or sap (both walk the defaults).
-  discrete_contact_approximation: tamsi
+  # s; 200 Hz logs take every other step. With numerics.implicit_damping the 30 s walk's
+  # stride is 1.332, 1.336, 1.322, 1.323, 1.305 m at 1, 2, 2.5, 3, 4 ms; without it the
+  # step must stay under 1.4 ms (stepping.py).
+  time_step: 0.0025
+  # SAP integrates joint damping implicitly, which implicit_damping needs (TAMSI does
+  # not, and Drake deprecates it).
+  discrete_contact_approximation: sap
   contact_model: point  # point | hydroelastic | hydroelastic_with_fallback
   penetration_allowance: 0.001
-  # m/s: TAMSI's slip speed under static friction. 1 mm/s takes 12 % fewer instructions
-  # per step than Drake's 1e-4 and leaves the 100 s walk unchanged (stride 1.369 m).
+  # m/s, TAMSI's slip speed under static friction (SAP regularizes friction its own
+  # way); for TAMSI, 1e-3 took 12 % fewer instructions than 1e-4, with the same walk.
   stiction_tolerance: 0.001
   # Output ports (contact results, for the foot forces) computed from the current state
   # reuse that step's contact solve; sampled ones cost 10 % more instructions per step.
   use_sampled_output_ports: false
+
+numerics:
+  implicit_damping: true  # stepping.py: stable explicit damping at any time step
 
 contact:  # estimated: soft enough for 1 ms steps, stiff enough to keep penetration ~3 mm
   friction: 0.9

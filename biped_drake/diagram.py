@@ -2,13 +2,15 @@
 
     ActivationSchedule (or a user controller) --activation--> StiffnessFromMomentActuator
     plant state --> every system's "state" input
-    StiffnessFromMomentActuator + PassiveJointMoments --Adder--> plant applied_generalized_force
+    StiffnessFromMomentActuator + PassiveJointMoments (+ D·ω) --Adder--> plant applied_generalized_force
     HatPdController --spatial_forces--> plant applied_spatial_force
 
 The summation is explicit: one Adder of the actuator and passive moments feeds the
 plant's `applied_generalized_force` port, whose values Drake's discrete solver treats
-explicitly within each step. The constant, implicit parts sit inside the plant: the
-joint position limits where the passive exponentials saturate.
+explicitly within each step. The implicit parts sit inside the plant: the joint position
+limits where the passive exponentials saturate, and with `numerics.implicit_damping` a
+joint damping D whose +D·ω third Adder input cancels it in continuous time
+(`stepping.py`).
 """
 
 import dataclasses
@@ -19,9 +21,9 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialVelocity
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
-from pydrake.systems.primitives import Adder, VectorLogSink
+from pydrake.systems.primitives import Adder, MatrixGain, VectorLogSink
 
-from biped_drake import model
+from biped_drake import model, stepping
 from biped_drake.activation import ActivationSchedule, block_table
 from biped_drake.actuators import ActuatorParams, StiffnessFromMomentActuator
 from biped_drake.config import ConfigError, Scenario
@@ -54,8 +56,9 @@ class WalkingDiagram:
     initial_state: np.ndarray  # the plant's [q; v] at t = 0
 
 
-def make_plant(scenario: Scenario, builder):
-    """The body, the ground and contact in a finalized discrete plant."""
+def make_plant(scenario: Scenario, builder, joint_damping=None):
+    """The body, the ground and contact in a finalized discrete plant; joint_damping:
+    {joint: N·m·s/rad} for the plant's joints (see `stepping.py`)."""
     plant, scene_graph = AddMultibodyPlant(scenario.plant, builder)
     instance = model.add_biped(plant)
     add_ground_and_contact(plant, scene_graph, instance, scenario.contact, scenario.plant.contact_model)
@@ -63,6 +66,8 @@ def make_plant(scenario: Scenario, builder):
     lower, upper = joint_range(passive)
     for name, lo, hi in zip(passive.joint_names, lower, upper):
         plant.GetJointByName(name).set_position_limits([lo], [hi])
+    for name, damping in (joint_damping or {}).items():
+        plant.GetJointByName(name).set_default_damping(damping)
     plant.Finalize()
     return plant, scene_graph, passive
 
@@ -97,30 +102,46 @@ def actuated_joints(scenario: Scenario):
         raise ConfigError(f"actuation.dofs: {e}") from None
 
 
+def _actuator_params(scenario: Scenario, joints):
+    """The actuators' constants, with J0 from the body alone: the walking plant cannot be
+    finalized yet, since its joint damping depends on these."""
+    body = MultibodyPlant(0.0)
+    model.add_biped(body)
+    body.Finalize()
+    context = body.CreateDefaultContext()
+    patterns = scenario.actuation.dofs
+    return ActuatorParams(
+        joints,
+        np.array([patterns[model.generic_dof(j)].flexor_c for j in joints]),
+        np.array([patterns[model.generic_dof(j)].extensor_c for j in joints]),
+        np.array([model.distal_inertia(body, context, j) for j in joints]),
+        scenario.actuation.damping_ratio,
+    )
+
+
 def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=None) -> WalkingDiagram:
     """Wires the plant and the four systems. `controller`, if given, replaces the
     ActivationSchedule: a LeafSystem with input "state" and output "activation" of the
     same size (flexors then extensors of `actuated_joints(scenario)`, N·m)."""
     builder = DiagramBuilder()
-    plant, scene_graph, passive_params = make_plant(scenario, builder)
     joints = actuated_joints(scenario)
+    table = block_table(scenario.actuation, joints)
+    actuator_params = _actuator_params(scenario, joints)
+    damping = {}
+    if scenario.numerics.implicit_damping:
+        damping = stepping.worst_explicit_damping(
+            actuator_params, table.levels, PassiveParams.from_config(scenario.passive)
+        )
+    plant, scene_graph, passive_params = make_plant(scenario, builder, damping)
     x0, context0 = initial_state(plant, scenario)
 
     if controller is None:
-        controller = ActivationSchedule(plant, block_table(scenario.actuation, joints))
+        controller = ActivationSchedule(plant, table)
     expected = 2 * len(joints)
     if controller.GetOutputPort("activation").size() != expected:
         raise ConfigError(f"controller's activation output must have {expected} entries (2 per actuated DOF)")
     builder.AddSystem(controller)
 
-    patterns = scenario.actuation.dofs
-    actuator_params = ActuatorParams(
-        joints,
-        np.array([patterns[model.generic_dof(j)].flexor_c for j in joints]),
-        np.array([patterns[model.generic_dof(j)].extensor_c for j in joints]),
-        np.array([model.distal_inertia(plant, plant.CreateDefaultContext(), j) for j in joints]),
-        scenario.actuation.damping_ratio,
-    )
     inverse = MeanPassiveInverse(PassiveParams.from_config(scenario.passive, joint_names=joints))
     actuator = builder.AddSystem(StiffnessFromMomentActuator(plant, actuator_params, inverse))
     passive = builder.AddSystem(PassiveJointMoments(plant, passive_params))
@@ -131,7 +152,7 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
         )
     )
     feet = builder.AddSystem(FootContactForces(plant))
-    adder = builder.AddSystem(Adder(2, plant.num_velocities()))
+    adder = builder.AddSystem(Adder(3 if damping else 2, plant.num_velocities()))
 
     state = plant.get_state_output_port()
     for system in (controller, actuator, passive, hat):
@@ -139,6 +160,10 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
     builder.Connect(controller.GetOutputPort("activation"), actuator.GetInputPort("activation"))
     builder.Connect(actuator.GetOutputPort("generalized_force"), adder.get_input_port(0))
     builder.Connect(passive.GetOutputPort("generalized_force"), adder.get_input_port(1))
+    if damping:
+        compensation = builder.AddSystem(MatrixGain(stepping.compensation_gain(plant, damping)))
+        builder.Connect(state, compensation.get_input_port())
+        builder.Connect(compensation.get_output_port(), adder.get_input_port(2))
     builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
     builder.Connect(hat.GetOutputPort("spatial_forces"), plant.get_applied_spatial_force_input_port())
     builder.Connect(plant.get_contact_results_output_port(), feet.GetInputPort("contact_results"))

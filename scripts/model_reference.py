@@ -13,6 +13,7 @@ from pydrake.systems.framework import DiagramBuilder
 from biped_drake import anthropometry, model
 from biped_drake.config import load_scenario
 from biped_drake.design import load_design_config
+from biped_drake.diagram import build_diagram
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -108,6 +109,15 @@ def text():
             _row("hydroelastic modulus", c.hydroelastic_modulus, "Pa"),
             _row("hydroelastic resolution hint", c.hydroelastic_resolution_hint, "m"),
             _row("time step", s.plant.time_step, "s"), _row("solver", s.plant.discrete_contact_approximation, ""), ""]
+
+    if s.numerics.implicit_damping:
+        walking = build_diagram(s).plant
+        out += ["## Implicit joint damping (numerics, `biped_drake/stepping.py`)", "",
+                "D inside the plant, cancelled by +D·ω in the applied moments: the worst explicit damping "
+                "of the joint's actuators over the schedule plus the passive band's.", "",
+                _row("joint", "D", "unit"), _row("---", "---", "---")]
+        out += [_row(j, _f(walking.GetJointByName(j).default_damping()), "N·m·s/rad") for j in model.JOINT_NAMES]
+        out += [""]
     return "\n".join(out)
 
 

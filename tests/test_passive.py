@@ -6,7 +6,6 @@ import pytest
 from biped_drake import model, passive
 from biped_drake.passive import PassiveJointMoments, PassiveParams
 
-H = 1e-3  # s, the default plant step
 
 
 @pytest.fixture(scope="module")
@@ -79,12 +78,13 @@ def test_inverse_clamps_beyond_range(params):
     np.testing.assert_allclose(inverse(np.full(13, -1e4)), upper)
 
 
-def test_explicit_step_is_stable(plant, params):
-    """h·B/J_eff < 2 for the band's damping, h²·K/J_eff < 4 for the capped stiffness."""
+def test_explicit_stiffness_is_stable(plant, params, scenario):
+    """h²·K/J_eff < 4 for the capped exponentials' stiffness at the default step (their
+    band damping is integrated implicitly: tests/test_stepping.py)."""
+    h = scenario.plant.time_step
     j_eff = model.effective_inertia(plant, plant.CreateDefaultContext(), params.joint_names)
     k_max = np.maximum(params.k1, -params.k2) * params.moment_cap
-    assert np.all(H * passive.max_band_damping(params) / j_eff < 2)
-    assert np.all(H**2 * k_max / j_eff < 4)
+    assert np.all(h**2 * k_max / j_eff < 4)
 
 
 def test_leaf_system(plant, params):
