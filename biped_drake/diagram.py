@@ -102,6 +102,20 @@ def actuated_joints(scenario: Scenario):
         raise ConfigError(f"actuation.dofs: {e}") from None
 
 
+def connect_joint_moments(builder, plant, sources, damping):
+    """The one explicit summation: the generalized-force output ports `sources`, plus
+    +D·ω for the plant's joint damping `damping` (stepping.py), into one Adder that feeds
+    the plant's applied_generalized_force."""
+    adder = builder.AddSystem(Adder(len(sources) + bool(damping), plant.num_velocities()))
+    for i, source in enumerate(sources):
+        builder.Connect(source, adder.get_input_port(i))
+    if damping:
+        compensation = builder.AddSystem(MatrixGain(stepping.compensation_gain(plant, damping)))
+        builder.Connect(plant.get_state_output_port(), compensation.get_input_port())
+        builder.Connect(compensation.get_output_port(), adder.get_input_port(len(sources)))
+    builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
+
+
 def _actuator_params(scenario: Scenario, joints):
     """The actuators' constants, with J0 from the body alone: the walking plant cannot be
     finalized yet, since its joint damping depends on these."""
@@ -130,7 +144,7 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
     damping = {}
     if scenario.numerics.implicit_damping:
         damping = stepping.worst_explicit_damping(
-            actuator_params, table.levels, PassiveParams.from_config(scenario.passive)
+            PassiveParams.from_config(scenario.passive), actuator_params, table.levels
         )
     plant, scene_graph, passive_params = make_plant(scenario, builder, damping)
     x0, context0 = initial_state(plant, scenario)
@@ -152,19 +166,15 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
         )
     )
     feet = builder.AddSystem(FootContactForces(plant))
-    adder = builder.AddSystem(Adder(3 if damping else 2, plant.num_velocities()))
 
     state = plant.get_state_output_port()
     for system in (controller, actuator, passive, hat):
         builder.Connect(state, system.GetInputPort("state"))
     builder.Connect(controller.GetOutputPort("activation"), actuator.GetInputPort("activation"))
-    builder.Connect(actuator.GetOutputPort("generalized_force"), adder.get_input_port(0))
-    builder.Connect(passive.GetOutputPort("generalized_force"), adder.get_input_port(1))
-    if damping:
-        compensation = builder.AddSystem(MatrixGain(stepping.compensation_gain(plant, damping)))
-        builder.Connect(state, compensation.get_input_port())
-        builder.Connect(compensation.get_output_port(), adder.get_input_port(2))
-    builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
+    connect_joint_moments(
+        builder, plant, [actuator.GetOutputPort("generalized_force"), passive.GetOutputPort("generalized_force")],
+        damping,
+    )
     builder.Connect(hat.GetOutputPort("spatial_forces"), plant.get_applied_spatial_force_input_port())
     builder.Connect(plant.get_contact_results_output_port(), feet.GetInputPort("contact_results"))
 

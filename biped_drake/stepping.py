@@ -24,18 +24,18 @@ from biped_drake.actuators import ActuatorParams, actuator_gains
 from biped_drake.passive import PassiveParams, max_band_damping
 
 
-def worst_explicit_damping(actuator: ActuatorParams, activation_rows, passive: PassiveParams):
+def worst_explicit_damping(passive: PassiveParams, actuator: ActuatorParams = None, activation_rows=()):
     """{joint: D} in N·m·s/rad for every passive joint.
 
-    activation_rows: (rows, 2n) flexor then extensor moments (N·m) the actuators meet,
-    e.g. the rows of the schedule's BlockTable.
+    actuator, activation_rows: the actuators, if any, and the (rows, 2n) flexor then
+    extensor moments (N·m) they meet, e.g. the rows of the schedule's BlockTable.
     """
-    rows = np.asarray(activation_rows, dtype=float)
-    n = len(actuator.joint_names)
-    actuator_max = np.max([actuator_gains(row[:n], row[n:], actuator)[1] for row in rows], axis=0)
     damping = dict.fromkeys(passive.joint_names, max_band_damping(passive))
-    for joint, b in zip(actuator.joint_names, actuator_max):
-        damping[joint] += float(b)
+    if actuator is not None:
+        n = len(actuator.joint_names)
+        worst = np.max([actuator_gains(row[:n], row[n:], actuator)[1] for row in np.asarray(activation_rows)], axis=0)
+        for joint, b in zip(actuator.joint_names, worst):
+            damping[joint] += float(b)
     return damping
 
 

@@ -24,17 +24,20 @@ from pathlib import Path
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
+from biped_drake import stepping
 from biped_drake.config import load_scenario
-from biped_drake.diagram import build_diagram, initial_state, make_plant
-from biped_drake.passive import PassiveJointMoments
+from biped_drake.diagram import build_diagram, connect_joint_moments, initial_state, make_plant
+from biped_drake.passive import PassiveJointMoments, PassiveParams
 
 
 def passive_only(scenario):
     builder = DiagramBuilder()
-    plant, _, params = make_plant(scenario, builder)
+    params = PassiveParams.from_config(scenario.passive)
+    damping = stepping.worst_explicit_damping(params) if scenario.numerics.implicit_damping else {}
+    plant, _, params = make_plant(scenario, builder, damping)
     passive = builder.AddSystem(PassiveJointMoments(plant, params))
     builder.Connect(plant.get_state_output_port(), passive.GetInputPort("state"))
-    builder.Connect(passive.GetOutputPort("generalized_force"), plant.get_applied_generalized_force_input_port())
+    connect_joint_moments(builder, plant, [passive.GetOutputPort("generalized_force")], damping)
     return builder.Build(), plant, initial_state(plant, scenario)[0]
 
 

@@ -7,7 +7,6 @@ from biped_drake import model, passive
 from biped_drake.passive import PassiveJointMoments, PassiveParams
 
 
-
 @pytest.fixture(scope="module")
 def params(scenario):
     return PassiveParams.from_config(scenario.passive)

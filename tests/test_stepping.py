@@ -15,7 +15,7 @@ def test_worst_explicit_damping_by_hand(scenario):
     passive = PassiveParams.from_config(scenario.passive)
     actuator = ActuatorParams(JOINTS, np.array([4.0, 6.0]), np.array([5.0, 3.0]), np.array([0.4, 0.02]), 0.2)
     rows = [[10.0, 0.0, 20.0, 5.0], [0.0, 40.0, 0.0, 0.0]]
-    damping = stepping.worst_explicit_damping(actuator, rows, passive)
+    damping = stepping.worst_explicit_damping(passive, actuator, rows)
     band = 0.1 * 100.0 / 0.5  # h·cap/ω_band, the band's slope at the cap
     assert max_band_damping(passive) == pytest.approx(band)
     # Knee: 2ζ√(c·J0·M) summed over both actuators of the first row; ankle: the second row.
