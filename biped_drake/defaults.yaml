@@ -22,7 +22,7 @@ plant:  # Drake's MultibodyPlantConfig
 numerics:
   implicit_damping: true  # stepping.py: stable explicit damping at any time step
 
-contact:  # estimated: soft enough for 1 ms steps, stiff enough to keep penetration ~3 mm
+contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm
   friction: 0.9
   point_stiffness: 200000.0  # N/m
   hunt_crossley_dissipation: 5.0  # s/m

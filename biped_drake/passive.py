@@ -14,7 +14,7 @@ blends linearly from one branch to the other, so it stays continuous in ω.
 
 Each exponential saturates at `moment_cap`: past the angle where it gets there the
 joint's position limit (implicit in Drake's discrete solver) takes over, because an
-explicit exponential stiffness would destabilise a 1 ms step.
+explicit exponential stiffness would destabilise the discrete step.
 """
 
 import dataclasses

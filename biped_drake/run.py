@@ -83,7 +83,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
     try:
         _advance(simulator, scenario.duration, progress)
     except RuntimeError as e:
-        # A body that blows up (a violent fall the 1 ms step cannot resolve) has fallen.
+        # A body that blows up (a violent fall the step cannot resolve) has fallen.
         if "failed to converge" not in str(e):
             raise
         fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")

@@ -4,8 +4,8 @@
 speed-up of a process pool over serial runs.
 
 Wall time on a shared virtual machine varies by up to 2x between minutes; with
---instructions it also counts the instructions per step of (b) under valgrind's
-callgrind, which gives the same count on every run of the same code.
+--instructions it also counts the instructions of (b)'s first simulated second under
+valgrind's callgrind, which gives the same count on every run of the same code.
 """
 
 import argparse
@@ -85,33 +85,36 @@ def sweep_speedup(duration):
 # Where the instructions of a step go: (label, a Drake function whose inclusive count it is).
 # The two inputs include the Python systems behind them and the Drake calls they make.
 INSTRUCTION_SHARES = [
-    ("contact solver iterations (TAMSI)", "TamsiSolver<double>::SolveWithGuess("),
+    ("contact solver (SAP)", "SapSolver<double>::SolveWithGuess("),
+    ("contact solver (TAMSI)", "TamsiSolver<double>::SolveWithGuess("),
     ("HAT controller, through the applied spatial force input", "AddAppliedExternalSpatialForces("),
     ("schedule, actuator and passive moments, through the Adder", "AddAppliedExternalGeneralizedForces("),
     ("loggers, with the outputs they are first to evaluate", "VectorLogSink<double>::WriteToLog("),
 ]
 
 
-def advance(steps):
-    """Runs (b) for `steps` steps: the target that --instructions counts."""
+def advance(duration):
+    """Runs (b) for `duration` s: the target that --instructions counts."""
     diagram, plant, x0 = full(load_scenario())
     simulator = Simulator(diagram)
     plant.SetPositionsAndVelocities(plant.GetMyMutableContextFromRoot(simulator.get_mutable_context()), x0)
     simulator.Initialize()
-    simulator.AdvanceTo(steps * plant.time_step())
+    simulator.AdvanceTo(duration)
 
 
-def instructions_per_step(steps):
+def instructions_per_second(duration):
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "callgrind.out"
         command = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--toggle-collect=*Simulator*AdvanceTo*",
-                   f"--callgrind-out-file={out}", sys.executable, __file__, "--advance-steps", str(steps)]
+                   f"--callgrind-out-file={out}", sys.executable, __file__, "--advance", str(duration)]
         env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
         run = subprocess.run(command, capture_output=True, text=True, check=True, env=env)
         total = int(re.search(r"Collected : (\d+)", run.stderr).group(1))
         annotated = subprocess.run(["callgrind_annotate", "--inclusive=yes", str(out)], capture_output=True,
                                    text=True, check=True).stdout
-    lines = [f"(b) under callgrind, {steps} steps of 1 ms: {total / steps / 1e3:.0f} k instructions per step"]
+    step = load_scenario().plant.time_step
+    lines = [f"(b) under callgrind, the first {duration:g} s in steps of {1e3 * step:g} ms: "
+             f"{total / duration / 1e6:.0f} M instructions per simulated s, {total * step / duration / 1e3:.0f} k per step"]
     for label, function in INSTRUCTION_SHARES:
         match = re.search(r"^\s*([\d,]+) .*" + re.escape(function), annotated, re.MULTILINE)
         if match:
@@ -125,10 +128,10 @@ def main():
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--sweep-duration", type=float, default=40.0, help="s per level (the sweep's default)")
     parser.add_argument("--instructions", action="store_true", help="also count instructions per step (valgrind)")
-    parser.add_argument("--advance-steps", type=int, help=argparse.SUPPRESS)
+    parser.add_argument("--advance", type=float, help=argparse.SUPPRESS)
     args = parser.parse_args()
-    if args.advance_steps:
-        advance(args.advance_steps)
+    if args.advance:
+        advance(args.advance)
         return
     base = load_scenario()
     hydro = load_scenario()
@@ -147,7 +150,7 @@ def main():
     print("\n".join(text.getvalue().splitlines()[6:22]))
     if args.instructions:
         print()
-        print(instructions_per_step(500))
+        print(instructions_per_second(1.0))
 
 
 if __name__ == "__main__":
