@@ -108,8 +108,7 @@ class HatPdController(LeafSystem):
         plant, ctx = self._plant, self._plant_context
         plant.SetPositionsAndVelocities(ctx, self._state_port.Eval(context))
         X_WH = self._hat.EvalPoseInWorld(ctx)
-        # Drake's own 3x3 products: numpy's matmul would wake its BLAS threads every step.
-        R_error = (X_WH.rotation() @ self._R_RefW).matrix()
+        R_error = (X_WH.rotation() @ self._R_RefW).matrix()  # R_WH·R_WRefᵀ
         w_WH = self._hat.EvalSpatialVelocityInWorld(ctx).rotational()
         p_WCm = plant.CalcCenterOfMassPositionInWorld(ctx)
         v_WCm = plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx)

@@ -127,7 +127,7 @@ def main():
     parser.add_argument("--duration", type=float, default=10.0)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--sweep-duration", type=float, default=40.0, help="s per level (the sweep's default)")
-    parser.add_argument("--instructions", action="store_true", help="also count instructions per step (valgrind)")
+    parser.add_argument("--instructions", action="store_true", help="also count instructions under valgrind")
     parser.add_argument("--advance", type=float, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.advance:
