@@ -1,7 +1,7 @@
 """Prints realtime factors (simulated s / wall s, median of 3 runs of 10 s) of
 (a) the plant alone with passive joints, (b) the full diagram with point contact,
-(c) the full diagram with hydroelastic contact, a profile of (b), and the sweep's
-speed-up of a process pool over serial runs.
+(c) the full diagram with hydroelastic contact, a profile of (b), the peak memory of a
+100 s walk, and the sweep's speed-up of a process pool over serial runs.
 
 Wall time on a shared virtual machine varies by up to 2x between minutes; with
 --instructions it also counts the instructions of (b)'s first simulated second under
@@ -14,6 +14,7 @@ import io
 import os
 import pstats
 import re
+import resource
 import statistics
 import subprocess
 import sys
@@ -59,6 +60,14 @@ def realtime_factor(make, scenario, duration, profile=None):
     if profile:
         profile.disable()
     return duration / (time.perf_counter() - start)
+
+
+def walk_peak_memory(duration):
+    """Peak resident memory (MB) of a process that runs one default walk of `duration` s."""
+    code = ("from biped_drake.config import load_scenario; from biped_drake.run import simulate; "
+            f"s = load_scenario(); s.duration = {duration!r}; simulate(s)")
+    subprocess.run([sys.executable, "-c", code], check=True, capture_output=True)
+    return resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024  # Linux reports kB
 
 
 def sweep_speedup(duration):
@@ -127,6 +136,7 @@ def main():
     parser.add_argument("--duration", type=float, default=10.0)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--sweep-duration", type=float, default=40.0, help="s per level (the sweep's default)")
+    parser.add_argument("--memory-duration", type=float, default=100.0, help="s of the walk whose memory is measured")
     parser.add_argument("--instructions", action="store_true", help="also count instructions under valgrind")
     parser.add_argument("--advance", type=float, help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -141,6 +151,9 @@ def main():
     for label, make, scenario in cases:
         rates = [realtime_factor(make, scenario, args.duration) for _ in range(args.repeats)]
         print(f"{label}: {statistics.median(rates):.2f}x real time (runs: {', '.join(f'{r:.2f}' for r in rates)})")
+    # Before the sweep: the peak is taken over every child process so far.
+    print(f"peak memory of a {args.memory_duration:g} s walk (log included): "
+          f"{walk_peak_memory(args.memory_duration):.0f} MB")
     print(sweep_speedup(args.sweep_duration))
     profile = cProfile.Profile()
     realtime_factor(full, base, min(args.duration, 3.0), profile)
