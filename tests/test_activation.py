@@ -48,8 +48,8 @@ def test_leaf_system(plant, config):
         np.testing.assert_array_equal(system.GetOutputPort("activation").Eval(context), activation_at(t, table))
 
 
-def test_leaf_system_changes_only_at_edges(plant, config):
-    """The output is held state: it changes at each block edge, one period after another."""
+def test_leaf_system_follows_every_edge_of_three_periods(plant, config):
+    """Just after each block edge, over three periods, the held moments are the new row's."""
     table = block_table(config, JOINTS)
     simulator = Simulator(ActivationSchedule(plant, table))
     edge_times = [k * table.period + e * table.period for k in range(3) for e in table.edges[:-1]]
