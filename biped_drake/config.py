@@ -1,15 +1,23 @@
 """The typed scenario: dataclasses loaded with Drake's `yaml_load_typed`.
 
-Every default lives in `biped_drake/defaults.yaml`: `load_scenario` always starts from
-that file and overlays the user's, so the dataclass defaults below only give the types.
-Units are SI and stated per field.
+Every default lives in `biped_drake/defaults.yaml`, and only there: each field's default
+is read from that file (`_default`), so `Scenario()` is the shipped scenario, and
+`load_scenario(path)` overlays a user's file on it. Units are SI and stated per field.
+
+Loading checks the YAML against the schema first, so a misspelled key, a wrong type or a
+parser error is one line naming the file, the line and the field; `validate` then
+bounds every value that makes no physical or numerical sense.
 """
 
+import copy
 import dataclasses as dc
+import functools
 import math
+import typing
 from pathlib import Path
-from typing import Dict, List
+from typing import Dict, List, Optional, Union
 
+import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 from pydrake.multibody.plant import MultibodyPlantConfig
 
@@ -22,28 +30,56 @@ class ConfigError(ValueError):
     """A scenario that cannot be run; the message names the offending field."""
 
 
+@functools.cache
+def _defaults_tree():
+    with open(DEFAULTS_PATH) as f:
+        return yaml.safe_load(f)
+
+
+def _default(path):
+    """A dataclass field whose default is the value at dotted `path` in defaults.yaml."""
+    def read():
+        value = _defaults_tree()
+        for part in path.split("."):
+            value = value[part]
+        return copy.deepcopy(value)
+
+    return dc.field(default_factory=read)
+
+
+@functools.cache
+def _typed_section(name, schema):
+    return yaml_load_typed(filename=str(DEFAULTS_PATH), child_name=name, schema=schema)
+
+
+def _section(name, schema):
+    """A Scenario field whose default is the typed section `name` of defaults.yaml."""
+    return dc.field(default_factory=lambda: copy.deepcopy(_typed_section(name, schema)))
+
+
 @dc.dataclass
 class ContactConfig:
-    friction: float = 0.9  # Coulomb friction coefficient (static = dynamic), 1
-    point_stiffness: float = 2e5  # N/m, point contact
-    hunt_crossley_dissipation: float = 5.0  # s/m
-    hydroelastic_modulus: float = 1e6  # Pa
-    hydroelastic_resolution_hint: float = 0.02  # m, mesh size of compliant ellipsoids
-    hydroelastic_slab_thickness: float = 0.05  # m, of a compliant ground
+    friction: float = _default("contact.friction")  # Coulomb coefficient (static = dynamic), 1
+    point_stiffness: float = _default("contact.point_stiffness")  # N/m, point contact
+    hunt_crossley_dissipation: float = _default("contact.hunt_crossley_dissipation")  # s/m
+    hydroelastic_modulus: float = _default("contact.hydroelastic_modulus")  # Pa
+    hydroelastic_resolution_hint: float = _default("contact.hydroelastic_resolution_hint")  # m
+    hydroelastic_slab_thickness: float = _default("contact.hydroelastic_slab_thickness")  # m, compliant ground
     # "segments": compliant segments on a rigid ground; "ground": rigid segments on a
     # compliant ground. Only used when plant.contact_model is hydroelastic.
-    hydroelastic_compliant_side: str = "segments"
+    hydroelastic_compliant_side: str = _default("contact.hydroelastic_compliant_side")
 
 
 @dc.dataclass
 class PassiveDof:
     # Equation 1 of Skelly & Chizeck 2001 for the mean curve (moment in N·m, angles in rad):
-    # M(θ) = a1·exp(-k1(θ - theta1)) - a2·exp(-k2(θ - theta2)).
+    # M(θ) = a1·exp(-k1(θ - theta1)) - a2·exp(-k2(θ - theta2)). A table entry: every
+    # coefficient must be given (the zeros below fail validation).
     a1: float = 0.0  # N·m
-    k1: float = 1.0  # 1/rad (> 0: the term resists extension)
+    k1: float = 0.0  # 1/rad (> 0: the term resists extension)
     theta1: float = 0.0  # rad
     a2: float = 0.0  # N·m
-    k2: float = -1.0  # 1/rad (< 0: the term resists flexion)
+    k2: float = 0.0  # 1/rad (< 0: the term resists flexion)
     theta2: float = 0.0  # rad
     source: str = ""
 
@@ -52,11 +88,11 @@ class PassiveDof:
 class PassiveConfig:
     # Hysteresis: the branch for motion from extension to flexion scales the
     # flexion-resisting term by (1 + h) and the other by (1 - h); the opposite branch
-    # the reverse. Their mean is the published curve. Estimated (no published branches).
-    hysteresis_fraction: float = 0.1  # 1
-    velocity_band: float = 0.5  # rad/s; |ω| below it blends linearly between branches
-    moment_cap: float = 100.0  # N·m; each exponential saturates here, beyond it the joint limit acts
-    dofs: Dict[str, PassiveDof] = dc.field(default_factory=dict)
+    # the reverse. Their mean is the published curve.
+    hysteresis_fraction: float = _default("passive.hysteresis_fraction")  # 1
+    velocity_band: float = _default("passive.velocity_band")  # rad/s; below it the branches blend
+    moment_cap: float = _default("passive.moment_cap")  # N·m; beyond it the joint limit acts
+    dofs: Dict[str, PassiveDof] = dc.field(default_factory=dict)  # generic DOF -> coefficients
 
 
 @dc.dataclass
@@ -68,17 +104,17 @@ class Block:
 
 @dc.dataclass
 class ActuatorPattern:
-    flexor_c: float = 4.0  # 1/rad, K_f = c_f·M_f
-    extensor_c: float = 4.0  # 1/rad, K_e = c_e·M_e
+    flexor_c: float = 0.0  # 1/rad, K_f = c_f·M_f
+    extensor_c: float = 0.0  # 1/rad, K_e = c_e·M_e
     flexor: List[Block] = dc.field(default_factory=list)
     extensor: List[Block] = dc.field(default_factory=list)
 
 
 @dc.dataclass
 class ActuationConfig:
-    period: float = 1.85  # s, gait cycle
-    left_phase_offset: float = 0.5  # fraction of a cycle the left leg lags the right
-    damping_ratio: float = 0.2  # ζ, B = 2ζ√(K·J0)
+    period: float = _default("actuation.period")  # s, gait cycle
+    left_phase_offset: float = _default("actuation.left_phase_offset")  # cycles the left leg lags
+    damping_ratio: float = _default("actuation.damping_ratio")  # ζ, B = 2ζ√(K·J0)
     # Keyed by generic DOF: a leg DOF ("knee") drives both legs, the left one shifted
     # by left_phase_offset; a lumbar DOF drives itself in the right leg's phase.
     dofs: Dict[str, ActuatorPattern] = dc.field(default_factory=dict)
@@ -86,93 +122,278 @@ class ActuationConfig:
 
 @dc.dataclass
 class HatControllerConfig:
-    rotation_kp: float = 1000.0  # N·m/rad
-    rotation_kd: float = 100.0  # N·m·s/rad
-    lateral_kp: float = 1000.0  # N/m, along world y, toward the starting y
-    lateral_kd: float = 200.0  # N·s/m
-    forward_kv: float = 100.0  # N·s/m, F_x = -kv (v_x - forward_v_ref)
-    forward_v_ref: float = 0.0  # m/s
-    reference_rpy: List[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])  # rad, HAT in world
+    rotation_kp: float = _default("hat_controller.rotation_kp")  # N·m/rad
+    rotation_kd: float = _default("hat_controller.rotation_kd")  # N·m·s/rad
+    lateral_kp: float = _default("hat_controller.lateral_kp")  # N/m, along world y, to the start
+    lateral_kd: float = _default("hat_controller.lateral_kd")  # N·s/m
+    forward_kv: float = _default("hat_controller.forward_kv")  # N·s/m, F_x = -kv (v_x - v_ref)
+    forward_v_ref: float = _default("hat_controller.forward_v_ref")  # m/s
+    reference_rpy: List[float] = _default("hat_controller.reference_rpy")  # rad, HAT in world
 
 
 @dc.dataclass
 class InitialState:
-    joint_angles: Dict[str, float] = dc.field(default_factory=dict)  # rad, by joint name
-    joint_velocities: Dict[str, float] = dc.field(default_factory=dict)  # rad/s, by joint name
-    forward_speed: float = 0.0  # m/s, of every segment, along x
+    joint_angles: Dict[str, float] = _default("initial_state.joint_angles")  # rad, by joint name
+    joint_velocities: Dict[str, float] = _default("initial_state.joint_velocities")  # rad/s
+    forward_speed: float = _default("initial_state.forward_speed")  # m/s, every segment, along x
     # The pelvis height is chosen so that the lowest foot point is this far below z = 0.
-    foot_penetration: float = 0.001  # m
+    foot_penetration: float = _default("initial_state.foot_penetration")  # m
 
 
 @dc.dataclass
 class FallConfig:
-    pelvis_height_fraction: float = 0.6  # of the starting pelvis height
-    max_hat_tilt: float = 45.0  # deg from vertical
+    pelvis_height_fraction: float = _default("fall.pelvis_height_fraction")  # of its start height
+    max_hat_tilt: float = _default("fall.max_hat_tilt")  # deg from vertical
 
 
 @dc.dataclass
 class LogConfig:
-    sample_rate: float = 200.0  # Hz
-    replay_rate: float = 30.0  # frames/s of the Meshcat recording
+    sample_rate: float = _default("log.sample_rate")  # Hz, at most the plant's step rate
+    replay_rate: float = _default("log.replay_rate")  # frames/s of the Meshcat recording
 
 
 @dc.dataclass
 class NumericsConfig:
     # A joint damping D inside the plant, cancelled by +D·ω in the applied moments, so
-    # that SAP or lagged integrate the explicit damping implicitly (stepping.py).
-    implicit_damping: bool = True
+    # that SAP or lagged integrate the explicit damping implicitly (implicit_damping.py).
+    implicit_damping: bool = _default("numerics.implicit_damping")
+
+
+@dc.dataclass
+class Push:
+    """A force on a body for a while, started at a time or at a gait event."""
+
+    body: str = "pelvis"  # segment name
+    force: List[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])  # N, world, at the body origin
+    duration: float = 0.1  # s
+    start_time: Optional[float] = None  # s; or, instead, a gait event:
+    cycle: Optional[int] = None  # the leg's heel strike that starts its cycle, counted from 1
+    percent: float = 0.0  # % of that cycle, by the leg's gait phase
+    leg: str = "right"
+
+
+@dc.dataclass
+class Payload:
+    """A point mass carried by a body (a backpack on the HAT, say)."""
+
+    body: str = "hat"  # segment name
+    mass: float = 0.0  # kg
+    offset: List[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])  # m, body frame
+
+
+@dc.dataclass
+class Ground:
+    """The ground's slope and friction (replaces the flat ground of `contact`)."""
+
+    pitch_deg: float = 0.0  # uphill +: the ground rises along +x
+    roll_deg: float = 0.0  # cross slope +: the ground rises toward -y
+    friction: Optional[float] = None  # Coulomb coefficient; None keeps contact.friction
+
+
+@dc.dataclass
+class ControllerSpec:
+    # "" drives the body with the open-loop schedule alone. Otherwise "package.module:function"
+    # or a shipped controller's short name (controllers/__init__.py): called as
+    # function(plant, scenario, **params), it returns the LeafSystem that drives the actuators.
+    factory: str = _default("controller.factory")
+    # Keyword arguments of the factory, any YAML (checked by the factory itself).
+    params: dict = _default("controller.params")
 
 
 @dc.dataclass
 class Scenario:
-    duration: float = 10.0  # s
-    plant: MultibodyPlantConfig = dc.field(default_factory=MultibodyPlantConfig)
-    contact: ContactConfig = dc.field(default_factory=ContactConfig)
-    passive: PassiveConfig = dc.field(default_factory=PassiveConfig)
-    actuation: ActuationConfig = dc.field(default_factory=ActuationConfig)
-    hat_controller: HatControllerConfig = dc.field(default_factory=HatControllerConfig)
-    initial_state: InitialState = dc.field(default_factory=InitialState)
-    fall: FallConfig = dc.field(default_factory=FallConfig)
-    log: LogConfig = dc.field(default_factory=LogConfig)
-    numerics: NumericsConfig = dc.field(default_factory=NumericsConfig)
+    duration: float = _default("duration")  # s
+    plant: MultibodyPlantConfig = _section("plant", MultibodyPlantConfig)
+    contact: ContactConfig = _section("contact", ContactConfig)
+    passive: PassiveConfig = _section("passive", PassiveConfig)
+    actuation: ActuationConfig = _section("actuation", ActuationConfig)
+    hat_controller: HatControllerConfig = _section("hat_controller", HatControllerConfig)
+    initial_state: InitialState = _section("initial_state", InitialState)
+    fall: FallConfig = _section("fall", FallConfig)
+    log: LogConfig = _section("log", LogConfig)
+    numerics: NumericsConfig = _section("numerics", NumericsConfig)
+    controller: ControllerSpec = dc.field(default_factory=ControllerSpec)
+    disturbances: List[Union[Push, Payload, Ground]] = dc.field(default_factory=list)  # YAML tags !Push ...
 
 
-def _first_line(error):
-    lines = [line.strip() for line in str(error).splitlines() if line.strip()]
-    return lines[0] if lines else type(error).__name__
+# Bounds that the README states (section "The scenario YAML").
+TIME_STEP_RANGE = (1e-4, 0.01)  # s: below, a walk takes hours; above, contact is unresolved
+MAX_DURATION = 3600.0  # s: the log grows by about 0.45 MB per simulated second
+MIN_STEPS_PER_PERIOD = 20  # a gait cycle of fewer plant steps cannot hold its blocks
+MAX_PERIOD = 10.0  # s
+DISCRETE_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
+MAX_SLOPE_DEG = 30.0
+CONTACT_MODELS = ("point", "hydroelastic", "hydroelastic_with_fallback")
 
 
-def _overlay(where, **source):
-    """The shipped defaults with a YAML file or text (`filename=` or `data=`) on top."""
-    scenario = yaml_load_typed(filename=str(DEFAULTS_PATH), schema=Scenario)
+# ---------------------------------------------------------------- loading
+
+
+def _fields(schema):
+    """{field name: type} of a dataclass or a bound Drake config (its `__fields__`)."""
+    if dc.is_dataclass(schema):
+        hints = typing.get_type_hints(schema)
+        return {f.name: hints[f.name] for f in dc.fields(schema)}
+    return {f.name: f.type for f in schema.__fields__}
+
+
+def _is_schema(schema):
+    return dc.is_dataclass(schema) or hasattr(schema, "__fields__")
+
+
+_NUMBER_TAGS = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
+
+
+def _scalar_error(node, schema):
+    """None if the scalar node reads as `schema`, else what was expected."""
+    if not isinstance(node, yaml.ScalarNode):
+        return {float: "a number", int: "an integer", bool: "true or false", str: "a string"}[schema]
+    if schema is str:
+        return None
+    if schema is bool:
+        return None if node.tag == "tag:yaml.org,2002:bool" else "true or false"
+    if node.tag in _NUMBER_TAGS and (schema is float or node.tag.endswith("int")):
+        return None
     try:
-        # Fields the source omits keep their default values.
-        scenario = yaml_load_typed(**source, defaults=scenario, allow_schema_with_no_yaml=True)
-    except (RuntimeError, ValueError, TypeError) as e:
-        raise ConfigError(f"{where}: {_first_line(e)}") from None
-    validate(scenario)
-    return scenario
+        (float if schema is float else int)(node.value)
+        return None
+    except ValueError:
+        return "a number" if schema is float else "an integer"
+
+
+def check_yaml(node, schema, where, path=""):
+    """Raises ConfigError `FILE:LINE: field: what is wrong` at the first node of the
+    composed YAML `node` that `schema` cannot take."""
+    def fail(message, at=node):
+        raise ConfigError(f"{where}:{at.start_mark.line + 1}: {path or 'the file'}: {message}")
+
+    origin, args = typing.get_origin(schema), typing.get_args(schema)
+    if origin is Union:
+        options = [a for a in args if a is not type(None)]
+        if type(None) in args and node.tag == "tag:yaml.org,2002:null":
+            return
+        if len(options) == 1:
+            return check_yaml(node, options[0], where, path)
+        for option in options:
+            if node.tag == f"!{option.__name__}":
+                return check_yaml(node, option, where, path)
+        if not node.tag.startswith("!"):  # Drake's rule: an untagged item is the first type
+            return check_yaml(node, options[0], where, path)
+        fail(f"needs a tag, one of {', '.join('!' + o.__name__ for o in options)}")
+    if schema is dict:  # free YAML (controller.params)
+        if not isinstance(node, yaml.MappingNode):
+            fail("expected a mapping")
+        return
+    if _is_schema(schema) or origin is dict:
+        if not isinstance(node, yaml.MappingNode):
+            fail("expected a mapping of fields")
+        fields = _fields(schema) if _is_schema(schema) else None
+        for key_node, value_node in node.value:
+            key = key_node.value
+            sub = f"{path}.{key}" if path else key
+            if fields is not None and key not in fields:
+                raise ConfigError(f"{where}:{key_node.start_mark.line + 1}: unknown field {sub!r}")
+            check_yaml(value_node, fields[key] if fields is not None else args[1], where, sub)
+        return
+    if origin is list:
+        if not isinstance(node, yaml.SequenceNode):
+            fail("expected a list")
+        for i, item in enumerate(node.value):
+            check_yaml(item, args[0], where, f"{path}[{i}]")
+        return
+    expected = _scalar_error(node, schema)
+    if expected:
+        shown = node.value if isinstance(node, yaml.ScalarNode) else type(node).__name__.replace("Node", "").lower()
+        fail(f"expected {expected}, got {shown!r}", node)
+
+
+def _compose(text, where):
+    try:
+        return yaml.compose(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        line = f":{mark.line + 1}" if mark else ""
+        raise ConfigError(f"{where}{line}: not valid YAML: {getattr(e, 'problem', None) or e}") from None
+
+
+def _pop_raw_params(node):
+    """Removes `controller.params` (free YAML, typed by its factory) from the composed
+    scenario `node`; returns it as plain Python, or None if absent."""
+    for key, section in node.value if isinstance(node, yaml.MappingNode) else ():
+        if key.value == "controller" and isinstance(section, yaml.MappingNode):
+            for i, (sub, params) in enumerate(section.value):
+                if sub.value == "params":
+                    del section.value[i]
+                    return yaml.SafeLoader("").construct_document(params)
+    return None
+
+
+def overlay_yaml(text, schema, defaults, where):
+    """`defaults` (a `schema` instance) with the YAML `text` on top, checked first."""
+    node = _compose(text, where)
+    if node is None:
+        return copy.deepcopy(defaults)
+    check_yaml(node, schema, where)
+    params = _pop_raw_params(node) if schema is Scenario else None
+    try:
+        out = yaml_load_typed(schema=schema, data=yaml.serialize(node), defaults=defaults,
+                              allow_schema_with_no_yaml=True)
+    except (RuntimeError, ValueError, TypeError, AssertionError) as e:
+        lines = [line.strip() for line in str(e).splitlines() if line.strip()]
+        raise ConfigError(f"{where}: {lines[0] if lines else type(e).__name__}") from None
+    if params is not None:
+        out.controller.params = params
+    return out
+
+
+def read_text(path, what="config file"):
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"{what} not found: {path}")
+    try:
+        return path.read_text()
+    except (OSError, UnicodeDecodeError) as e:
+        raise ConfigError(f"cannot read {what} {path}: {getattr(e, 'strerror', None) or e}") from None
 
 
 def load_scenario(path=None) -> Scenario:
     """The shipped defaults, overlaid with the YAML file at `path` if given."""
     if path is None:
-        scenario = yaml_load_typed(filename=str(DEFAULTS_PATH), schema=Scenario)
-        validate(scenario)
-        return scenario
-    path = Path(path)
-    if not path.is_file():
-        raise ConfigError(f"config file not found: {path}")
-    return _overlay(path, filename=str(path))
+        scenario = Scenario()
+    else:
+        scenario = overlay_yaml(read_text(path), Scenario, Scenario(), str(path))
+    validate(scenario)
+    return scenario
 
 
 def load_scenario_text(text: str) -> Scenario:
     """As `load_scenario`, from YAML text (a dumped scenario, say)."""
-    return _overlay("scenario text", data=text)
+    scenario = overlay_yaml(text, Scenario, Scenario(), "scenario text")
+    validate(scenario)
+    return scenario
+
+
+@dc.dataclass
+class _FactoryOnly:
+    factory: str = ""
+
+
+# Scenario's schema with controller.params left out: Drake's YAML cannot type free YAML.
+_DUMP_SCHEMA = dc.make_dataclass("Scenario", [
+    (name, _FactoryOnly if name == "controller" else kind) for name, kind in typing.get_type_hints(Scenario).items()
+])
 
 
 def dump_scenario(scenario: Scenario) -> str:
-    return yaml_dump_typed(scenario)
+    """YAML that `load_scenario_text` turns back into `scenario`."""
+    text = yaml_dump_typed(scenario, schema=_DUMP_SCHEMA)
+    params = yaml.safe_dump(scenario.controller.params, default_flow_style=True, width=10**6).strip()
+    head, sep, tail = text.partition("\ncontroller:\n")
+    factory_line, _, rest = tail.partition("\n")
+    return f"{head}{sep}{factory_line}\n  params: {params}\n{rest}"
+
+
+# ---------------------------------------------------------------- validation
 
 
 def _require(condition, message):
@@ -180,58 +401,140 @@ def _require(condition, message):
         raise ConfigError(message)
 
 
+def _check_finite(value, path):
+    """Every number anywhere in the scenario must be finite (no inf, no NaN)."""
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return
+    if isinstance(value, (int, float)):
+        _require(math.isfinite(value), f"{path} must be finite, got {value}")
+    elif isinstance(value, dict):
+        for key, item in value.items():
+            _check_finite(item, f"{path}.{key}")
+    elif isinstance(value, list):
+        for i, item in enumerate(value):
+            _check_finite(item, f"{path}[{i}]")
+    elif _is_schema(type(value)):
+        for name in _fields(type(value)):
+            _check_finite(getattr(value, name), f"{path}.{name}" if path else name)
+
+
+def _positive(obj, path, *names):
+    for name in names:
+        value = getattr(obj, name)
+        _require(value > 0, f"{path}.{name} must be > 0, got {value}")
+
+
+def _non_negative(obj, path, *names):
+    for name in names:
+        value = getattr(obj, name)
+        _require(value >= 0, f"{path}.{name} must be >= 0, got {value}")
+
+
 def validate(s: Scenario):
-    """Raises ConfigError naming the first field that makes no physical sense."""
-    _require(s.duration > 0 and math.isfinite(s.duration), f"duration must be positive, got {s.duration}")
-    _require(s.plant.time_step > 0, f"plant.time_step must be positive (a discrete plant), got {s.plant.time_step}")
-    known_models = ("point", "hydroelastic", "hydroelastic_with_fallback")
-    _require(s.plant.contact_model in known_models, f"plant.contact_model must be one of {known_models}")
+    """Raises ConfigError naming the first field that makes no physical or numerical sense."""
+    _check_finite(s, "")
+    _require(0 < s.duration <= MAX_DURATION, f"duration must be in (0, {MAX_DURATION:g}] s, got {s.duration}")
+
+    p = s.plant
+    lo, hi = TIME_STEP_RANGE
+    _require(lo <= p.time_step <= hi, f"plant.time_step must be in [{lo:g}, {hi:g}] s, got {p.time_step}")
+    _require(p.contact_model in CONTACT_MODELS,
+             f"plant.contact_model must be one of {', '.join(CONTACT_MODELS)}, got {p.contact_model!r}")
+    _require(p.discrete_contact_approximation in DISCRETE_APPROXIMATIONS,
+             f"plant.discrete_contact_approximation must be one of {', '.join(DISCRETE_APPROXIMATIONS)}, "
+             f"got {p.discrete_contact_approximation!r}")
+    _positive(p, "plant", "penetration_allowance", "stiction_tolerance")
+    _non_negative(p, "plant", "sap_near_rigid_threshold")
     _require(
-        not (s.numerics.implicit_damping and s.plant.discrete_contact_approximation == "tamsi"),
+        not (s.numerics.implicit_damping and p.discrete_contact_approximation == "tamsi"),
         "numerics.implicit_damping needs plant.discrete_contact_approximation sap, lagged or similar "
         "(TAMSI integrates joint damping explicitly)",
     )
-    _require(
-        s.contact.hydroelastic_compliant_side in ("segments", "ground"),
-        "contact.hydroelastic_compliant_side must be 'segments' or 'ground'",
-    )
-    for name in ("friction", "point_stiffness", "hydroelastic_modulus", "hydroelastic_resolution_hint"):
-        _require(getattr(s.contact, name) > 0, f"contact.{name} must be positive")
-    _require(s.contact.hunt_crossley_dissipation >= 0, "contact.hunt_crossley_dissipation must be >= 0")
 
-    p = s.passive
-    missing = sorted(set(model.GENERIC_DOFS) - set(p.dofs))
+    c = s.contact
+    _require(c.hydroelastic_compliant_side in ("segments", "ground"),
+             f"contact.hydroelastic_compliant_side must be 'segments' or 'ground', got {c.hydroelastic_compliant_side!r}")
+    _positive(c, "contact", "friction", "point_stiffness", "hydroelastic_modulus", "hydroelastic_resolution_hint",
+              "hydroelastic_slab_thickness")
+    _non_negative(c, "contact", "hunt_crossley_dissipation")
+
+    pas = s.passive
+    missing = sorted(set(model.GENERIC_DOFS) - set(pas.dofs))
     _require(not missing, f"passive.dofs lacks {missing[0] if missing else ''}")
-    for name, dof in p.dofs.items():
-        _require(name in model.GENERIC_DOFS, f"passive.dofs: unknown joint name {name!r}")
-        _require(dof.a1 > 0 and dof.a2 > 0, f"passive.dofs.{name}: a1 and a2 must be positive")
-        _require(dof.k1 > 0 and dof.k2 < 0, f"passive.dofs.{name}: need k1 > 0 and k2 < 0")
-    _require(0 <= p.hysteresis_fraction < 1, "passive.hysteresis_fraction must be in [0, 1)")
-    _require(p.velocity_band > 0, "passive.velocity_band must be positive")
-    _require(p.moment_cap > 0, "passive.moment_cap must be positive")
+    for name, dof in pas.dofs.items():
+        _require(name in model.GENERIC_DOFS,
+                 f"passive.dofs: unknown joint name {name!r}; known: {', '.join(model.GENERIC_DOFS)}")
+        _require(dof.a1 > 0 and dof.a2 > 0, f"passive.dofs.{name}: a1 and a2 must be > 0")
+        _require(dof.k1 > 0 > dof.k2, f"passive.dofs.{name}: need k1 > 0 and k2 < 0")
+    _require(0 <= pas.hysteresis_fraction < 1, f"passive.hysteresis_fraction must be in [0, 1), got {pas.hysteresis_fraction}")
+    _positive(pas, "passive", "velocity_band", "moment_cap")
 
     a = s.actuation
-    _require(a.period > 0, f"actuation.period must be positive, got {a.period}")
-    _require(0 <= a.left_phase_offset < 1, "actuation.left_phase_offset must be in [0, 1)")
-    _require(a.damping_ratio >= 0, "actuation.damping_ratio must be >= 0")
+    shortest = MIN_STEPS_PER_PERIOD * p.time_step
+    _require(shortest <= a.period <= MAX_PERIOD,
+             f"actuation.period must be in [{shortest:g}, {MAX_PERIOD:g}] s ({MIN_STEPS_PER_PERIOD} plant steps "
+             f"at least), got {a.period}")
+    _require(0 <= a.left_phase_offset < 1, f"actuation.left_phase_offset must be in [0, 1), got {a.left_phase_offset}")
+    _non_negative(a, "actuation", "damping_ratio")
     for name, pattern in a.dofs.items():
-        _require(name in model.GENERIC_DOFS, f"actuation.dofs: unknown joint name {name!r}")
+        _require(name in model.GENERIC_DOFS,
+                 f"actuation.dofs: unknown joint name {name!r}; known: {', '.join(model.GENERIC_DOFS)}")
         for side in ("flexor", "extensor"):
-            c = getattr(pattern, f"{side}_c")
-            _require(c >= 0, f"actuation.dofs.{name}.{side}_c: stiffness constant must be >= 0, got {c}")
+            k = getattr(pattern, f"{side}_c")
+            _require(k >= 0, f"actuation.dofs.{name}.{side}_c: stiffness constant must be >= 0, got {k}")
             for i, block in enumerate(getattr(pattern, side)):
                 where = f"actuation.dofs.{name}.{side}[{i}]"
                 _require(block.level >= 0, f"{where}.level must be >= 0, got {block.level}")
                 for edge in (block.start_percent, block.end_percent):
-                    _require(0 <= edge <= 100, f"{where}: block edges must be in [0, 100] %")
+                    _require(0 <= edge <= 100, f"{where}: block edges must be in [0, 100] %, got {edge}")
 
     h = s.hat_controller
-    for name in ("rotation_kp", "rotation_kd", "lateral_kp", "lateral_kd", "forward_kv"):
-        _require(getattr(h, name) >= 0, f"hat_controller.{name} must be >= 0")
-    _require(len(h.reference_rpy) == 3, "hat_controller.reference_rpy needs 3 angles")
+    _non_negative(h, "hat_controller", "rotation_kp", "rotation_kd", "lateral_kp", "lateral_kd", "forward_kv")
+    _require(len(h.reference_rpy) == 3, f"hat_controller.reference_rpy needs 3 angles, got {len(h.reference_rpy)}")
 
+    init = s.initial_state
     for field in ("joint_angles", "joint_velocities"):
-        for name in getattr(s.initial_state, field):
+        for name in getattr(init, field):
             _require(name in model.JOINT_NAMES, f"initial_state.{field}: unknown joint name {name!r}")
-    _require(0 < s.fall.pelvis_height_fraction < 1, "fall.pelvis_height_fraction must be in (0, 1)")
-    _require(s.log.sample_rate > 0 and s.log.replay_rate > 0, "log rates must be positive")
+    for name, angle in init.joint_angles.items():
+        _require(abs(angle) <= math.pi, f"initial_state.joint_angles.{name} must be in [-pi, pi] rad, got {angle}")
+    _require(0 <= init.foot_penetration < 0.05,
+             f"initial_state.foot_penetration must be in [0, 0.05) m, got {init.foot_penetration}")
+
+    f = s.fall
+    _require(0 < f.pelvis_height_fraction < 1, f"fall.pelvis_height_fraction must be in (0, 1), got {f.pelvis_height_fraction}")
+    _require(0 < f.max_hat_tilt <= 90, f"fall.max_hat_tilt must be in (0, 90] deg, got {f.max_hat_tilt}")
+
+    step_rate = 1.0 / p.time_step
+    for name in ("sample_rate", "replay_rate"):
+        rate = getattr(s.log, name)
+        _require(0 < rate <= step_rate * (1 + 1e-9),
+                 f"log.{name} must be in (0, {step_rate:g}] Hz (the plant's step rate), got {rate}")
+
+    _require(isinstance(s.controller.params, dict), "controller.params must be a mapping")
+    grounds = 0
+    for i, d in enumerate(s.disturbances):
+        where = f"disturbances[{i}]"
+        if isinstance(d, Ground):
+            grounds += 1
+            _require(grounds == 1, f"{where}: only one !Ground item is allowed")
+            for name in ("pitch_deg", "roll_deg"):
+                angle = getattr(d, name)
+                _require(abs(angle) <= MAX_SLOPE_DEG, f"{where}.{name} must be within ±{MAX_SLOPE_DEG:g} deg, got {angle}")
+            _require(d.friction is None or d.friction > 0, f"{where}.friction must be > 0, got {d.friction}")
+            continue
+        _require(d.body in model.SEGMENT_NAMES,
+                 f"{where}.body: unknown body {d.body!r}; known: {', '.join(model.SEGMENT_NAMES)}")
+        if isinstance(d, Payload):
+            _require(d.mass > 0, f"{where}.mass must be > 0 kg, got {d.mass}")
+            _require(len(d.offset) == 3, f"{where}.offset needs 3 coordinates (m), got {len(d.offset)}")
+            continue
+        _require(len(d.force) == 3, f"{where}.force needs 3 components (N, world), got {len(d.force)}")
+        _require(any(d.force), f"{where}.force is zero: a push needs a force (N, world)")
+        _require(d.duration > 0, f"{where}.duration must be > 0 s, got {d.duration}")
+        _require((d.start_time is None) != (d.cycle is None),
+                 f"{where}: give either start_time (s) or cycle and percent (a gait event), not both or neither")
+        _require(d.start_time is None or d.start_time >= 0, f"{where}.start_time must be >= 0 s, got {d.start_time}")
+        _require(d.cycle is None or d.cycle >= 1, f"{where}.cycle must be >= 1, got {d.cycle}")
+        _require(0 <= d.percent < 100, f"{where}.percent must be in [0, 100), got {d.percent}")
+        _require(d.leg in model.SIDES, f"{where}.leg must be 'right' or 'left', got {d.leg!r}")

@@ -138,3 +138,11 @@ fall:
 log:
   sample_rate: 200.0  # Hz
   replay_rate: 30.0  # frames/s
+
+controller:
+  factory: ""  # "": the open-loop schedule alone; or module:function, or a shipped short name
+  params: {}
+
+# Pushes, payloads and the ground's slope and friction: a list of !Push, !Payload,
+# !Ground items (README, "Disturbances").
+disturbances: []

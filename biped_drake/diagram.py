@@ -16,7 +16,7 @@ joint damping D whose +D·ω third Adder input cancels it in continuous time
 import dataclasses
 
 import numpy as np
-from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
+from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, SceneGraphConfig
 from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialVelocity
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
@@ -59,7 +59,11 @@ class WalkingDiagram:
 def make_plant(scenario: Scenario, builder, joint_damping=None):
     """The body, the ground and contact in a finalized discrete plant; joint_damping:
     {joint: N·m·s/rad} for the plant's joints (see `stepping.py`)."""
-    plant, scene_graph = AddMultibodyPlant(scenario.plant, builder)
+    # SceneGraph's default resolution hint would enrol the ground half space in deformable
+    # contact, which Drake then warns it cannot do; every geometry that needs a hint sets it.
+    scene_graph_config = SceneGraphConfig()
+    scene_graph_config.default_proximity_properties.resolution_hint = None
+    plant, scene_graph = AddMultibodyPlant(scenario.plant, scene_graph_config, builder)
     instance = model.add_biped(plant)
     add_ground_and_contact(plant, scene_graph, instance, scenario.contact, scenario.plant.contact_model)
     passive = PassiveParams.from_config(scenario.passive)
