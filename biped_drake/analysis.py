@@ -11,7 +11,10 @@ from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 
 from biped_drake import gait, model
+from biped_drake.design import load_kinematics
 
+SAGITTAL = (("hip", "right_hip_flexion", "hip flexion"), ("knee", "right_knee", "knee flexion"),
+            ("ankle", "right_ankle", "ankle dorsiflexion"))
 STRIKE_BELOW_M = 0.002
 LIFT_ABOVE_M = 0.010
 FLIGHT_ABOVE_M = 0.005
@@ -108,3 +111,21 @@ def analyze(log, body_weight_N, skip_cycles=2):
         },
         "cycles": [[int(a), int(b)] for a, b in cycles],
     }
+
+
+def cycle_angles(log, cycles):
+    """{"hip"|"knee"|"ankle": (cycles, 101) degrees} of the right leg over % cycle."""
+    names = [str(n) for n in log["position_names"]]
+    out = {}
+    for key, joint, _ in SAGITTAL:
+        column = np.degrees(log["q"][:, names.index(f"{joint}_q")])
+        out[key] = np.array([gait.resample_cycle(column, a, b) for a, b in cycles]).reshape(-1, 101)
+    return out
+
+
+def rms_to_normal(angles):
+    """RMS difference (deg) of each sagittal angle's cycle mean from the normal mean."""
+    percent, data = load_kinematics()
+    x = np.linspace(0, 100, 101)
+    return {key: float(np.sqrt(np.mean((a.mean(axis=0) - np.interp(x, percent, data[key][0])) ** 2)))
+            for key, a in angles.items() if len(a)}

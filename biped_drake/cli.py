@@ -1,41 +1,57 @@
 """Command line: `biped-drake walk | design | tune | sweep` (see `biped-drake -h`).
 
-Bad input ends in one line on stderr naming what is wrong, and exit status 2.
+Bad input, and any fault that stops a run, ends in one line on stderr naming what is
+wrong, and exit status 2; SIGINT and SIGTERM end a run cleanly with status 130, leaving
+every output folder as it was.
 """
 
 import argparse
 import dataclasses
+import math
 import os
+import signal
 import sys
 from pathlib import Path
 
+from biped_drake.batch import BatchError
 from biped_drake.config import ConfigError, load_scenario, validate
+from biped_drake.outputs import OutputError, OutputFolder
 
 
 class UsageError(Exception):
     pass
 
 
-def _writable_dir(path: Path):
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise UsageError(f"cannot create output folder {path}: {e.strerror}") from None
-    if not os.access(path, os.W_OK):
-        raise UsageError(f"output folder is not writable: {path}")
-    return path
+def _positive(args, *names):
+    for name in names:
+        value = getattr(args, name)
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise UsageError(f"--{name} must be a positive number, got {value}")
+
+
+def _at_least(args, name, low):
+    value = getattr(args, name)
+    if value is not None and value < low:
+        raise UsageError(f"--{name} must be >= {low}, got {value}")
+
+
+def _progress_bar(total, unit):
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit=unit, file=sys.stderr)
 
 
 def _walk(args):
-    from biped_drake import run
+    from biped_drake import outputs, run
 
+    _positive(args, "duration")
     scenario = load_scenario(args.config)
     if args.duration is not None:
         scenario = dataclasses.replace(scenario, duration=args.duration)
         validate(scenario)
-    out = _writable_dir(Path(args.out))
-    result = run.simulate(scenario, replay=not args.no_replay, progress=not args.quiet)
-    run.write_outputs(result, out)
+    with OutputFolder(args.out) as folder:
+        result = run.simulate(scenario, replay=not args.no_replay, progress=not args.quiet)
+        out = folder.commit(lambda staging: outputs.write_walk(result, staging))
     if not args.quiet:
         m = result.metrics
         status = f"fell at {m['fall_time_s']:.2f} s ({m['fall_reason']})" if m["fell"] else "no fall"
@@ -47,20 +63,24 @@ def _walk(args):
 def _design(args):
     from biped_drake import design
     from biped_drake.config import dump_scenario
-    from biped_drake.run import atomic_write
+    from biped_drake.outputs import atomic_write
 
-    cfg = design.load_design_config(args.stiffness)
+    _at_least(args, "blocks", 1)
+    cfg = design.load_design_config(args.design)
     if args.blocks is not None:
-        if args.blocks < 1:
-            raise UsageError("--blocks must be >= 1")
         cfg.blocks = args.blocks
+    out = Path(args.out)
+    if not out.name or out.is_dir():
+        raise UsageError(f"--out must name a YAML file, got {args.out!r}")
     base = load_scenario(args.config)
     scenario, designed = design.design_scenario(base, cfg, design.load_kinematics(args.kinematics))
     validate(scenario)
-    out = Path(args.out)
-    _writable_dir(out.parent)
-    atomic_write(out, dump_scenario(scenario))
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise UsageError(f"cannot create folder {out.parent}: {e.strerror or e}") from None
     table = out.with_name(out.stem + "_setpoints.csv")
+    atomic_write(out, dump_scenario(scenario))
     atomic_write(table, design.designed_table(designed, cfg))
     if not args.quiet:
         print(f"wrote {out} and {table}")
@@ -70,91 +90,72 @@ def _design(args):
 def _tune(args):
     import time
 
-    from biped_drake import design, tune
+    from biped_drake import batch, design, tune
     from biped_drake.config import dump_scenario
-    from biped_drake.run import atomic_write
 
-    for name in ("generations", "workers"):
-        if getattr(args, name) < 1:
-            raise UsageError(f"--{name} must be >= 1")
-    if args.duration <= 0:
-        raise UsageError("--duration must be positive")
+    _at_least(args, "generations", 1)
+    _at_least(args, "workers", 1)
+    _at_least(args, "popsize", 2)  # CMA-ES recombines at least two candidates
+    _positive(args, "duration")
     base = load_scenario(args.config)
-    cfg = design.load_design_config(args.stiffness)
-    out = _writable_dir(Path(args.out))
-    start = time.perf_counter()
-    scenario, history = tune.tune(base, cfg, generations=args.generations, workers=args.workers, seed=args.seed,
-                                  duration=args.duration, popsize=args.popsize, extras=args.extras,
-                                  progress=(lambda _: None) if args.quiet else print)
-    atomic_write(out / "best.yaml", dump_scenario(scenario))
-    atomic_write(out / "history.csv", tune.history_csv(history))
+    cfg = design.load_design_config(args.design)
+    with OutputFolder(args.out) as folder, batch.open_executor(workers=args.workers, scheduler=args.scheduler) as ex:
+        start = time.perf_counter()
+        scenario, history = tune.tune(base, cfg, executor=ex, generations=args.generations, seed=args.seed,
+                                      duration=args.duration, popsize=args.popsize, extras=args.extras,
+                                      progress=(lambda _: None) if args.quiet else print)
+
+        def write(staging):
+            (staging / "best.yaml").write_text(dump_scenario(scenario))
+            (staging / "history.csv").write_text(tune.history_csv(history))
+
+        out = folder.commit(write)
     if not args.quiet:
         print(f"wrote {out / 'best.yaml'} and {out / 'history.csv'} in {time.perf_counter() - start:.0f} s")
     return 0
 
 
 def _parse_levels(text):
+    parts = [x.strip() for x in text.split(",")]
+    if not text.strip() or any(not x for x in parts):
+        raise UsageError(f"--levels must be comma-separated numbers with none empty, got {text!r}")
     try:
-        levels = [float(x) for x in text.split(",") if x.strip()]
+        levels = [float(x) for x in parts]
     except ValueError:
         raise UsageError(f"--levels must be comma-separated numbers, got {text!r}") from None
-    if not levels:
-        raise UsageError("--levels is empty")
+    if not all(math.isfinite(x) for x in levels):
+        raise UsageError(f"--levels must be finite numbers, got {text!r}")
     return levels
 
 
-def _executor(args):
-    if args.scheduler:
-        try:
-            from distributed import Client
-        except ImportError:
-            raise UsageError("--scheduler needs the dask distributed package: pip install 'biped-drake[dask]'") from None
-        try:
-            client = Client(args.scheduler, timeout="10s")
-        except (OSError, TimeoutError) as e:
-            raise UsageError(f"cannot reach the Dask scheduler at {args.scheduler}: {e}") from None
-        return client.get_executor(), client.close
-    from concurrent.futures import ProcessPoolExecutor
-
-    executor = ProcessPoolExecutor(args.workers)
-    return executor, executor.shutdown
-
-
 def _sweep(args):
-    from biped_drake import sweep
-    from biped_drake.run import write_sweep_outputs
+    from biped_drake import batch, outputs, sweep
 
-    if args.workers < 1:
-        raise UsageError("--workers must be >= 1")
-    if args.duration <= 0:
-        raise UsageError("--duration must be positive")
+    _at_least(args, "workers", 1)
+    _positive(args, "duration")
     levels = _parse_levels(args.levels)
-    scenario = load_scenario(args.config)
-    scenario = dataclasses.replace(scenario, duration=args.duration)
-    for level in levels:  # a bad path or value fails here, before any run starts
-        sweep.with_parameter(scenario, args.parameter, level)
-    out = _writable_dir(Path(args.out))
-    executor, close = _executor(args)
-    progress = None
-    bar = None
-    if not args.quiet:
-        from tqdm import tqdm
+    scenario = dataclasses.replace(load_scenario(args.config), duration=args.duration)
+    validate(scenario)
+    sweep.check_levels(scenario, args.parameter, levels)  # before any run starts
+    if args.scheduler:
+        batch.check_scheduler(args.scheduler)
+    bar = None if args.quiet else _progress_bar(len(levels), "run")
 
-        bar = tqdm(total=len(levels), unit="run")
+    def progress(_, result):
+        bar.update(1)
+        bar.set_postfix_str(f"level {result['level']:g}: " + ("ok" if result["ok"] else "crashed"))
 
-        def progress(result):
-            bar.update(1)
-            bar.set_postfix_str(f"level {result['level']:g}: " + ("ok" if result["ok"] else "crashed"))
-
-    try:
-        results = sweep.sweep(scenario, executor, parameter=args.parameter, levels=levels, replays=args.replays,
-                              progress=progress)
-    finally:
-        close()
-        if bar is not None:
-            bar.close()
-    summary = write_sweep_outputs(results, sweep.summarize(results, args.parameter, args.duration), out,
-                                  parameter_label=args.parameter)
+    with OutputFolder(args.out) as folder:
+        try:
+            with batch.open_executor(workers=args.workers, scheduler=args.scheduler) as executor:
+                results = sweep.sweep(scenario, executor, parameter=args.parameter, levels=levels,
+                                      replays=args.replays, progress=progress if bar else None)
+        finally:
+            if bar is not None:
+                bar.close()
+        summary = sweep.summarize(results, args.parameter, args.duration)
+        out = folder.commit(lambda staging: outputs.write_sweep(results, summary, sweep.sweep_csv(results), staging,
+                                                                parameter_label=args.parameter))
     if not args.quiet:
         for e in summary["levels"]:
             if not e["ok"]:
@@ -181,7 +182,7 @@ def parser():
 
     des = sub.add_parser("design", help="block activations from target kinematics and a stiffness schedule")
     des.add_argument("--kinematics", type=Path, help="target kinematics CSV (default: the shipped normal gait)")
-    des.add_argument("--stiffness", type=Path, help="design YAML overriding biped_drake/design.yaml")
+    des.add_argument("--design", type=Path, help="design YAML overriding biped_drake/design.yaml")
     des.add_argument("--config", type=Path, help="base scenario YAML (default: the shipped defaults)")
     des.add_argument("--blocks", type=int, help="blocks per actuator (default: from the design YAML)")
     des.add_argument("--out", default="out/designed.yaml", help="scenario YAML to write")
@@ -190,11 +191,12 @@ def parser():
 
     tun = sub.add_parser("tune", help="refine a designed pattern with CMA-ES over its design targets")
     tun.add_argument("--config", type=Path, help="base scenario YAML (default: the shipped defaults)")
-    tun.add_argument("--stiffness", type=Path, help="design YAML to start from (default: biped_drake/design.yaml)")
+    tun.add_argument("--design", type=Path, help="design YAML to start from (default: biped_drake/design.yaml)")
     tun.add_argument("--seed", type=int, default=1)
     tun.add_argument("--generations", type=int, default=10)
     tun.add_argument("--popsize", type=int, help="candidates per generation (default: CMA-ES's own)")
-    tun.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    tun.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local processes")
+    tun.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler instead of local processes")
     tun.add_argument("--duration", type=float, default=20.0, help="simulated seconds per evaluation")
     tun.add_argument("--extras", action="store_true", help="also search the initial speed and HAT gains")
     tun.add_argument("--out", default="out/tune")
@@ -217,16 +219,29 @@ def parser():
     return p
 
 
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
 def main(argv=None):
     args = parser().parse_args(argv)
+    # SIGTERM ends a run as Ctrl-C does: staging folders removed, workers stopped.
+    previous = signal.signal(signal.SIGTERM, _interrupt)
     try:
         return args.func(args)
-    except (ConfigError, UsageError) as e:
+    except (ConfigError, UsageError, OutputError, BatchError) as e:
         print(f"biped-drake: error: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # The reader of stdout went away (`| head`): the outputs are written, say so once.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        print("biped-drake: error: standard output was closed before the summary was printed", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
-        print("biped-drake: interrupted", file=sys.stderr)
+        print("biped-drake: interrupted; no output folder was changed", file=sys.stderr)
         return 130
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

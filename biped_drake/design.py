@@ -33,7 +33,7 @@ import numpy as np
 from pydrake.common.yaml import yaml_load_typed
 
 from biped_drake import model
-from biped_drake.config import ActuatorPattern, Block, ConfigError, Scenario
+from biped_drake.config import ActuatorPattern, Block, ConfigError, Scenario, overlay_yaml, read_text
 from biped_drake.passive import MeanPassiveInverse, PassiveParams, mean_passive_moment
 
 DESIGN_DEFAULTS = Path(__file__).with_name("design.yaml")
@@ -73,14 +73,10 @@ class DesignConfig:
 
 
 def load_design_config(path=None) -> DesignConfig:
+    """The shipped design (design.yaml), overlaid with the design YAML at `path` if given."""
     cfg = yaml_load_typed(filename=str(DESIGN_DEFAULTS), schema=DesignConfig)
     if path is not None:
-        if not Path(path).is_file():
-            raise ConfigError(f"stiffness file not found: {path}")
-        try:
-            cfg = yaml_load_typed(filename=str(path), defaults=cfg, allow_schema_with_no_yaml=True)
-        except (RuntimeError, ValueError, TypeError) as e:
-            raise ConfigError(f"{path}: {str(e).splitlines()[0]}") from None
+        cfg = overlay_yaml(read_text(path, "design file"), DesignConfig, cfg, str(path))
     for name, ks in cfg.stiffness.items():
         if name not in model.GENERIC_DOFS:
             raise ConfigError(f"stiffness: unknown joint name {name!r}")

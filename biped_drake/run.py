@@ -1,30 +1,20 @@
-"""Running a scenario: simulate with fall detection, collect the log, write the outputs.
+"""Running a scenario: simulate with fall detection, collect the log and the metrics.
 
-`walk(scenario, out_dir)` writes, each file atomically (a temporary file renamed into
-place, so an interrupted run leaves no half-written file):
-  log.npz       t, q, v, their names, and every LeafSystem's output (diagram.LOGGED_OUTPUTS);
-  metrics.json  simulated_s, wall_s, realtime_factor, fell, fall_time_s, ...;
-  config.yaml   the complete resolved scenario (rerunning it reproduces the log);
-  replay.html   the Meshcat recording, self-contained (unless replay=False);
-  joint_angles.png, hat_control.png   the paper's Figures 3 and 5.
+`simulate` returns a RunResult: the log (t, q, v, their names, and every LeafSystem's
+output, diagram.LOGGED_OUTPUTS), the metrics (simulated_s, wall_s, realtime_factor, fell,
+fall_time_s, gait) and, if recorded, the Meshcat replay. `outputs.write_walk` writes them.
 """
 
-import contextlib
 import dataclasses
-import io
-import json
-import os
-import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
-from biped_drake import analysis, figures
-from biped_drake.config import Scenario, dump_scenario
+from biped_drake import analysis
+from biped_drake.config import Scenario
 from biped_drake.diagram import build_diagram
 
 
@@ -102,8 +92,8 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
     simulated = float(root.get_time())
     weight = w.plant.CalcTotalMass(w.plant.CreateDefaultContext()) * 9.81
     gait_metrics = analysis.analyze(log, weight, skip_cycles=skip_cycles)
-    angles = figures.cycle_angles(log, gait_metrics["cycles"])
-    gait_metrics["summary"]["rms_to_normal_deg"] = figures.rms_to_normal(angles)
+    angles = analysis.cycle_angles(log, gait_metrics["cycles"])
+    gait_metrics["summary"]["rms_to_normal_deg"] = analysis.rms_to_normal(angles)
     metrics = {
         "simulated_s": simulated,
         "wall_s": wall,
@@ -160,64 +150,3 @@ def collect_log(w, root_context):
     forces = log.pop("foot_forces")
     log["right_foot_force"], log["left_foot_force"] = forces[:, :3], forces[:, 3:]
     return log
-
-
-@contextlib.contextmanager
-def _atomic(path: Path, mode="w"):
-    """Opens a temporary file beside `path` and renames it onto `path` on success."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, mode) as f:
-            yield f
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
-def atomic_write(path: Path, text: str):
-    with _atomic(Path(path)) as f:
-        f.write(text)
-
-
-def write_outputs(result: RunResult, out_dir: Path):
-    """Writes log.npz, metrics.json, config.yaml and replay.html (if recorded)."""
-    out_dir = Path(out_dir)
-    metrics_text = json.dumps(result.metrics, indent=2)  # fails before anything is written
-    buffer = io.BytesIO()
-    np.savez_compressed(buffer, **result.log)
-    with _atomic(out_dir / "log.npz", "wb") as f:
-        f.write(buffer.getvalue())
-    atomic_write(out_dir / "metrics.json", metrics_text)
-    atomic_write(out_dir / "config.yaml", dump_scenario(result.scenario))
-    if result.replay_html is not None:
-        atomic_write(out_dir / "replay.html", result.replay_html)
-    cycles = result.metrics["gait"]["cycles"]
-    angles = figures.cycle_angles(result.log, cycles)
-    for name, draw in (("joint_angles.png", lambda p: figures.joint_angles_figure(angles, p)),
-                       ("hat_control.png", lambda p: figures.hat_control_figure(result.log, cycles, p))):
-        with _atomic(out_dir / name, "wb") as f:
-            draw(f)
-
-
-def write_sweep_outputs(results, summary, out_dir: Path, parameter_label):
-    """sweep.csv, sweep.json, Figures 6 and 7 and, if recorded, per-level replays.
-    Returns the summary as written."""
-    from biped_drake import sweep
-
-    out_dir = Path(out_dir)
-    rows = [row for r in results for row in r.get("rows", [])]
-    json_text = json.dumps(summary, indent=2)
-    atomic_write(out_dir / "sweep.csv", sweep.sweep_csv(results))
-    atomic_write(out_dir / "sweep.json", json_text)
-    for name, draw in (("stride_vs_hip_extensor.png", figures.stride_figure),
-                       ("step_vs_hip_extensor.png", figures.step_figure)):
-        with _atomic(out_dir / name, "wb") as f:
-            draw(summary, rows, f, parameter_label)
-    for r in results:
-        if r.get("replay_html"):
-            level_dir = out_dir / f"level_{r['level']:g}"
-            level_dir.mkdir(exist_ok=True)
-            atomic_write(level_dir / "replay.html", r["replay_html"])
-    return summary

@@ -11,11 +11,11 @@ penalises flight, a forward-pushing HAT and HAT effort.
 import copy
 import csv
 import io
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
 from biped_drake import design
+from biped_drake.batch import get_parameter, run_jobs
 from biped_drake.config import dump_scenario, load_scenario_text
 
 # Search coordinates: (name, unit step). A coordinate x maps to a change of x·step.
@@ -38,16 +38,8 @@ def coordinate_names(cfg: design.DesignConfig, extras: bool):
 
 
 def _set_dotted(obj, path, value):
-    *parents, leaf = path.split(".")
-    for p in parents:
-        obj = obj[p] if isinstance(obj, dict) else getattr(obj, p)
-    setattr(obj, leaf, value)
-
-
-def _get_dotted(obj, path):
-    for p in path.split("."):
-        obj = obj[p] if isinstance(obj, dict) else getattr(obj, p)
-    return obj
+    parent, _, leaf = path.rpartition(".")
+    setattr(get_parameter(obj, parent) if parent else obj, leaf, value)
 
 
 def apply(x, base_cfg, base_scenario_yaml, extras):
@@ -57,14 +49,14 @@ def apply(x, base_cfg, base_scenario_yaml, extras):
     steps = dict(TARGET_COORDINATES)
     for name, xi in zip(coordinate_names(cfg, extras), x):
         if name in steps:
-            _set_dotted(cfg, name, _get_dotted(cfg, name) + xi * steps[name])
+            _set_dotted(cfg, name, get_parameter(cfg, name) + xi * steps[name])
         elif name.startswith("stiffness."):
             _, dof, phase = name.split(".")
             pair = cfg.stiffness[dof]
             setattr(pair, phase, getattr(pair, phase) * float(np.exp(STIFFNESS_STEP * xi)))
         else:
             step = dict(EXTRA_COORDINATES)[name]
-            _set_dotted(scenario, name, max(0.0, _get_dotted(scenario, name) + xi * step))
+            _set_dotted(scenario, name, max(0.0, get_parameter(scenario, name) + xi * step))
     scenario, _ = design.design_scenario(scenario, cfg, design.load_kinematics())
     return cfg, scenario
 
@@ -92,9 +84,10 @@ def evaluate(job):
             "strides": metrics["gait"]["strides"]}
 
 
-def tune(base_scenario, base_cfg, *, generations, workers, seed, duration=10.0, sigma=0.3, popsize=None,
+def tune(base_scenario, base_cfg, *, executor, generations, seed, duration=10.0, sigma=0.3, popsize=None,
          extras=False, progress=print):
-    """Runs CMA-ES; returns (best scenario, history rows)."""
+    """Runs CMA-ES, each generation's candidates on `executor` (batch.open_executor);
+    returns (best scenario, history rows). A candidate that crashes scores -inf."""
     import cma
 
     base_yaml = dump_scenario(base_scenario)
@@ -104,23 +97,20 @@ def tune(base_scenario, base_cfg, *, generations, workers, seed, duration=10.0, 
         options["popsize"] = popsize
     es = cma.CMAEvolutionStrategy(np.zeros(len(names)), sigma, options)
     history, best = [], (-np.inf, np.zeros(len(names)))
-    executor = ProcessPoolExecutor(workers) if workers > 1 else None
-    try:
-        for generation in range(generations):
-            xs = es.ask()
-            jobs = [(tuple(x), base_cfg, base_yaml, duration, extras) for x in xs]
-            rows = list(executor.map(evaluate, jobs)) if executor else [evaluate(j) for j in jobs]
-            es.tell(xs, [-r["score"] for r in rows])
-            for i, (x, r) in enumerate(zip(xs, rows)):
-                history.append({"generation": generation, "candidate": i, **r, **dict(zip(names, map(float, x)))})
-                if r["score"] > best[0]:
-                    best = (r["score"], np.array(x))
-            best_walked = max(h["walked_s"] for h in history if h["generation"] == generation)
-            progress(f"generation {generation + 1}/{generations}: best score {best[0]:.3f}, "
-                     f"best walked {best_walked:.2f} s")
-    finally:
-        if executor:
-            executor.shutdown()
+    crashed = {"score": -np.inf, "walked_s": 0.0, "fell": True, "strides": 0}
+    for generation in range(generations):
+        xs = es.ask()
+        jobs = [(tuple(x), base_cfg, base_yaml, duration, extras) for x in xs]
+        rows = [{k: r[k] for k in crashed} if r["ok"] else crashed for r in run_jobs(executor, evaluate, jobs)]
+        # CMA-ES needs finite values: a crash ranks below every walk.
+        es.tell(xs, [-r["score"] if np.isfinite(r["score"]) else 1e9 for r in rows])
+        for i, (x, r) in enumerate(zip(xs, rows)):
+            history.append({"generation": generation, "candidate": i, **r, **dict(zip(names, map(float, x)))})
+            if r["score"] > best[0]:
+                best = (r["score"], np.array(x))
+        best_walked = max(h["walked_s"] for h in history if h["generation"] == generation)
+        progress(f"generation {generation + 1}/{generations}: best score {best[0]:.3f}, "
+                 f"best walked {best_walked:.2f} s")
     _, scenario = apply(best[1], base_cfg, base_yaml, extras)
     return scenario, history
 

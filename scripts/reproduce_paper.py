@@ -12,10 +12,9 @@ import dataclasses
 import html
 import json
 import os
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from biped_drake import run, sweep
+from biped_drake import batch, outputs, run, sweep
 from biped_drake.config import load_scenario
 
 PAPER = {  # Skelly & Chizeck 2001, section 3
@@ -97,21 +96,22 @@ def main():
     parser.add_argument("--quick", action="store_true", help="short runs, two sweep levels")
     args = parser.parse_args()
     out = args.out
-    (out / "walk").mkdir(parents=True, exist_ok=True)
-    (out / "sweep").mkdir(parents=True, exist_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
     base = load_scenario()
 
     walk_duration = 12.0 if args.quick else 100.0
     result = run.simulate(dataclasses.replace(base, duration=walk_duration), replay=True, progress=not args.quick)
-    run.write_outputs(result, out / "walk")
+    outputs.save_walk(result, out / "walk")
 
     levels = (145.0, 185.0) if args.quick else sweep.DEFAULT_LEVELS
     sweep_duration = 10.0 if args.quick else 40.0
-    with ProcessPoolExecutor(os.cpu_count() or 1) as pool:
+    with batch.open_executor(workers=os.cpu_count() or 1) as pool:
         results = sweep.sweep(dataclasses.replace(base, duration=sweep_duration), pool, levels=levels)
-    summary = run.write_sweep_outputs(results, sweep.summarize(results, sweep.DEFAULT_PARAMETER, sweep_duration),
-                                      out / "sweep", parameter_label="terminal-stance hip extensor (N·m)")
-    run.atomic_write(out / "index.html", page(out / "walk", out / "sweep", result.metrics, summary))
+    summary = sweep.summarize(results, sweep.DEFAULT_PARAMETER, sweep_duration)
+    with outputs.OutputFolder(out / "sweep") as folder:
+        folder.commit(lambda staging: outputs.write_sweep(results, summary, sweep.sweep_csv(results), staging,
+                                                          parameter_label="terminal-stance hip extensor (N·m)"))
+    outputs.atomic_write(out / "index.html", page(out / "walk", out / "sweep", result.metrics, summary))
     print(json.dumps({"index": str(out / "index.html"), "fell": result.metrics["fell"],
                       "stride_slope_m_per_unit": summary["stride_slope_m_per_unit"]}))
 

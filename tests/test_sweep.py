@@ -6,7 +6,7 @@ from concurrent.futures.process import BrokenProcessPool
 
 import pytest
 
-from biped_drake import sweep
+from biped_drake import batch, sweep
 from biped_drake.cli import main
 from biped_drake.config import ConfigError
 
@@ -14,11 +14,11 @@ LEVELS = (150.0, 180.0)
 
 
 def test_dotted_path_override(scenario):
-    s = sweep.with_parameter(scenario, sweep.DEFAULT_PARAMETER, 185.0)
+    s = batch.with_parameter(scenario, sweep.DEFAULT_PARAMETER, 185.0)
     assert s.actuation.dofs["hip_flexion"].extensor[2].level == 185.0
     assert scenario.actuation.dofs["hip_flexion"].extensor[2].level == 165.0  # the original is untouched
-    assert sweep.with_parameter(scenario, "hat_controller.forward_kv", 50).hat_controller.forward_kv == 50.0
-    assert sweep.with_parameter(scenario, "passive.dofs.knee.a1", 7).passive.dofs["knee"].a1 == 7.0
+    assert batch.with_parameter(scenario, "hat_controller.forward_kv", 50).hat_controller.forward_kv == 50.0
+    assert batch.with_parameter(scenario, "passive.dofs.knee.a1", 7).passive.dofs["knee"].a1 == 7.0
 
 
 @pytest.mark.parametrize(
@@ -33,7 +33,7 @@ def test_dotted_path_override(scenario):
 )
 def test_bad_paths_are_named(scenario, path, needle):
     with pytest.raises(ConfigError, match=needle.replace("[", r"\[").replace("]", r"\]")):
-        sweep.with_parameter(scenario, path, 1.0)
+        batch.with_parameter(scenario, path, 1.0)
 
 
 def test_cli_reports_an_unknown_path(tmp_path, capsys):
@@ -84,12 +84,12 @@ class DyingWorkerExecutor:
     def __init__(self, dying_level):
         self._dying = dying_level
 
-    def submit(self, fn, job):
+    def submit(self, fn, *args):
         future = Future()
-        if job[1] == self._dying:
+        if args[-1][1] == self._dying:
             future.set_exception(BrokenProcessPool("worker killed"))
         else:
-            future.set_result(fn(job))
+            future.set_result(fn(*args))
         return future
 
 
@@ -104,8 +104,16 @@ def test_a_dead_worker_is_reported_and_the_other_levels_kept(scenario, tmp_path)
 
 
 def test_a_failing_run_never_raises():
-    result = sweep.run_level(("duration: -1\n", 1.0, False))
+    result = batch.guarded(sweep.run_level, ("duration: -1\n", 1.0, False))
     assert not result["ok"] and "duration" in result["error"]
+
+
+def test_a_drake_abort_is_an_error_result():
+    def abort(job):
+        raise SystemExit("Failure at contact_properties.cc:136")
+
+    result = batch.guarded(abort, None)
+    assert not result["ok"] and "contact_properties" in result["error"]
 
 
 def test_dask_cluster_gives_the_pool_result(tiny, tmp_path):

@@ -4,14 +4,14 @@ import dataclasses
 
 import pytest
 
-from biped_drake import run
+from biped_drake import outputs, run
 
 
 @pytest.fixture(scope="module")
 def walk(scenario, tmp_path_factory):
     result = run.simulate(dataclasses.replace(scenario, duration=10.0))
     out = tmp_path_factory.mktemp("walk")
-    run.write_outputs(result, out)
+    outputs.save_walk(result, out)
     return result, out
 
 

@@ -1,0 +1,187 @@
+"""Writing outputs so that a folder always holds exactly one complete run.
+
+A run writes into a staging folder beside its output folder and swaps it in when every
+file is written; the output folder is locked (an flock on `.NAME.lock` beside it) from
+before the simulation to after the swap, so a second run on the same folder is refused.
+If the output folder cannot be written, the outputs go to a temporary folder whose path
+the error names: a finished simulation is never thrown away.
+"""
+
+import contextlib
+import fcntl
+import json
+import os
+import shutil
+import signal
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from biped_drake import analysis, figures
+from biped_drake.config import dump_scenario
+
+
+class OutputError(Exception):
+    """An output that cannot be written; the message says where the results went."""
+
+
+@contextlib.contextmanager
+def _signals_held():
+    """Holds SIGINT and SIGTERM off for the two renames of a swap."""
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+@contextlib.contextmanager
+def _atomic(path: Path):
+    """Opens a temporary file beside `path` and renames it onto `path` on success."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            yield f
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def atomic_write(path, text: str):
+    """Writes one file so that it is either the old one or the new one, never a mix."""
+    path = Path(path)
+    if path.is_dir():
+        raise OutputError(f"{path} is a folder, not a file")
+    try:
+        with _atomic(path) as f:
+            f.write(text)
+    except OSError as e:
+        raise OutputError(f"cannot write {path}: {e.strerror or e}") from None
+
+
+class OutputFolder:
+    """The output folder of one run: locked on `open`, filled by `commit(write)`.
+
+        with OutputFolder(out) as folder:   # refuses a folder another run holds
+            result = simulate(...)
+            folder.commit(lambda staging: write_walk(result, staging))
+    """
+
+    def __init__(self, path):
+        if not str(path).strip():
+            raise OutputError("the output folder name is empty")
+        self.path = Path(path).absolute()
+        self._lock_fd = None
+
+    def __enter__(self):
+        parent = self.path.parent
+        if self.path.exists() and not self.path.is_dir():
+            raise OutputError(f"output folder {self.path} is a file")
+        try:
+            parent.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise OutputError(f"cannot create output folder {self.path}: {e.strerror or e}") from None
+        if not os.access(parent, os.W_OK):
+            raise OutputError(f"output folder is not writable: {self.path}")
+        self._lock()
+        return self
+
+    def _lock(self):
+        lock_path = self.path.with_name(f".{self.path.name}.lock")
+        while True:
+            fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "?"
+                os.close(fd)
+                raise OutputError(f"output folder {self.path} is being written by another run (pid {holder})") from None
+            # The lock file may have been unlinked by its last holder after we opened it.
+            if os.path.exists(lock_path) and os.stat(lock_path).st_ino == os.fstat(fd).st_ino:
+                break
+            os.close(fd)
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, str(os.getpid()).encode(), 0)
+        self._lock_fd, self._lock_path = fd, lock_path
+
+    def __exit__(self, *exc):
+        os.unlink(self._lock_path)
+        os.close(self._lock_fd)
+
+    def commit(self, write):
+        """Calls `write(staging_folder)`, then swaps the staging folder in for the output
+        folder. Returns the output folder, or raises OutputError naming where the outputs
+        were kept if it could not be written."""
+        try:
+            staging = Path(tempfile.mkdtemp(dir=self.path.parent, prefix=f".{self.path.name}.staging-"))
+        except OSError as e:
+            return self._rescue(write, e)
+        try:
+            write(staging)
+            os.chmod(staging, 0o755)
+            with _signals_held():
+                old = None
+                if self.path.exists():
+                    old = self.path.with_name(f".{self.path.name}.old-{os.getpid()}")
+                    os.rename(self.path, old)
+                os.rename(staging, self.path)
+            if old is not None:
+                shutil.rmtree(old, ignore_errors=True)
+            return self.path
+        except OSError as e:
+            shutil.rmtree(staging, ignore_errors=True)
+            return self._rescue(write, e)
+        except BaseException:
+            shutil.rmtree(staging, ignore_errors=True)
+            raise
+
+    def _rescue(self, write, error):
+        kept = Path(tempfile.mkdtemp(prefix=f"biped-drake-{self.path.name}-"))
+        write(kept)
+        raise OutputError(f"cannot write {self.path} ({error.strerror or error}); the run's outputs are kept in {kept}")
+
+
+# Files inside a staging folder are written directly: the swap makes them all appear at once.
+
+
+def _figure(path: Path, draw):
+    with open(path, "wb") as f:
+        draw(f)
+
+
+def write_walk(result, folder: Path):
+    """log.npz, metrics.json, config.yaml, replay.html (if recorded) and Figures 3 and 5."""
+    folder = Path(folder)
+    np.savez_compressed(folder / "log.npz", **result.log)
+    (folder / "metrics.json").write_text(json.dumps(result.metrics, indent=2))
+    (folder / "config.yaml").write_text(dump_scenario(result.scenario))
+    if result.replay_html is not None:
+        (folder / "replay.html").write_text(result.replay_html)
+    cycles = result.metrics["gait"]["cycles"]
+    angles = analysis.cycle_angles(result.log, cycles)
+    _figure(folder / "joint_angles.png", lambda f: figures.joint_angles_figure(angles, f))
+    _figure(folder / "hat_control.png", lambda f: figures.hat_control_figure(result.log, cycles, f))
+
+
+def save_walk(result, path):
+    """Writes a walk's outputs into the folder `path` as one complete run (OutputFolder)."""
+    with OutputFolder(path) as folder:
+        return folder.commit(lambda staging: write_walk(result, staging))
+
+
+def write_sweep(results, summary, csv_text, folder: Path, parameter_label):
+    """sweep.csv, sweep.json, Figures 6 and 7 and, if recorded, level_<L>/replay.html."""
+    folder = Path(folder)
+    rows = [row for r in results for row in r.get("rows", [])]
+    (folder / "sweep.csv").write_text(csv_text)
+    (folder / "sweep.json").write_text(json.dumps(summary, indent=2))
+    _figure(folder / "stride_vs_hip_extensor.png", lambda f: figures.stride_figure(summary, rows, f, parameter_label))
+    _figure(folder / "step_vs_hip_extensor.png", lambda f: figures.step_figure(summary, rows, f, parameter_label))
+    for r in results:
+        if r.get("replay_html"):
+            level = folder / f"level_{r['level']:g}"
+            level.mkdir()
+            (level / "replay.html").write_text(r["replay_html"])
