@@ -17,7 +17,8 @@ import dataclasses
 import functools
 
 import numpy as np
-from pydrake.systems.framework import LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem, ValueProducer
 
 from biped_drake import model
 from biped_drake.passive import MeanPassiveInverse
@@ -51,7 +52,7 @@ def actuator_gains(flexor_moment, extensor_moment, p: ActuatorParams):
     return stiffness, damping
 
 
-def activation_terms(flexor_moment, extensor_moment, theta_ref, p: ActuatorParams):
+def activation_terms(*, flexor_moment, extensor_moment, theta_ref, p: ActuatorParams):
     """(M0, K, B): the joint moment is M = M0 - K·θ - B·ω, M0 = M_f - M_e + K·θ_ref.
 
     They depend on the activation alone, which holds still between block edges."""
@@ -59,9 +60,10 @@ def activation_terms(flexor_moment, extensor_moment, theta_ref, p: ActuatorParam
     return flexor_moment - extensor_moment + stiffness * theta_ref, stiffness, damping
 
 
-def actuator_moment(flexor_moment, extensor_moment, theta, omega, theta_ref, p: ActuatorParams):
+def actuator_moment(*, flexor_moment, extensor_moment, theta, omega, theta_ref, p: ActuatorParams):
     """The joint moment (N·m) of the flexor-extensor pair, given θ_ref (rad)."""
-    offset, stiffness, damping = activation_terms(flexor_moment, extensor_moment, theta_ref, p)
+    offset, stiffness, damping = activation_terms(flexor_moment=flexor_moment, extensor_moment=extensor_moment,
+                                                  theta_ref=theta_ref, p=p)
     return offset - stiffness * theta - damping * omega
 
 
@@ -86,7 +88,6 @@ class StiffnessFromMomentActuator(LeafSystem):
         super().__init__()
         self._params = params
         self._inverse = passive_inverse
-        self._memo = (None, None)
         n = len(params.joint_names)
         self._n = n
         self._nq = plant.num_positions()
@@ -102,25 +103,29 @@ class StiffnessFromMomentActuator(LeafSystem):
             self._calc_generalized_force,
             prerequisites_of_calc={self._activation_port.ticket(), self._state_port.ticket()},
         )
+        # The activation-dependent terms, recomputed only when the activation changes:
+        # the schedule's holds still for hundreds of steps between block edges.
+        self._terms_cache = self.DeclareCacheEntry(
+            "activation terms (M0, K, B)",
+            ValueProducer(allocate=lambda: AbstractValue.Make(None), calc=self._calc_activation_terms),
+            prerequisites_of_calc={self._activation_port.ticket()},
+        )
 
     @property
     def joint_names(self):
         return self._params.joint_names
 
-    def _activation_terms(self, activation):
-        """`activation_terms` of this activation, with θ_ref(M_net) solved."""
-        # A one-entry memo of a pure function: the schedule's activation holds still for
-        # hundreds of steps, so most calls repeat the last one. It changes no result.
-        key = activation.tobytes()
-        if key != self._memo[0]:
-            flexor, extensor = activation[: self._n], activation[self._n :]
-            # θ_ref balances the net moment with the passive one: P(θ_ref) = -(M_f - M_e).
-            theta_ref = self._inverse(extensor - flexor)
-            self._memo = (key, activation_terms(flexor, extensor, theta_ref, self._params))
-        return self._memo[1]
+    def _calc_activation_terms(self, context, value):
+        """`activation_terms` of the current activation, with θ_ref(M_net) solved."""
+        activation = self._activation_port.Eval(context)
+        flexor, extensor = activation[: self._n], activation[self._n :]
+        # θ_ref balances the net moment with the passive one: P(θ_ref) = -(M_f - M_e).
+        theta_ref = self._inverse(extensor - flexor)
+        value.set_value(activation_terms(flexor_moment=flexor, extensor_moment=extensor, theta_ref=theta_ref,
+                                         p=self._params))
 
     def _calc_generalized_force(self, context, output):
-        offset, stiffness, damping = self._activation_terms(self._activation_port.Eval(context))
+        offset, stiffness, damping = self._terms_cache.Eval(context)
         x = self._state_port.Eval(context)
         tau = np.zeros(self._nv)
         tau[self._v_index] = offset - stiffness * x[self._q_index] - damping * x[self._rate_index]

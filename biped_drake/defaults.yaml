@@ -5,7 +5,7 @@ duration: 10.0  # s
 plant:  # Drake's MultibodyPlantConfig
   # s; 200 Hz logs take every other step. With numerics.implicit_damping the 30 s walk's
   # stride is 1.332, 1.336, 1.322, 1.323, 1.305 m at 1, 2, 2.5, 3, 4 ms; without it the
-  # step must stay under 1.4 ms (stepping.py).
+  # step must stay under 1.4 ms (implicit_damping.py).
   time_step: 0.0025
   # SAP integrates joint damping implicitly, which implicit_damping needs (TAMSI does
   # not, and Drake deprecates it).
@@ -20,7 +20,7 @@ plant:  # Drake's MultibodyPlantConfig
   use_sampled_output_ports: false
 
 numerics:
-  implicit_damping: true  # stepping.py: stable explicit damping at any time step
+  implicit_damping: true  # implicit_damping.py: stable explicit damping at any time step
 
 contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm
   friction: 0.9

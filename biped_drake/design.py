@@ -33,6 +33,7 @@ import numpy as np
 from pydrake.common.yaml import yaml_load_typed
 
 from biped_drake import model
+from biped_drake.control import equilibrium_point_moments
 from biped_drake.config import ActuatorPattern, Block, ConfigError, Scenario, overlay_yaml, read_text
 from biped_drake.passive import MeanPassiveInverse, PassiveParams, mean_passive_moment
 
@@ -141,12 +142,11 @@ def stiffness_schedule(percent, cfg: DesignConfig):
 
 def block_moments(theta_ref, stiffness, c_f, c_e, passive: PassiveParams):
     """(M_f, M_e) in N·m for set-points θ_ref (rad) and stiffnesses K (N·m/rad)."""
-    m_net = -mean_passive_moment(theta_ref, passive)
-    m_f = (stiffness + c_e * m_net) / (c_f + c_e)
-    m_e = (stiffness - c_f * m_net) / (c_f + c_e)
-    if np.any(m_f < 0) or np.any(m_e < 0):
+    ep = equilibrium_point_moments(theta_ref=theta_ref, stiffness=stiffness, flexor_c=c_f, extensor_c=c_e,
+                                   passive=passive)
+    if np.any(ep.clamped):
         warnings.warn("a block needs a negative moment: clipped to 0 (raise its stiffness)", stacklevel=2)
-    return np.maximum(m_f, 0.0), np.maximum(m_e, 0.0)
+    return ep.flexor_moment, ep.extensor_moment
 
 
 def block_setpoints(m_f, m_e, c_f, c_e, passive: PassiveParams):

@@ -10,7 +10,7 @@ plant's `applied_generalized_force` port, whose values Drake's discrete solver t
 explicitly within each step. The implicit parts sit inside the plant: the joint position
 limits where the passive exponentials saturate, and with `numerics.implicit_damping` a
 joint damping D whose +D·ω third Adder input cancels it in continuous time
-(`stepping.py`).
+(`implicit_damping.py`).
 """
 
 import dataclasses
@@ -23,13 +23,13 @@ from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import Adder, MatrixGain, VectorLogSink
 
-from biped_drake import model, stepping
+from biped_drake import implicit_damping, model
 from biped_drake.activation import ActivationSchedule, block_table
 from biped_drake.actuators import ActuatorParams, StiffnessFromMomentActuator
 from biped_drake.config import ConfigError, Scenario
 from biped_drake.contact import FootContactForces, add_ground_and_contact
-from biped_drake.hat_control import HatGains, HatPdController
-from biped_drake.passive import MeanPassiveInverse, PassiveJointMoments, PassiveParams, joint_range
+from biped_drake.hat_control import HatPdController
+from biped_drake.passive import MeanPassiveInverse, PassiveJointMoments, PassiveParams
 
 # Log name -> (system, output port): the signals that log.npz holds besides the state.
 LOGGED_OUTPUTS = {
@@ -58,7 +58,7 @@ class WalkingDiagram:
 
 def make_plant(scenario: Scenario, builder, joint_damping=None):
     """The body, the ground and contact in a finalized discrete plant; joint_damping:
-    {joint: N·m·s/rad} for the plant's joints (see `stepping.py`)."""
+    {joint: N·m·s/rad} for the plant's joints (see `implicit_damping.py`)."""
     # SceneGraph's default resolution hint would enrol the ground half space in deformable
     # contact, which Drake then warns it cannot do; every geometry that needs a hint sets it.
     scene_graph_config = SceneGraphConfig()
@@ -67,7 +67,7 @@ def make_plant(scenario: Scenario, builder, joint_damping=None):
     instance = model.add_biped(plant)
     add_ground_and_contact(plant, scene_graph, instance, scenario.contact, scenario.plant.contact_model)
     passive = PassiveParams.from_config(scenario.passive)
-    lower, upper = joint_range(passive)
+    lower, upper = passive.saturation_angles
     for name, lo, hi in zip(passive.joint_names, lower, upper):
         plant.GetJointByName(name).set_position_limits([lo], [hi])
     for name, damping in (joint_damping or {}).items():
@@ -108,13 +108,13 @@ def actuated_joints(scenario: Scenario):
 
 def connect_joint_moments(builder, plant, sources, damping):
     """The one explicit summation: the generalized-force output ports `sources`, plus
-    +D·ω for the plant's joint damping `damping` (stepping.py), into one Adder that feeds
+    +D·ω for the plant's joint damping `damping` (implicit_damping.py), into one Adder that feeds
     the plant's applied_generalized_force."""
     adder = builder.AddSystem(Adder(len(sources) + bool(damping), plant.num_velocities()))
     for i, source in enumerate(sources):
         builder.Connect(source, adder.get_input_port(i))
     if damping:
-        compensation = builder.AddSystem(MatrixGain(stepping.compensation_gain(plant, damping)))
+        compensation = builder.AddSystem(MatrixGain(implicit_damping.compensation_gain(plant, damping)))
         builder.Connect(plant.get_state_output_port(), compensation.get_input_port())
         builder.Connect(compensation.get_output_port(), adder.get_input_port(len(sources)))
     builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
@@ -147,7 +147,7 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
     actuator_params = _actuator_params(scenario, joints)
     damping = {}
     if scenario.numerics.implicit_damping:
-        damping = stepping.worst_explicit_damping(
+        damping = implicit_damping.worst_explicit_damping(
             PassiveParams.from_config(scenario.passive), actuator_params, table.levels
         )
     plant, scene_graph, passive_params = make_plant(scenario, builder, damping)
@@ -166,7 +166,7 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
     y_ref = plant.CalcCenterOfMassPositionInWorld(context0)[1]
     hat = builder.AddSystem(
         HatPdController(
-            plant, HatGains.from_config(scenario.hat_controller), scenario.hat_controller.reference_rpy, y_ref
+            plant, scenario.hat_controller, y_ref
         )
     )
     feet = builder.AddSystem(FootContactForces(plant))

@@ -7,7 +7,6 @@ F_x = -k_v (v_x - v_ref); the forward position is free and there is no vertical 
 so the legs carry the whole weight.
 """
 
-import dataclasses
 import math
 
 import numpy as np
@@ -17,19 +16,7 @@ from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.framework import LeafSystem
 
-
-@dataclasses.dataclass(frozen=True)
-class HatGains:
-    rotation_kp: float  # N·m/rad
-    rotation_kd: float  # N·m·s/rad
-    lateral_kp: float  # N/m
-    lateral_kd: float  # N·s/m
-    forward_kv: float  # N·s/m
-    forward_v_ref: float  # m/s
-
-    @staticmethod
-    def from_config(c):
-        return HatGains(c.rotation_kp, c.rotation_kd, c.lateral_kp, c.lateral_kd, c.forward_kv, c.forward_v_ref)
+from biped_drake.config import HatControllerConfig
 
 
 def rotation_vector(R):
@@ -42,7 +29,7 @@ def rotation_vector(R):
     return scale * (r21 - r12), scale * (r02 - r20), scale * (r10 - r01)
 
 
-def hat_wrench(R_error, w_WH, p_WCm, v_WCm, y_ref, gains: HatGains):
+def hat_wrench(*, R_error, w_WH, p_WCm, v_WCm, y_ref, gains: HatControllerConfig):
     """[moment; force] in world (N·m, N) on the HAT, both applied at the centre of mass.
 
     R_error = R_WH·R_WRefᵀ: the HAT's orientation relative to its reference, in world;
@@ -80,11 +67,11 @@ class HatPdController(LeafSystem):
     then force xyz (N), in world.
     """
 
-    def __init__(self, plant, gains: HatGains, reference_rpy, y_ref):
+    def __init__(self, plant, gains: HatControllerConfig, y_ref):
         super().__init__()
         self._plant = plant
         self._gains = gains
-        self._R_RefW = RollPitchYaw(reference_rpy).ToRotationMatrix().inverse()
+        self._R_RefW = RollPitchYaw(gains.reference_rpy).ToRotationMatrix().inverse()
         self._y_ref = float(y_ref)
         self._hat = plant.GetBodyByName("hat")
         # A scratch plant context, overwritten from the input at every evaluation (it
@@ -115,7 +102,8 @@ class HatPdController(LeafSystem):
         applied = ExternallyAppliedSpatialForce()
         applied.body_index = self._hat.index()
         applied.p_BoBq_B = X_WH.inverse().multiply(p_WCm)  # the centre of mass, in the HAT frame
-        applied.F_Bq_W = SpatialForce(hat_wrench(R_error, w_WH, p_WCm, v_WCm, self._y_ref, self._gains))
+        applied.F_Bq_W = SpatialForce(hat_wrench(R_error=R_error, w_WH=w_WH, p_WCm=p_WCm, v_WCm=v_WCm,
+                                                    y_ref=self._y_ref, gains=self._gains))
         output.set_value([applied])
 
     def _calc_wrench(self, context, output):

@@ -105,11 +105,6 @@ def passive_moment(theta, omega, p: PassiveParams):
     return t1 - t2 - sh * (t1 + t2)
 
 
-def joint_range(p: PassiveParams):
-    """(lower, upper) angles (rad) where the exponentials reach the cap."""
-    return p.saturation_angles
-
-
 def max_band_damping(p: PassiveParams):
     """The largest dM/dω inside the velocity band (N·m·s/rad), at the cap."""
     return p.hysteresis_fraction * p.moment_cap / p.velocity_band
@@ -129,7 +124,7 @@ class MeanPassiveInverse:
 
     def __init__(self, p: PassiveParams):
         self._p = p
-        self._lower, self._upper = joint_range(p)
+        self._lower, self._upper = p.saturation_angles
         self._log_a1, self._log_a2 = np.log(p.a1), np.log(p.a2)
         # The root for M = 0, where the two logarithms (linear in θ) cross.
         self._theta0 = (self._log_a1 - self._log_a2 + p.k1 * p.theta1 - p.k2 * p.theta2) / (p.k1 - p.k2)

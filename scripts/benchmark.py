@@ -25,7 +25,7 @@ from pathlib import Path
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from biped_drake import stepping
+from biped_drake import implicit_damping
 from biped_drake.config import load_scenario
 from biped_drake.diagram import build_diagram, connect_joint_moments, initial_state, make_plant
 from biped_drake.passive import PassiveJointMoments, PassiveParams
@@ -34,7 +34,7 @@ from biped_drake.passive import PassiveJointMoments, PassiveParams
 def passive_only(scenario):
     builder = DiagramBuilder()
     params = PassiveParams.from_config(scenario.passive)
-    damping = stepping.worst_explicit_damping(params) if scenario.numerics.implicit_damping else {}
+    damping = implicit_damping.worst_explicit_damping(params) if scenario.numerics.implicit_damping else {}
     plant, _, params = make_plant(scenario, builder, damping)
     passive = builder.AddSystem(PassiveJointMoments(plant, params))
     builder.Connect(plant.get_state_output_port(), passive.GetInputPort("state"))

@@ -112,7 +112,7 @@ def text():
 
     if s.numerics.implicit_damping:
         walking = build_diagram(s).plant
-        out += ["## Implicit joint damping (numerics, `biped_drake/stepping.py`)", "",
+        out += ["## Implicit joint damping (numerics, `biped_drake/implicit_damping.py`)", "",
                 "D inside the plant, cancelled by +D·ω in the applied moments: the worst explicit damping "
                 "of the joint's actuators over the schedule plus the passive band's.", "",
                 _row("joint", "D", "unit"), _row("---", "---", "---")]

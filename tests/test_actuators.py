@@ -29,15 +29,18 @@ def test_gains_by_hand(setup):
 def test_zero_activation_gives_zero_moment(setup):
     _, ap, _ = setup
     z = np.zeros(2)
-    assert np.all(actuators.actuator_moment(z, z, np.array([0.3, -0.2]), np.array([1.0, -1.0]), z, ap) == 0)
+    assert np.all(actuators.actuator_moment(flexor_moment=z, extensor_moment=z, theta=np.array([0.3, -0.2]),
+                                            omega=np.array([1.0, -1.0]), theta_ref=z, p=ap) == 0)
 
 
 def test_damping_opposes_velocity(setup):
     _, ap, _ = setup
     m = np.array([30.0, 30.0])
     theta = np.zeros(2)
-    still = actuators.actuator_moment(m, m, theta, np.zeros(2), theta, ap)
-    moving = actuators.actuator_moment(m, m, theta, np.array([1.0, -1.0]), theta, ap)
+    still = actuators.actuator_moment(flexor_moment=m, extensor_moment=m, theta=theta, omega=np.zeros(2),
+                                      theta_ref=theta, p=ap)
+    moving = actuators.actuator_moment(flexor_moment=m, extensor_moment=m, theta=theta, omega=np.array([1.0, -1.0]),
+                                       theta_ref=theta, p=ap)
     assert moving[0] < still[0] and moving[1] > still[1]
 
 
@@ -47,7 +50,8 @@ def test_reference_angle_balances_passive(setup):
     theta_ref = inverse(m_e - m_f)
     np.testing.assert_allclose(passive.mean_passive_moment(theta_ref, pp), -(m_f - m_e), atol=1e-9)
     # At θ_ref and rest the joint is in equilibrium with its passive moment.
-    total = actuators.actuator_moment(m_f, m_e, theta_ref, np.zeros(2), theta_ref, ap) + passive.mean_passive_moment(
+    total = actuators.actuator_moment(flexor_moment=m_f, extensor_moment=m_e, theta=theta_ref, omega=np.zeros(2),
+                                      theta_ref=theta_ref, p=ap) + passive.mean_passive_moment(
         theta_ref, pp
     )
     np.testing.assert_allclose(total, 0.0, atol=1e-9)
@@ -60,8 +64,7 @@ def test_leaf_system(plant, setup):
     assert system.GetInputPort("activation").size() == 4
     m_f, m_e = np.array([12.0, 3.0]), np.array([10.0, 9.0])
     system.GetInputPort("activation").FixValue(context, np.concatenate([m_f, m_e]))
-    x = np.zeros(39)
-    x[0] = 1.0
+    x = plant.GetPositionsAndVelocities(plant.CreateDefaultContext())  # standing straight, at rest
     system.GetInputPort("state").FixValue(context, x)
     tau = system.GetOutputPort("generalized_force").Eval(context)
     theta_ref = inverse(m_e - m_f)
@@ -72,21 +75,21 @@ def test_leaf_system(plant, setup):
 
 
 def test_leaf_system_follows_a_changing_activation(plant, setup):
-    """The system memoizes the activation's terms: a new activation must not reuse them."""
+    """The system caches the activation's terms: a new activation must not reuse them."""
     _, ap, inverse = setup
     system = StiffnessFromMomentActuator(plant, ap, inverse)
     context = system.CreateDefaultContext()
-    x = np.zeros(39)
-    x[0] = 1.0
+    x = plant.GetPositionsAndVelocities(plant.CreateDefaultContext())
     idx = [plant.GetJointByName(j).velocity_start() for j in JOINTS]
     q_idx = [plant.GetJointByName(j).position_start() for j in JOINTS]
+    rate_idx = [plant.num_positions() + i for i in idx]  # v follows the positions in [q; v]
     x[q_idx] = [0.2, -0.1]
-    x[[20 + i for i in idx]] = [0.5, -1.5]  # v follows the 20 positions
+    x[rate_idx] = [0.5, -1.5]
     system.GetInputPort("state").FixValue(context, x)
     for m_f, m_e in [([12.0, 3.0], [10.0, 9.0]), ([0.0, 40.0], [25.0, 0.0]), ([12.0, 3.0], [10.0, 9.0])]:
         m_f, m_e = np.array(m_f), np.array(m_e)
         system.GetInputPort("activation").FixValue(context, np.concatenate([m_f, m_e]))
         tau = system.GetOutputPort("generalized_force").Eval(context)
         k, b = actuators.actuator_gains(m_f, m_e, ap)
-        expected = m_f - m_e + k * (inverse(m_e - m_f) - x[q_idx]) - b * x[[20 + i for i in idx]]
+        expected = m_f - m_e + k * (inverse(m_e - m_f) - x[q_idx]) - b * x[rate_idx]
         np.testing.assert_allclose(tau[idx], expected, rtol=1e-12)

@@ -76,3 +76,26 @@ def test_hydroelastic_feet_carry_the_weight(scenario, compliant_side):
     weight = 75.0 * 9.81
     total_z = log["right_foot_force"][-20:, 2] + log["left_foot_force"][-20:, 2]
     assert np.all(total_z > 0.3 * weight) and np.all(np.isfinite(log["q"]))
+
+
+def test_foot_contact_forces_carry_the_weight_on_the_right_foot(scenario, plant):
+    """FootContactForces: the vertical foot forces average the body weight over a gait
+    cycle (no vertical HAT force, the centre of mass returns to its height), they push
+    up, and each foot's force is its own (the right one is unloaded in its swing)."""
+    import dataclasses
+
+    from biped_drake import run
+    from biped_drake.contact import FootContactForces
+
+    system = FootContactForces(plant)
+    assert system.GetInputPort("contact_results") and system.GetOutputPort("foot_forces").size() == 6
+    log = run.simulate(dataclasses.replace(scenario, duration=4.0)).log
+    t = log["t"]
+    period = scenario.actuation.period
+    cycle = (t >= period) & (t < 2 * period)  # the second cycle, past the start transient
+    right, left = log["right_foot_force"][:, 2], log["left_foot_force"][:, 2]
+    weight = plant.CalcTotalMass(plant.CreateDefaultContext()) * 9.81
+    assert np.mean(right[cycle] + left[cycle]) == pytest.approx(weight, rel=0.03)
+    assert min(right.min(), left.min()) > -1e-9  # the ground pushes, never pulls
+    swing = (t >= period + 0.75 * period) & (t < period + 0.95 * period)  # right swing, before its strike
+    assert np.all(right[swing] < 1e-6) and np.mean(left[swing]) > 0.8 * weight

@@ -1,16 +1,21 @@
+import dataclasses
+
 import numpy as np
 import pytest
 from pydrake.math import RollPitchYaw
 
-from biped_drake.hat_control import HatGains, HatPdController, hat_wrench, rotation_vector
+from biped_drake.config import HatControllerConfig
+from biped_drake.hat_control import HatPdController, hat_wrench, rotation_vector
 
-GAINS = HatGains(rotation_kp=1000, rotation_kd=100, lateral_kp=1000, lateral_kd=200, forward_kv=100, forward_v_ref=0.3)
+GAINS = HatControllerConfig(rotation_kp=1000, rotation_kd=100, lateral_kp=1000, lateral_kd=200, forward_kv=100,
+                            forward_v_ref=0.3, reference_rpy=[0.0, 0.0, 0.0])
 I3 = np.eye(3)
 
 
 def wrench(rpy=(0, 0, 0), w=(0, 0, 0), p=(0, 0, 1), v=(0.3, 0, 0)):
     R = RollPitchYaw(rpy).ToRotationMatrix().matrix()
-    w = hat_wrench(R, np.array(w, float), np.array(p, float), np.array(v, float), 0.0, GAINS)
+    w = hat_wrench(R_error=R, w_WH=np.array(w, float), p_WCm=np.array(p, float), v_WCm=np.array(v, float), y_ref=0.0,
+                   gains=GAINS)
     return w[:3], w[3:]
 
 
@@ -49,7 +54,7 @@ def test_rotation_vector():
 
 
 def test_leaf_system_applies_at_centre_of_mass(plant):
-    system = HatPdController(plant, GAINS, [0, 0, 0], y_ref=0.0)
+    system = HatPdController(plant, GAINS, y_ref=0.0)
     context = system.CreateDefaultContext()
     pc = plant.CreateDefaultContext()
     plant.SetVelocities(pc, np.r_[0, 0, 0, 1.3, 0, 0, np.zeros(13)])  # pelvis forward at 1.3 m/s
@@ -65,7 +70,7 @@ def test_leaf_system_applies_at_centre_of_mass(plant):
 
 def test_leaf_system_turns_toward_its_reference(plant):
     """An upright HAT with a reference pitched 0.2 rad forward is pushed to pitch forward."""
-    system = HatPdController(plant, GAINS, [0, 0.2, 0], y_ref=0.0)
+    system = HatPdController(plant, dataclasses.replace(GAINS, reference_rpy=[0, 0.2, 0]), y_ref=0.0)
     context = system.CreateDefaultContext()
     pc = plant.CreateDefaultContext()
     np.testing.assert_allclose(plant.GetBodyByName("hat").EvalPoseInWorld(pc).rotation().matrix(), I3, atol=1e-12)

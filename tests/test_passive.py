@@ -53,7 +53,7 @@ def test_band_blends_continuously_and_dissipates(params):
 
 
 def test_cap_and_joint_range(params):
-    lower, upper = passive.joint_range(params)
+    lower, upper = params.saturation_angles
     cap = params.moment_cap
     np.testing.assert_allclose(passive.mean_passive_moment(lower - 0.3, params), passive.mean_passive_moment(lower, params))
     assert np.all(passive.mean_passive_moment(lower, params) == pytest.approx(cap, rel=0.05))
@@ -72,14 +72,14 @@ def test_inverse_round_trips(params, moment):
 
 def test_inverse_clamps_beyond_range(params):
     inverse = passive.MeanPassiveInverse(params)
-    lower, upper = passive.joint_range(params)
+    lower, upper = params.saturation_angles
     np.testing.assert_allclose(inverse(np.full(13, 1e4)), lower)
     np.testing.assert_allclose(inverse(np.full(13, -1e4)), upper)
 
 
 def test_explicit_stiffness_is_stable(plant, params, scenario):
     """h²·K/J_eff < 4 for the capped exponentials' stiffness at the default step (their
-    band damping is integrated implicitly: tests/test_stepping.py)."""
+    band damping is integrated implicitly: tests/test_implicit_damping.py)."""
     h = scenario.plant.time_step
     j_eff = model.effective_inertia(plant, plant.CreateDefaultContext(), params.joint_names)
     k_max = np.maximum(params.k1, -params.k2) * params.moment_cap

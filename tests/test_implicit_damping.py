@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from biped_drake import model, stepping
+from biped_drake import implicit_damping, model
 from biped_drake.actuators import ActuatorParams
 from biped_drake.config import ConfigError, load_scenario, load_scenario_text
 from biped_drake.diagram import build_diagram
@@ -15,7 +15,7 @@ def test_worst_explicit_damping_by_hand(scenario):
     passive = PassiveParams.from_config(scenario.passive)
     actuator = ActuatorParams(JOINTS, np.array([4.0, 6.0]), np.array([5.0, 3.0]), np.array([0.4, 0.02]), 0.2)
     rows = [[10.0, 0.0, 20.0, 5.0], [0.0, 40.0, 0.0, 0.0]]
-    damping = stepping.worst_explicit_damping(passive, actuator, rows)
+    damping = implicit_damping.worst_explicit_damping(passive, actuator, rows)
     band = 0.1 * 100.0 / 0.5  # h·cap/ω_band, the band's slope at the cap
     assert max_band_damping(passive) == pytest.approx(band)
     # Knee: 2ζ√(c·J0·M) summed over both actuators of the first row; ankle: the second row.
@@ -28,7 +28,7 @@ def test_worst_explicit_damping_by_hand(scenario):
 
 
 def test_compensation_gain_reads_each_joint_rate(plant):
-    gain = stepping.compensation_gain(plant, {"right_knee": 3.0, "lumbar_extension": 7.0})
+    gain = implicit_damping.compensation_gain(plant, {"right_knee": 3.0, "lumbar_extension": 7.0})
     nq, nv = plant.num_positions(), plant.num_velocities()
     assert gain.shape == (nv, nq + nv)
     knee = plant.GetJointByName("right_knee").velocity_start()

@@ -1,0 +1,145 @@
+"""The controller API: what a walking controller is given and how it speaks to the body.
+
+A controller is a LeafSystem with an output port `activation` (the flexor then the
+extensor moments of every actuated DOF, N·m, >= 0) and any of the optional inputs in
+`CONTROLLER_INPUTS`, which the builder connects by name. It is built by a factory
+`factory(plant, scenario, **params)` that receives the finalized plant, so it looks its
+indices up by name (`StateView`, `ActivationView`), never by counting. A factory is
+named in the scenario (`controller.factory`) as "package.module:function" or by the
+short name of a shipped controller (`SHIPPED`), so sweeps and Dask workers rebuild it
+from YAML.
+
+`equilibrium_point_moments` turns a set-point and a stiffness per joint into the two
+moments of the paper's actuator, so a controller can command joint terms.
+"""
+
+import dataclasses
+import importlib
+
+import numpy as np
+from pydrake.common.containers import namedview
+
+from biped_drake.config import ConfigError
+from biped_drake.passive import PassiveParams, mean_passive_moment
+
+# Shipped controllers by short name (biped_drake/controllers/).
+SHIPPED = {}
+
+# Optional controller inputs -> what the builder connects to them.
+CONTROLLER_INPUTS = {
+    "state": "the plant's [q; v] (StateView names its entries)",
+    "feedforward_activation": "the open-loop schedule's activation (ActivationView names it)",
+    "contact": "GaitPhaseEstimator: each foot in contact (1) or not (0), right then left",
+    "phase": "GaitPhaseEstimator: % of each leg's current cycle",
+    "heel_strikes": "GaitPhaseEstimator: heel strikes counted per leg",
+    "last_heel_strike_time": "GaitPhaseEstimator: s",
+    "last_toe_off_time": "GaitPhaseEstimator: s",
+    "stride_length": "GaitPhaseEstimator: each leg's last stride, m",
+    "step_length": "GaitPhaseEstimator: each leg's last step, m",
+    "cycle_time": "GaitPhaseEstimator: each leg's last cycle time, s",
+}
+
+
+def state_view(plant):
+    """A namedview class over the plant's [q; v], by the plant's own coordinate names
+    (`right_knee_q`, `right_knee_w`, `pelvis_z`, `pelvis_vx`, ...):
+
+        StateView = state_view(plant)
+        x = StateView(state_port.Eval(context))
+        x.right_knee_q, x.pelvis_vx
+    """
+    names = plant.GetPositionNames(add_model_instance_prefix=False) + plant.GetVelocityNames(
+        add_model_instance_prefix=False)
+    return namedview("StateView", names)
+
+
+def activation_view(joint_names):
+    """A namedview class over an activation vector: `right_knee_flexor`, ..., then
+    `right_knee_extensor`, ... in `joint_names` order (diagram.actuated_joints)."""
+    return namedview("ActivationView", [f"{j}_flexor" for j in joint_names] + [f"{j}_extensor" for j in joint_names])
+
+
+@dataclasses.dataclass(frozen=True)
+class EquilibriumPoint:
+    flexor_moment: np.ndarray  # N·m
+    extensor_moment: np.ndarray  # N·m
+    clamped: np.ndarray  # bool: the stiffness was too low to hold the set-point; a moment was cut to 0
+
+
+def equilibrium_point_moments(*, theta_ref, stiffness, flexor_c, extensor_c, passive: PassiveParams):
+    """The flexor and extensor moments that set each joint's stiffness to `stiffness`
+    (N·m/rad) and its reference angle to `theta_ref` (rad), from
+
+        M_f - M_e = -P_mean(θ_ref),   c_f·M_f + c_e·M_e = K,   M_f, M_e >= 0.
+
+    Where K is too low for the net moment the set-point needs (K < c·|M_net| on the
+    loaded side), the negative moment is clamped to 0 and `clamped` says so: the
+    actuator then pulls toward a set-point short of θ_ref.
+    """
+    theta_ref, stiffness = np.asarray(theta_ref, float), np.asarray(stiffness, float)
+    if np.any(stiffness < 0) or not np.all(np.isfinite(stiffness)):
+        raise ValueError(f"stiffness must be finite and >= 0 N·m/rad, got {stiffness}")
+    m_net = -mean_passive_moment(theta_ref, passive)
+    total = flexor_c + extensor_c
+    m_f = (stiffness + extensor_c * m_net) / total
+    m_e = (stiffness - flexor_c * m_net) / total
+    clamped = (m_f < 0) | (m_e < 0)
+    return EquilibriumPoint(np.maximum(m_f, 0.0), np.maximum(m_e, 0.0), clamped)
+
+
+def resolve_factory(name):
+    """The factory function named `name`: a shipped short name or "package.module:function"."""
+    if name in SHIPPED:
+        name = SHIPPED[name]
+    module_name, sep, function_name = name.partition(":")
+    if not sep or not module_name or not function_name:
+        known = ", ".join(sorted(SHIPPED)) or "none"
+        raise ConfigError(f"controller {name!r}: give package.module:function or a shipped name ({known})")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as e:
+        raise ConfigError(f"controller {name!r}: cannot import {module_name!r} ({e})") from None
+    function = getattr(module, function_name, None)
+    if not callable(function):
+        raise ConfigError(f"controller {name!r}: {module_name} has no function {function_name!r}")
+    return function
+
+
+def build_controller(controller, plant, scenario):
+    """The controller System from a System, a factory(plant, scenario), or None (the
+    scenario's `controller` section; None if it names no factory)."""
+    from pydrake.systems.framework import System
+
+    if isinstance(controller, System):
+        return controller
+    params = {}
+    if controller is None:
+        if not scenario.controller.factory:
+            return None
+        controller, params = resolve_factory(scenario.controller.factory), scenario.controller.params
+    name = getattr(controller, "__name__", repr(controller))
+    try:
+        system = controller(plant, scenario, **params)
+    except (ConfigError, KeyboardInterrupt):
+        raise
+    except Exception as e:
+        raise ConfigError(f"controller factory {name} failed: {type(e).__name__}: {e}") from None
+    if not isinstance(system, System):
+        raise ConfigError(f"controller factory {name} returned {type(system).__name__}, not a Drake System")
+    return system
+
+
+def check_ports(controller, sizes):
+    """Raises ConfigError for a controller input the builder does not know, or any port
+    of the wrong size. `sizes`: {port name: size} of `activation` and every known input."""
+    if not controller.HasOutputPort("activation"):
+        raise ConfigError("controller has no output port 'activation'")
+    ports = [controller.GetOutputPort("activation")]
+    ports += [controller.get_input_port(i) for i in range(controller.num_input_ports())]
+    for port in ports:
+        name = port.get_name()
+        if name not in sizes:
+            raise ConfigError(f"controller input {name!r} is not one the builder connects; known: "
+                              f"{', '.join(CONTROLLER_INPUTS)}")
+        if port.size() != sizes[name]:
+            raise ConfigError(f"controller port {name!r} has {port.size()} entries, needs {sizes[name]}")
