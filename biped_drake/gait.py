@@ -1,35 +1,36 @@
 """Gait analysis: pure functions over the run's log.
 
 Events come from the vertical foot contact force with hysteresis thresholds (a strike
-when it rises above `on_N` after having been below `off_N`); cycles run from one right
-heel strike to the next. Lengths are in m, times in s, angles in degrees.
+when it rises above `on_N` after having been below `off_N`), by `gait_phase`'s definitions,
+which the GaitPhaseEstimator applies while the walk runs; cycles run from one right heel
+strike to the next. Lengths are in m, times in s, angles in degrees.
 """
 
 import numpy as np
 
+from biped_drake.gait_phase import ContactThresholds, contact_update
 
-def contact_events(force_z, on_N=20.0, off_N=5.0):
-    """(strikes, offs): sample indices where the foot lands and leaves the ground."""
-    strikes, offs = [], []
-    loaded = force_z[0] > on_N
-    for i, f in enumerate(force_z):
-        if not loaded and f > on_N:
-            loaded = True
-            strikes.append(i)
-        elif loaded and f < off_N:
-            loaded = False
-            offs.append(i)
-    return np.array(strikes, dtype=int), np.array(offs, dtype=int)
+_THRESHOLDS = ContactThresholds()
 
 
-def in_contact(force_z, on_N=20.0, off_N=5.0):
-    """Boolean per sample: the foot is loaded (with the same hysteresis)."""
+def in_contact(force_z, on_N=_THRESHOLDS.on_N, off_N=_THRESHOLDS.off_N):
+    """Boolean per sample: the foot is loaded (`gait_phase.contact_update`'s hysteresis;
+    the first sample sets the starting state)."""
+    thresholds = ContactThresholds(on_N=on_N, off_N=off_N)
     contact = np.zeros(len(force_z), dtype=bool)
-    loaded = force_z[0] > on_N
+    loaded = contact_update(False, force_z[0], thresholds)
     for i, f in enumerate(force_z):
-        loaded = f > on_N or (loaded and f >= off_N)
+        loaded = contact_update(loaded, f, thresholds)
         contact[i] = loaded
     return contact
+
+
+def contact_events(force_z, on_N=_THRESHOLDS.on_N, off_N=_THRESHOLDS.off_N):
+    """(strikes, offs): sample indices where the foot lands and leaves the ground (where
+    `in_contact` rises and falls; never at the first sample)."""
+    contact = in_contact(force_z, on_N, off_N).astype(int)
+    change = np.diff(contact, prepend=contact[:1])
+    return np.flatnonzero(change > 0), np.flatnonzero(change < 0)
 
 
 def strides(t, strikes, heel_x, skip=0):
