@@ -12,6 +12,14 @@ The one definition of the events, shared with the offline analysis (`gait.py`):
   the other foot's (m).
 
 Every per-foot quantity is a pair ordered as `model.FOOT_NAMES`: right, then left.
+
+The events depend on the sampling: a touch or a lift that lasts one plant step counts. In
+the default 10 s walk sampled at its 2.5 ms step (measured when this was written), the
+right swing foot's toe scuffs the floor for one step every other stride and the left
+stance foot lifts for a step or two after some strikes; each is a strike by this
+definition (7 of 18 strikes), and a 5 ms log sees some of them. With `update_period`
+equal to the log's period the GaitPhaseEstimator samples what the log samples, and then
+agrees with `gait.py` on the log sample for sample.
 """
 
 import dataclasses
@@ -224,6 +232,8 @@ class GaitPhaseEstimator(LeafSystem):
         # carries nothing from one update to the next).
         self._plant_context = plant.CreateDefaultContext()
         self._forces_port = self.DeclareVectorInputPort("foot_forces", 3 * len(self._feet))
+        # Each foot's xyz in turn: where its vertical component sits in foot_forces.
+        self._fz_indices = [3 * k + _Z for k in range(len(self._feet))]
         nx = plant.num_positions() + plant.num_velocities()
         self._state_port = self.DeclareVectorInputPort("state", nx)
 
@@ -247,19 +257,19 @@ class GaitPhaseEstimator(LeafSystem):
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
         self.DeclarePeriodicDiscreteUpdateEvent(update_period, 0.0, self._update)
 
-    def _force_z(self, context):
-        return self._forces_port.Eval(context).reshape(len(self._feet), 3)[:, _Z]
-
     def _initialize(self, context, discrete_state):
-        loaded = contact_update(False, self._force_z(context), self._thresholds)
+        forces = self._forces_port.Eval(context)
+        loaded = contact_update(False, forces[self._fz_indices], self._thresholds)
         discrete_state.set_value(self._groups["contact"], loaded.astype(float))
         return EventStatus.Succeeded()
 
     def _update(self, context, discrete_state):
-        # On entry discrete_state holds the current values: with no contact change, they stay.
-        was = context.get_discrete_state(self._groups["contact"]).get_value() > 0.5
-        loaded = contact_update(was, self._force_z(context), self._thresholds)
-        if np.array_equal(loaded, was):
+        # This runs at every update: Python scalars, as numpy calls on 2-vectors cost more.
+        was = [w > 0.5 for w in context.get_discrete_state().get_value(self._groups["contact"]).tolist()]
+        forces = self._forces_port.Eval(context).tolist()
+        loaded = [contact_update(w, forces[i], self._thresholds) for w, i in zip(was, self._fz_indices)]
+        if loaded == was:
+            # discrete_state holds the current values on entry: they stay.
             return EventStatus.DidNothing()
         # A contact change (a few per second): only now are the ankles computed.
         plant, ctx = self._plant, self._plant_context
