@@ -1,6 +1,8 @@
 """The one builder: a scenario -> the walking model as a Drake systems diagram.
 
-    ActivationSchedule (or a user controller) --activation--> StiffnessFromMomentActuator
+    ActivationSchedule --activation--> StiffnessFromMomentActuator, or through a controller:
+    ActivationSchedule --feedforward_activation--> controller --activation--> actuator
+    FootContactForces --foot_forces--> GaitPhaseEstimator --contact, phase, ...--> controller
     plant state --> every system's "state" input
     StiffnessFromMomentActuator + PassiveJointMoments (+ D·ω) --Adder--> plant applied_generalized_force
     HatPdController --spatial_forces--> plant applied_spatial_force
@@ -20,14 +22,15 @@ from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, SceneGr
 from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialVelocity
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
-from pydrake.systems.framework import DiagramBuilder, LeafSystem
+from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder, MatrixGain, VectorLogSink
 
-from biped_drake import implicit_damping, model
+from biped_drake import control, implicit_damping, model
 from biped_drake.activation import ActivationSchedule, block_table
 from biped_drake.actuators import ActuatorParams, StiffnessFromMomentActuator
 from biped_drake.config import ConfigError, Scenario
 from biped_drake.contact import FootContactForces, add_ground_and_contact
+from biped_drake.gait_phase import GaitPhaseEstimator
 from biped_drake.hat_control import HatPdController
 from biped_drake.passive import MeanPassiveInverse, PassiveJointMoments, PassiveParams
 
@@ -46,11 +49,13 @@ class WalkingDiagram:
     diagram: object
     plant: MultibodyPlant
     scene_graph: object
-    controller: LeafSystem
+    schedule: ActivationSchedule
+    controller: object  # the System that drives the actuator: the schedule, or the user's controller
     actuator: StiffnessFromMomentActuator
     passive: PassiveJointMoments
     hat_controller: HatPdController
     foot_forces: FootContactForces
+    gait_phase: GaitPhaseEstimator
     state_logger: VectorLogSink
     loggers: dict  # log name -> VectorLogSink
     initial_state: np.ndarray  # the plant's [q; v] at t = 0
@@ -137,10 +142,17 @@ def _actuator_params(scenario: Scenario, joints):
     )
 
 
-def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=None) -> WalkingDiagram:
-    """Wires the plant and the four systems. `controller`, if given, replaces the
-    ActivationSchedule: a LeafSystem with input "state" and output "activation" of the
-    same size (flexors then extensors of `actuated_joints(scenario)`, N·m)."""
+def build_diagram(scenario: Scenario, controller=None, meshcat=None) -> WalkingDiagram:
+    """Wires the plant, the ActivationSchedule, the StiffnessFromMomentActuator, the
+    PassiveJointMoments, the HatPdController, the FootContactForces sensor and the
+    GaitPhaseEstimator, with VectorLogSinks on every logged signal.
+
+    controller: a System, a factory `factory(plant, scenario)` called with the finalized
+    plant, or None for the scenario's `controller` section (control.build_controller).
+    A controller drives the actuator through its `activation` output in place of the
+    schedule; its inputs named in `control.CONTROLLER_INPUTS` are connected (the
+    schedule's output as `feedforward_activation`, the estimator's outputs by name).
+    """
     builder = DiagramBuilder()
     joints = actuated_joints(scenario)
     table = block_table(scenario.actuation, joints)
@@ -153,37 +165,47 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
     plant, scene_graph, passive_params = make_plant(scenario, builder, damping)
     x0, context0 = initial_state(plant, scenario)
 
-    if controller is None:
-        controller = ActivationSchedule(plant, table)
-    expected = 2 * len(joints)
-    if controller.GetOutputPort("activation").size() != expected:
-        raise ConfigError(f"controller's activation output must have {expected} entries (2 per actuated DOF)")
-    builder.AddSystem(controller)
+    state = plant.get_state_output_port()
+    schedule = builder.AddSystem(ActivationSchedule(plant, table))
+    feet = builder.AddSystem(FootContactForces(plant))
+    builder.Connect(plant.get_contact_results_output_port(), feet.GetInputPort("contact_results"))
+    # Updated at the log's rate, the estimator sees the samples the offline analysis sees.
+    gait_phase = builder.AddSystem(GaitPhaseEstimator(plant, nominal_cycle_time=scenario.actuation.period,
+                                                      update_period=1.0 / scenario.log.sample_rate))
+    builder.Connect(feet.GetOutputPort("foot_forces"), gait_phase.GetInputPort("foot_forces"))
+    builder.Connect(state, gait_phase.GetInputPort("state"))
+    sources = {"state": state, "feedforward_activation": schedule.GetOutputPort("activation")}
+    sources.update({name: gait_phase.GetOutputPort(name) for name in control.CONTROLLER_INPUTS
+                    if gait_phase.HasOutputPort(name)})
+
+    user = control.build_controller(controller, plant, scenario)
+    if user is None:
+        driver = schedule
+    else:
+        sizes = {name: port.size() for name, port in sources.items()}
+        control.check_ports(user, {**sizes, "activation": 2 * len(joints)})
+        driver = builder.AddSystem(user)
+        for i in range(user.num_input_ports()):
+            port = user.get_input_port(i)
+            builder.Connect(sources[port.get_name()], port)
 
     inverse = MeanPassiveInverse(PassiveParams.from_config(scenario.passive, joint_names=joints))
     actuator = builder.AddSystem(StiffnessFromMomentActuator(plant, actuator_params, inverse))
     passive = builder.AddSystem(PassiveJointMoments(plant, passive_params))
     y_ref = plant.CalcCenterOfMassPositionInWorld(context0)[1]
-    hat = builder.AddSystem(
-        HatPdController(
-            plant, scenario.hat_controller, y_ref
-        )
-    )
-    feet = builder.AddSystem(FootContactForces(plant))
+    hat = builder.AddSystem(HatPdController(plant, scenario.hat_controller, y_ref))
 
-    state = plant.get_state_output_port()
-    for system in (controller, actuator, passive, hat):
+    for system in (schedule, actuator, passive, hat):
         builder.Connect(state, system.GetInputPort("state"))
-    builder.Connect(controller.GetOutputPort("activation"), actuator.GetInputPort("activation"))
+    builder.Connect(driver.GetOutputPort("activation"), actuator.GetInputPort("activation"))
     connect_joint_moments(
         builder, plant, [actuator.GetOutputPort("generalized_force"), passive.GetOutputPort("generalized_force")],
         damping,
     )
     builder.Connect(hat.GetOutputPort("spatial_forces"), plant.get_applied_spatial_force_input_port())
-    builder.Connect(plant.get_contact_results_output_port(), feet.GetInputPort("contact_results"))
 
     period = 1.0 / scenario.log.sample_rate
-    systems = {"controller": controller, "passive": passive, "actuator": actuator, "hat_controller": hat,
+    systems = {"controller": driver, "passive": passive, "actuator": actuator, "hat_controller": hat,
                "foot_forces": feet}
     loggers = {}
     for name, (system, port) in LOGGED_OUTPUTS.items():
@@ -198,6 +220,6 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
             builder, scene_graph, meshcat, MeshcatVisualizerParams(publish_period=1.0 / scenario.log.replay_rate)
         )
     diagram = builder.Build()
-    return WalkingDiagram(diagram, plant, scene_graph, controller, actuator, passive, hat, feet, state_logger,
-                          loggers, x0)
+    return WalkingDiagram(diagram, plant, scene_graph, schedule, driver, actuator, passive, hat, feet, gait_phase,
+                          state_logger, loggers, x0)
 

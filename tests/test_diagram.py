@@ -4,8 +4,10 @@ import numpy as np
 import pytest
 from pydrake.systems.framework import LeafSystem
 
-from biped_drake import model, run
-from biped_drake.diagram import actuated_joints
+from biped_drake import control, model, run
+from biped_drake.config import ConfigError
+from biped_drake.diagram import actuated_joints, build_diagram
+from biped_drake.passive import MeanPassiveInverse, PassiveParams
 
 
 @pytest.fixture(scope="module")
@@ -43,25 +45,97 @@ def test_same_scenario_same_log(result, short):
         np.testing.assert_array_equal(again.log[key], result.log[key])
 
 
-class HoldStill(LeafSystem):
-    """A tiny feedback controller: co-contraction that rises with the knee angle."""
+class KneeCoContraction(LeafSystem):
+    """A tiny feedback controller built from the plant by names only: co-contraction that
+    rises with the right knee's angle, on top of the schedule's activation."""
 
-    def __init__(self, n, knee_q):
+    def __init__(self, plant, scenario):
         super().__init__()
-        self._n, self._knee_q = n, knee_q
-        self._state = self.DeclareVectorInputPort("state", 39)
+        self._view = control.state_view(plant)
+        n = len(actuated_joints(scenario))
+        self._state = self.DeclareVectorInputPort("state", plant.num_multibody_states())
+        self._feedforward = self.DeclareVectorInputPort("feedforward_activation", 2 * n)
+        self._contact = self.DeclareVectorInputPort("contact", 2)
         self.DeclareVectorOutputPort("activation", 2 * n, self._calc)
 
     def _calc(self, context, output):
-        level = 50.0 + 10.0 * abs(self._state.Eval(context)[self._knee_q])
-        output.SetFromVector(np.full(2 * self._n, level))
+        x = self._view(self._state.Eval(context))
+        output.SetFromVector(self._feedforward.Eval(context) + 50.0 + 10.0 * abs(x.right_knee_q))
 
 
-def test_user_controller_takes_the_schedules_place(short):
-    n = len(actuated_joints(short))
-    result = run.simulate(short, controller=HoldStill(n, 13))
-    assert np.all(result.log["activation"] >= 50.0)
-    assert np.ptp(result.log["activation"][:, 0]) > 0  # it reacted to the state
+def test_a_factory_controller_modulates_the_schedule(short):
+    seen = {}
+
+    def factory(plant, scenario):
+        seen["finalized"] = plant.is_finalized()
+        return KneeCoContraction(plant, scenario)
+
+    w = build_diagram(short, controller=factory)
+    assert seen["finalized"] and w.controller is not w.schedule
+    result = run.simulate(short, controller=factory)
+    feedforward = run.simulate(short).log["activation"]
+    extra = result.log["activation"] - feedforward
+    assert np.all(extra >= 50.0) and np.ptp(extra[:, 0]) > 0  # on top of the pattern, reacting to the knee
+
+
+def test_state_view_names_the_plant_coordinates(plant):
+    StateView = control.state_view(plant)
+    x = StateView(plant.GetPositionsAndVelocities(plant.CreateDefaultContext()))
+    assert x.pelvis_qw == 1.0 and x.right_knee_q == 0.0
+    context = plant.CreateDefaultContext()
+    plant.GetJointByName("left_ankle").set_angular_rate(context, 0.7)
+    assert StateView(plant.GetPositionsAndVelocities(context)).left_ankle_w == 0.7
+
+
+class Ports(LeafSystem):
+    def __init__(self, inputs, activation):
+        super().__init__()
+        for name, size in inputs.items():
+            self.DeclareVectorInputPort(name, size)
+        self.DeclareVectorOutputPort("activation", activation, lambda context, output: None)
+
+
+@pytest.mark.parametrize("inputs, activation, needle", [
+    ({"state": 39, "wind": 3}, 26, "controller input 'wind'"),
+    ({"state": 12}, 26, "port 'state' has 12 entries, needs 39"),
+    ({"phase": 3}, 26, "port 'phase' has 3 entries, needs 2"),
+    ({}, 25, "port 'activation' has 25 entries, needs 26"),
+])
+def test_controller_ports_are_checked_by_name(short, inputs, activation, needle):
+    with pytest.raises(ConfigError, match=needle):
+        build_diagram(short, controller=Ports(inputs, activation))
+
+
+def test_named_controller_from_the_scenario(short):
+    s = dataclasses.replace(short, controller=dataclasses.replace(short.controller,
+                                                                  factory="test_diagram:KneeCoContraction"))
+    assert isinstance(build_diagram(s).controller, KneeCoContraction)
+    for factory, needle in (("no_such_module:make", "cannot import"), ("test_diagram:nothing", "no function"),
+                            ("justaname", "package.module:function")):
+        bad = dataclasses.replace(short, controller=dataclasses.replace(short.controller, factory=factory))
+        with pytest.raises(ConfigError, match=needle):
+            build_diagram(bad)
+
+    def raises(plant, scenario):
+        raise ValueError("bad gain")
+
+    with pytest.raises(ConfigError, match="factory raises failed: ValueError: bad gain"):
+        build_diagram(short, controller=raises)
+
+
+def test_equilibrium_point_round_trip(scenario):
+    """Set-point and stiffness -> moments -> the actuator's own θ_ref inverse and K = c·M."""
+    joints = ("right_knee", "right_ankle", "lumbar_extension")
+    pp = PassiveParams.from_config(scenario.passive, joint_names=joints)
+    theta, k = np.array([0.4, -0.1, 0.05]), np.array([300.0, 120.0, 2000.0])
+    c_f, c_e = np.array([4.0, 4.0, 3.0]), np.array([4.0, 2.0, 4.0])
+    ep = control.equilibrium_point_moments(theta_ref=theta, stiffness=k, flexor_c=c_f, extensor_c=c_e, passive=pp)
+    assert not ep.clamped.any()
+    np.testing.assert_allclose(MeanPassiveInverse(pp)(ep.extensor_moment - ep.flexor_moment), theta, atol=1e-9)
+    np.testing.assert_allclose(c_f * ep.flexor_moment + c_e * ep.extensor_moment, k, rtol=1e-12)
+    weak = control.equilibrium_point_moments(theta_ref=np.array([2.3, -0.1, 0.05]), stiffness=np.array([1.0, 120, 2000]),
+                                             flexor_c=c_f, extensor_c=c_e, passive=pp)
+    assert weak.clamped.tolist() == [True, False, False] and weak.flexor_moment.min() >= 0
 
 
 @pytest.mark.parametrize("compliant_side", ["segments", "ground"])
