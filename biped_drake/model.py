@@ -185,9 +185,10 @@ def replay_points(q, sdf_path=None):
     return lowest, origins
 
 
-def ellipsoid_lowest_point(X_WG: RigidTransform, semi_axes):
-    """The lowest point (m, world) of an ellipsoid with pose X_WG and semi-axes: the
-    support point along -z, p = p_WGo - R diag(a²) Rᵀ ẑ / |diag(a) Rᵀ ẑ|."""
+def ellipsoid_lowest_point(X_WG: RigidTransform, semi_axes, up=(0.0, 0.0, 1.0)):
+    """The lowest point (m, world) of an ellipsoid with pose X_WG and semi-axes, along
+    the unit vector `up` (world; a sloped ground's normal, say): the support point along
+    -up, p = p_WGo - R diag(a²) Rᵀ u / |diag(a) Rᵀ u|."""
     R = X_WG.rotation().matrix()
-    row = R[2, :] * semi_axes
+    row = (np.asarray(up) @ R) * semi_axes
     return X_WG.translation() - R @ (row * semi_axes) / np.linalg.norm(row)
