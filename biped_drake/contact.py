@@ -8,6 +8,8 @@ has collision geometry so that a fall is physical. Collisions among the body's o
 segments are filtered out.
 """
 
+import dataclasses
+
 import numpy as np
 from pydrake.geometry import (
     AddCompliantHydroelasticProperties,
@@ -27,6 +29,8 @@ from pydrake.multibody.plant import CoulombFriction
 from pydrake.systems.framework import LeafSystem
 
 from biped_drake import model
+from biped_drake.config import Ground
+from biped_drake.disturbances import ground_pose
 
 
 def _material(config):
@@ -42,22 +46,28 @@ def _material(config):
     return props
 
 
-def add_ground_and_contact(plant, scene_graph, instance, config, contact_model):
-    """Registers the ground plane z = 0, sets every segment's contact properties and
-    filters self-collisions. Call before `plant.Finalize()`."""
+def add_ground_and_contact(plant, scene_graph, instance, config, contact_model, ground=None):
+    """Registers the ground plane (z = 0, or tilted as `ground`, a config.Ground, says),
+    sets every segment's contact properties and filters self-collisions. Call before
+    `plant.Finalize()`."""
+    ground = ground or Ground()
+    if ground.friction is not None:
+        # On both sides of every contact: Drake combines two coefficients as 2ab/(a + b).
+        config = dataclasses.replace(config, friction=ground.friction)
+    X_WG = ground_pose(ground)
     hydro = contact_model != "point"
     compliant_segments = config.hydroelastic_compliant_side == "segments"
-    ground = _material(config)
+    material = _material(config)
     if hydro and not compliant_segments:
         AddCompliantHydroelasticPropertiesForHalfSpace(
-            config.hydroelastic_slab_thickness, config.hydroelastic_modulus, ground
+            config.hydroelastic_slab_thickness, config.hydroelastic_modulus, material
         )
     elif hydro:
-        AddRigidHydroelasticProperties(ground)
-    plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform(), HalfSpace(), "ground", ground)
+        AddRigidHydroelasticProperties(material)
+    plant.RegisterCollisionGeometry(plant.world_body(), X_WG, HalfSpace(), "ground", material)
     # Meshcat cannot draw a half space: a long thin box (a 600 s walk's length) shows it.
     plant.RegisterVisualGeometry(
-        plant.world_body(), RigidTransform([490.0, 0.0, -0.01]), Box(1000.0, 4.0, 0.02), "ground_visual",
+        plant.world_body(), X_WG @ RigidTransform([490.0, 0.0, -0.01]), Box(1000.0, 4.0, 0.02), "ground_visual",
         np.array([0.6, 0.6, 0.55, 1.0]),
     )
 

@@ -28,6 +28,7 @@ from biped_drake.activation import ActivationSchedule, block_table
 from biped_drake.actuators import ActuatorParams, StiffnessFromMomentActuator
 from biped_drake.config import ConfigError, Scenario
 from biped_drake.contact import FootContactForces, add_ground_and_contact
+from biped_drake.disturbances import add_disturbances, add_payloads, ground_pose, scenario_ground
 from biped_drake.hat_control import HatGains, HatPdController
 from biped_drake.passive import MeanPassiveInverse, PassiveJointMoments, PassiveParams, joint_range
 
@@ -38,6 +39,7 @@ LOGGED_OUTPUTS = {
     "actuator_moment": ("actuator", "generalized_force"),
     "hat_wrench": ("hat_controller", "wrench"),
     "foot_forces": ("foot_forces", "foot_forces"),
+    "push_force": ("push", "push_force"),  # only with a !Push
 }
 
 
@@ -65,7 +67,9 @@ def make_plant(scenario: Scenario, builder, joint_damping=None):
     scene_graph_config.default_proximity_properties.resolution_hint = None
     plant, scene_graph = AddMultibodyPlant(scenario.plant, scene_graph_config, builder)
     instance = model.add_biped(plant)
-    add_ground_and_contact(plant, scene_graph, instance, scenario.contact, scenario.plant.contact_model)
+    add_ground_and_contact(plant, scene_graph, instance, scenario.contact, scenario.plant.contact_model,
+                           scenario_ground(scenario))
+    add_payloads(plant, instance, scenario.disturbances)
     passive = PassiveParams.from_config(scenario.passive)
     lower, upper = joint_range(passive)
     for name, lo, hi in zip(passive.joint_names, lower, upper):
@@ -77,22 +81,26 @@ def make_plant(scenario: Scenario, builder, joint_damping=None):
 
 
 def initial_state(plant, scenario: Scenario):
-    """([q; v], a plant context holding it): the scenario's posture and speed, with the
-    lowest foot point `foot_penetration` below z = 0."""
+    """([q; v], a plant context holding it): the scenario's posture and speed (along the
+    ground's x axis), with the lowest foot point `foot_penetration` below the ground
+    plane along its normal."""
     init = scenario.initial_state
     context = plant.CreateDefaultContext()
     for name, angle in init.joint_angles.items():
         plant.GetJointByName(name).set_angle(context, angle)
     pelvis = plant.GetBodyByName("pelvis")
     plant.SetFreeBodyPose(context, pelvis, RigidTransform())
+    R_WG = ground_pose(scenario_ground(scenario)).rotation().matrix()  # the plane passes through the origin
+    up = R_WG[:, 2]
     lowest = min(
-        model.ellipsoid_lowest_point(plant.GetBodyByName(foot).EvalPoseInWorld(context) @ X_FG, axes)[2]
+        up @ model.ellipsoid_lowest_point(plant.GetBodyByName(foot).EvalPoseInWorld(context) @ X_FG, axes, up)
         for foot, (X_FG, axes) in model.foot_ellipsoids().items()
     )
-    plant.SetFreeBodyPose(context, pelvis, RigidTransform([0.0, 0.0, -lowest - init.foot_penetration]))
+    # Lifted vertically, so that the pelvis starts above the origin.
+    plant.SetFreeBodyPose(context, pelvis, RigidTransform([0.0, 0.0, (-lowest - init.foot_penetration) / up[2]]))
     # Every segment moves forward at the same speed: the pelvis translates, joints rest.
     plant.SetFreeBodySpatialVelocity(
-        context, pelvis, SpatialVelocity(np.zeros(3), np.array([init.forward_speed, 0.0, 0.0]))
+        context, pelvis, SpatialVelocity(np.zeros(3), init.forward_speed * R_WG[:, 0])
     )
     for name, rate in init.joint_velocities.items():
         plant.GetJointByName(name).set_angular_rate(context, rate)
@@ -179,14 +187,16 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
         builder, plant, [actuator.GetOutputPort("generalized_force"), passive.GetOutputPort("generalized_force")],
         damping,
     )
-    builder.Connect(hat.GetOutputPort("spatial_forces"), plant.get_applied_spatial_force_input_port())
+    push = add_disturbances(builder, plant, scenario, spatial_forces=[hat.GetOutputPort("spatial_forces")])
     builder.Connect(plant.get_contact_results_output_port(), feet.GetInputPort("contact_results"))
 
     period = 1.0 / scenario.log.sample_rate
     systems = {"controller": controller, "passive": passive, "actuator": actuator, "hat_controller": hat,
-               "foot_forces": feet}
+               "foot_forces": feet, "push": push}
     loggers = {}
     for name, (system, port) in LOGGED_OUTPUTS.items():
+        if systems[system] is None:
+            continue
         source = systems[system].GetOutputPort(port)
         loggers[name] = builder.AddSystem(VectorLogSink(source.size(), period))
         builder.Connect(source, loggers[name].get_input_port())

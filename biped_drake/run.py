@@ -26,6 +26,7 @@ from pydrake.systems.framework import EventStatus
 from biped_drake import analysis, figures
 from biped_drake.config import Scenario, dump_scenario
 from biped_drake.diagram import build_diagram
+from biped_drake.disturbances import ground_pose, scenario_ground
 
 
 @dataclasses.dataclass
@@ -40,13 +41,14 @@ def _fall_monitor(w, scenario, fall):
     """A Simulator monitor that ends the run when the body falls, recording when."""
     plant = w.plant
     pelvis, hat = plant.GetBodyByName("pelvis"), plant.GetBodyByName("hat")
-    z0 = w.initial_state[plant.GetBodyByName("pelvis").floating_positions_start() + 6]
-    min_height = scenario.fall.pelvis_height_fraction * z0
+    up = ground_pose(scenario_ground(scenario)).rotation().matrix()[:, 2]  # heights above the ground plane
+    start = pelvis.floating_positions_start() + 4  # after the quaternion
+    min_height = scenario.fall.pelvis_height_fraction * (up @ w.initial_state[start:start + 3])
     cos_max_tilt = np.cos(np.radians(scenario.fall.max_hat_tilt))
 
     def monitor(root_context):
         context = plant.GetMyContextFromRoot(root_context)
-        low = pelvis.EvalPoseInWorld(context).translation()[2] < min_height
+        low = up @ pelvis.EvalPoseInWorld(context).translation() < min_height
         # HAT tilt: the angle between its z axis and the world's.
         tilted = hat.EvalPoseInWorld(context).rotation().matrix()[2, 2] < cos_max_tilt
         if low or tilted:
