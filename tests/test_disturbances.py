@@ -170,7 +170,7 @@ def test_push_changes_com_velocity_by_impulse_over_mass(scenario, payload_kg, ti
     and without the push: the difference of the centre-of-mass velocities is the push's
     impulse over the total mass. (On the ground the push changes the contact and HAT
     forces themselves, so they would not cancel.) The discrete step conserves momentum to
-    O(h) only, as the push swings the limbs: 3.6 % off at 2.5 ms, 0.7 % at 0.5 ms."""
+    O(h) only, as the push swings the limbs: 3.6 % off at 2.5 ms, 0.8 % at 0.5 ms."""
     force = np.array([300.0, -200.0, 100.0])  # N
     base = [Payload(body="hat", mass=payload_kg, offset=[-0.15, 0.0, 0.3])] if payload_kg else []
     plant_config = copy.deepcopy(scenario.plant)
