@@ -11,7 +11,7 @@ from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
 from biped_drake import disturbances as dist
 from biped_drake import run
-from biped_drake.config import ConfigError, Ground, Payload, Push, dump_scenario, load_scenario_text
+from biped_drake.config import Ground, Payload, Push, dump_scenario, load_scenario_text
 from biped_drake.diagram import build_diagram, initial_state, make_plant
 
 BODY_MASS = 75.0  # kg: anthropometry.BODY_MASS_KG, Winter's adult
