@@ -26,6 +26,7 @@ from pydrake.systems.framework import EventStatus
 from biped_drake import analysis, figures
 from biped_drake.config import Scenario, dump_scenario
 from biped_drake.diagram import build_diagram
+from biped_drake.replay import follow_walker
 
 
 @dataclasses.dataclass
@@ -95,7 +96,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         # One live publish of the last pose, so the saved page opens on the body rather
         # than on an empty floor (the log is already copied out).
         w.diagram.ForcedPublish(root)
-        _view_from_the_side(meshcat, log)
+        follow_walker(meshcat, log)
         meshcat.PublishRecording()
         html = meshcat.StaticHtml()
 
@@ -115,12 +116,6 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         "gait": gait_metrics,
     }
     return RunResult(log, metrics, scenario, html)
-
-
-def _view_from_the_side(meshcat, log):
-    """Points the replay's camera at the body's last position, from its right side."""
-    x = float(log["q"][-1, list(log["position_names"]).index("pelvis_x")])
-    meshcat.SetCameraPose(camera_in_world=[x + 1.0, -4.0, 1.4], target_in_world=[x, 0.0, 0.8])
 
 
 def _advance(simulator, duration, progress):
