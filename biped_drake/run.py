@@ -14,9 +14,10 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
 from biped_drake import analysis
-from biped_drake.config import Scenario
 from biped_drake.diagram import build_diagram
-from biped_drake.disturbances import ground_pose, scenario_ground
+from biped_drake.config import Push, Scenario
+from biped_drake.disturbances import draw_push_arrows, ground_pose, push_arrows, scenario_ground
+from biped_drake.replay import follow_walker
 
 
 @dataclasses.dataclass
@@ -83,11 +84,15 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
     log = collect_log(w, root)
     html = None
     if meshcat is not None:
+        pushes = [d for d in scenario.disturbances if isinstance(d, Push)]
+        if pushes:
+            draw_push_arrows(meshcat, push_arrows(log, pushes, frame_rate=scenario.log.replay_rate),
+                             path="/drake/disturbances/push")  # under /drake: it moves with the world
         meshcat.StopRecording()
         # One live publish of the last pose, so the saved page opens on the body rather
         # than on an empty floor (the log is already copied out).
         w.diagram.ForcedPublish(root)
-        _view_from_the_side(meshcat, log)
+        follow_walker(meshcat, log)
         meshcat.PublishRecording()
         html = meshcat.StaticHtml()
 
@@ -107,12 +112,6 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         "gait": gait_metrics,
     }
     return RunResult(log, metrics, scenario, html)
-
-
-def _view_from_the_side(meshcat, log):
-    """Points the replay's camera at the body's last position, from its right side."""
-    x = float(log["q"][-1, list(log["position_names"]).index("pelvis_x")])
-    meshcat.SetCameraPose(camera_in_world=[x + 1.0, -4.0, 1.4], target_in_world=[x, 0.0, 0.8])
 
 
 def _advance(simulator, duration, progress):
