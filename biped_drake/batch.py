@@ -102,7 +102,8 @@ def open_executor(*, workers=1, scheduler=None):
         try:
             from distributed import Client
         except ImportError:
-            raise BatchError("--scheduler needs the dask distributed package: pip install 'biped-drake[dask]'") from None
+            raise BatchError("--scheduler needs the dask distributed package: "
+                             "pip install 'biped-drake[dask]'") from None
         try:
             client = Client(scheduler, timeout="10s")
         except (OSError, TimeoutError) as e:

@@ -453,7 +453,8 @@ def validate(s: Scenario):
 
     c = s.contact
     _require(c.hydroelastic_compliant_side in ("segments", "ground"),
-             f"contact.hydroelastic_compliant_side must be 'segments' or 'ground', got {c.hydroelastic_compliant_side!r}")
+             "contact.hydroelastic_compliant_side must be 'segments' or 'ground', "
+             f"got {c.hydroelastic_compliant_side!r}")
     _positive(c, "contact", "friction", "point_stiffness", "hydroelastic_modulus", "hydroelastic_resolution_hint",
               "hydroelastic_slab_thickness")
     _non_negative(c, "contact", "hunt_crossley_dissipation")
@@ -466,7 +467,8 @@ def validate(s: Scenario):
                  f"passive.dofs: unknown joint name {name!r}; known: {', '.join(model.GENERIC_DOFS)}")
         _require(dof.a1 > 0 and dof.a2 > 0, f"passive.dofs.{name}: a1 and a2 must be > 0")
         _require(dof.k1 > 0 > dof.k2, f"passive.dofs.{name}: need k1 > 0 and k2 < 0")
-    _require(0 <= pas.hysteresis_fraction < 1, f"passive.hysteresis_fraction must be in [0, 1), got {pas.hysteresis_fraction}")
+    _require(0 <= pas.hysteresis_fraction < 1,
+             f"passive.hysteresis_fraction must be in [0, 1), got {pas.hysteresis_fraction}")
     _positive(pas, "passive", "velocity_band", "moment_cap")
 
     a = s.actuation
@@ -502,7 +504,8 @@ def validate(s: Scenario):
              f"initial_state.foot_penetration must be in [0, 0.05) m, got {init.foot_penetration}")
 
     f = s.fall
-    _require(0 < f.pelvis_height_fraction < 1, f"fall.pelvis_height_fraction must be in (0, 1), got {f.pelvis_height_fraction}")
+    _require(0 < f.pelvis_height_fraction < 1,
+             f"fall.pelvis_height_fraction must be in (0, 1), got {f.pelvis_height_fraction}")
     _require(0 < f.max_hat_tilt <= 90, f"fall.max_hat_tilt must be in (0, 90] deg, got {f.max_hat_tilt}")
 
     step_rate = 1.0 / p.time_step
@@ -520,7 +523,8 @@ def validate(s: Scenario):
             _require(grounds == 1, f"{where}: only one !Ground item is allowed")
             for name in ("pitch_deg", "roll_deg"):
                 angle = getattr(d, name)
-                _require(abs(angle) <= MAX_SLOPE_DEG, f"{where}.{name} must be within ±{MAX_SLOPE_DEG:g} deg, got {angle}")
+                _require(abs(angle) <= MAX_SLOPE_DEG,
+                         f"{where}.{name} must be within ±{MAX_SLOPE_DEG:g} deg, got {angle}")
             _require(d.friction is None or d.friction > 0, f"{where}.friction must be > 0, got {d.friction}")
             continue
         _require(d.body in model.SEGMENT_NAMES,

@@ -103,7 +103,8 @@ def load_kinematics(path=None):
     try:
         percent = np.array([float(r["percent_cycle"]) for r in rows])
         data = {
-            key: (np.array([float(r[f"{key}_mean_deg"]) for r in rows]), np.array([float(r[f"{key}_sd_deg"]) for r in rows]))
+            key: (np.array([float(r[f"{key}_mean_deg"]) for r in rows]),
+                  np.array([float(r[f"{key}_sd_deg"]) for r in rows]))
             for key in ("hip", "knee", "ankle", "pelvis_tilt")
             if f"{key}_mean_deg" in rows[0]
         }
@@ -165,7 +166,8 @@ def design_pattern(cfg: DesignConfig, passive_config, kinematics, samples_per_bl
     """{generic DOF: DesignedDof} with cfg.blocks equal blocks per actuator."""
     n = cfg.blocks
     edges = np.linspace(0.0, 100.0, n + 1)
-    percent = np.concatenate([np.linspace(a, b, samples_per_block, endpoint=False) for a, b in zip(edges[:-1], edges[1:])])
+    percent = np.concatenate([np.linspace(a, b, samples_per_block, endpoint=False)
+                              for a, b in zip(edges[:-1], edges[1:])])
     targets = target_kinematics(percent, cfg, kinematics)
     stiffness = stiffness_schedule(percent, cfg)
     missing = sorted(set(stiffness) - set(targets))

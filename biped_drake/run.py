@@ -121,7 +121,8 @@ def _advance(simulator, duration, progress):
     from tqdm import tqdm
 
     step = 0.1
-    with tqdm(total=round(duration, 3), unit="sim s", bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}<{remaining}]") as bar:
+    bar_format = "{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}<{remaining}]"
+    with tqdm(total=round(duration, 3), unit="sim s", bar_format=bar_format) as bar:
         t = 0.0
         while t < duration - 1e-12:
             t = min(t + step, duration)

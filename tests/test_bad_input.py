@@ -34,7 +34,8 @@ BAD_CONFIGS = {
                              "level: -3}]\n", "level must be >= 0"),
     "block edge past 100 %": ("actuation:\n  dofs:\n    knee:\n      flexor: [{start_percent: 0, end_percent: 150, "
                               "level: 3}]\n", "block edges"),
-    "infinite stiffness constant": ("actuation:\n  dofs:\n    knee: {flexor_c: .inf}\n", "knee.flexor_c must be finite"),
+    "infinite stiffness constant": ("actuation:\n  dofs:\n    knee: {flexor_c: .inf}\n",
+                                    "knee.flexor_c must be finite"),
     "negative stiffness constant": ("actuation:\n  dofs:\n    knee: {flexor_c: -1.0}\n", "stiffness constant"),
     "unknown actuated joint": ("actuation:\n  dofs:\n    elbow: {flexor_c: 1.0}\n", "elbow"),
     "tiny period": ("actuation:\n  period: 1.0e-6\n", "actuation.period must be in"),
@@ -253,6 +254,7 @@ def test_sigterm_to_a_sweep_leaves_no_worker(tmp_path):
     _, stderr = p.communicate(timeout=30)
     assert p.returncode == 130 and "Traceback" not in stderr
     time.sleep(0.5)
-    alive = [c for c in children if Path(f"/proc/{c}").exists() and "Z" not in Path(f"/proc/{c}/stat").read_text().split()[2]]
+    alive = [c for c in children
+             if Path(f"/proc/{c}").exists() and "Z" not in Path(f"/proc/{c}/stat").read_text().split()[2]]
     assert children and not alive
     assert not (tmp_path / "s").exists()

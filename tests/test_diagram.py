@@ -133,8 +133,9 @@ def test_equilibrium_point_round_trip(scenario):
     assert not ep.clamped.any()
     np.testing.assert_allclose(MeanPassiveInverse(pp)(ep.extensor_moment - ep.flexor_moment), theta, atol=1e-9)
     np.testing.assert_allclose(c_f * ep.flexor_moment + c_e * ep.extensor_moment, k, rtol=1e-12)
-    weak = control.equilibrium_point_moments(theta_ref=np.array([2.3, -0.1, 0.05]), stiffness=np.array([1.0, 120, 2000]),
-                                             flexor_c=c_f, extensor_c=c_e, passive=pp)
+    weak = control.equilibrium_point_moments(theta_ref=np.array([2.3, -0.1, 0.05]),
+                                             stiffness=np.array([1.0, 120, 2000]), flexor_c=c_f, extensor_c=c_e,
+                                             passive=pp)
     assert weak.clamped.tolist() == [True, False, False] and weak.flexor_moment.min() >= 0
 
 

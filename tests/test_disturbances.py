@@ -176,7 +176,8 @@ def air_com_velocity(scenario, *, duration):
     return plant.CalcCenterOfMassTranslationalVelocityInWorld(plant_context), plant.CalcTotalMass(plant_context)
 
 
-@pytest.mark.parametrize("payload_kg, time_step, rtol", [(0.0, 0.0025, 0.05), (15.0, 0.0025, 0.05), (0.0, 0.0005, 0.01)])
+@pytest.mark.parametrize("payload_kg, time_step, rtol",
+                         [(0.0, 0.0025, 0.05), (15.0, 0.0025, 0.05), (0.0, 0.0005, 0.01)])
 def test_push_changes_com_velocity_by_impulse_over_mass(scenario, payload_kg, time_step, rtol):
     """In the air only gravity acts from outside besides the push, and it is the same with
     and without the push: the difference of the centre-of-mass velocities is the push's

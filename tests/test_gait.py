@@ -28,7 +28,8 @@ def test_strides_and_steps_on_a_synthetic_walk():
     strides = gait.strides(t, rs, right_x)
     assert len(strides) == 4
     for _, _, cycle, length in strides:
-        assert cycle == pytest.approx(period, abs=0.006) and length == pytest.approx(speed * period, abs=0.003)  # 1 sample
+        # Within one sample.
+        assert cycle == pytest.approx(period, abs=0.006) and length == pytest.approx(speed * period, abs=0.003)
     assert gait.double_support_percent(gait.in_contact(right), gait.in_contact(left)) == pytest.approx(20.0, abs=0.5)
     np.testing.assert_allclose(gait.step_lengths(rs, right_x + 0.3, left_x), 0.3)
 

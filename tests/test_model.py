@@ -31,7 +31,8 @@ def test_feet_are_ellipsoids_and_stand_on_the_ground(plant):
     feet = model.foot_ellipsoids()
     for foot, (X_FG, axes) in feet.items():
         assert axes[0] > axes[1] > 0 and axes[2] > 0
-        low = model.ellipsoid_lowest_point(plant.GetBodyByName(foot).EvalPoseInWorld(plant.CreateDefaultContext()) @ X_FG, axes)
+        X_WF = plant.GetBodyByName(foot).EvalPoseInWorld(plant.CreateDefaultContext())
+        low = model.ellipsoid_lowest_point(X_WF @ X_FG, axes)
         assert low[2] == pytest.approx(0.0, abs=1e-9)  # zero posture stands flat on z = 0
 
 
@@ -70,7 +71,8 @@ def test_committed_sdf_matches_generator(tmp_path):
 
 
 def test_installed_wheel_finds_the_model(tmp_path):
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)], check=True)
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)],
+                   check=True)
     (wheel,) = tmp_path.glob("biped_drake-*.whl")
     target = tmp_path / "site"
     with zipfile.ZipFile(wheel) as z:

@@ -55,7 +55,8 @@ def test_band_blends_continuously_and_dissipates(params):
 def test_cap_and_joint_range(params):
     lower, upper = params.saturation_angles
     cap = params.moment_cap
-    np.testing.assert_allclose(passive.mean_passive_moment(lower - 0.3, params), passive.mean_passive_moment(lower, params))
+    np.testing.assert_allclose(passive.mean_passive_moment(lower - 0.3, params),
+                               passive.mean_passive_moment(lower, params))
     assert np.all(passive.mean_passive_moment(lower, params) == pytest.approx(cap, rel=0.05))
     assert np.all(passive.mean_passive_moment(upper, params) == pytest.approx(-cap, rel=0.05))
     # Knee: A&P reaches 100 N·m at 12.2° of hyperextension.
