@@ -35,6 +35,17 @@ def _at_least(args, name, low):
         raise UsageError(f"--{name} must be >= {low}, got {value}")
 
 
+def _with_controller(scenario, spec):
+    """`scenario` driven by the controller `spec` (module:function or a shipped name), checked
+    here so a bad name fails before any run; config.yaml then records it."""
+    if spec is None:
+        return scenario
+    from biped_drake.control import resolve_factory
+
+    resolve_factory(spec)
+    return dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller, factory=spec))
+
+
 def _progress_bar(total, unit):
     from tqdm import tqdm
 
@@ -45,7 +56,7 @@ def _walk(args):
     from biped_drake import outputs, run
 
     _positive(args, "duration")
-    scenario = load_scenario(args.config)
+    scenario = _with_controller(load_scenario(args.config), args.controller)
     if args.duration is not None:
         scenario = dataclasses.replace(scenario, duration=args.duration)
         validate(scenario)
@@ -134,7 +145,8 @@ def _sweep(args):
     _at_least(args, "workers", 1)
     _positive(args, "duration")
     levels = _parse_levels(args.levels)
-    scenario = dataclasses.replace(load_scenario(args.config), duration=args.duration)
+    scenario = dataclasses.replace(_with_controller(load_scenario(args.config), args.controller),
+                                   duration=args.duration)
     validate(scenario)
     sweep.check_levels(scenario, args.parameter, levels)  # before any run starts
     if args.scheduler:
@@ -176,6 +188,7 @@ def parser():
     walk.add_argument("--config", type=Path, help="scenario YAML (overrides the shipped defaults)")
     walk.add_argument("--duration", type=float, help="simulated seconds (overrides the scenario)")
     walk.add_argument("--out", default="out/walk", help="output folder (default: out/walk)")
+    walk.add_argument("--controller", help="module:function of a controller factory (overrides the scenario's)")
     walk.add_argument("--no-replay", action="store_true", help="skip the Meshcat replay.html")
     walk.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     walk.set_defaults(func=_walk)
@@ -212,6 +225,7 @@ def parser():
     swp.add_argument("--duration", type=float, default=40.0, help="simulated seconds per level")
     swp.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local processes")
     swp.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler instead of local processes")
+    swp.add_argument("--controller", help="module:function of a controller factory (overrides the scenario's)")
     swp.add_argument("--replays", action="store_true", help="write level_<L>/replay.html for each level")
     swp.add_argument("--out", default="out/sweep")
     swp.add_argument("--quiet", action="store_true")

@@ -89,6 +89,8 @@ BAD_ARGUMENTS = {
     "sweep zero workers": (["sweep", "--workers", "0", "--quiet"], "--workers must be >= 1"),
     "tune population of one": (["tune", "--popsize", "1", "--quiet"], "--popsize must be >= 2"),
     "tune NaN duration": (["tune", "--duration", "nan", "--quiet"], "--duration must be a positive number"),
+    "unknown controller module": (WALK + ["--controller", "no_such_module:make"], "cannot import 'no_such_module'"),
+    "controller without a function": (WALK + ["--controller", "biped_drake.control:nothing"], "no function"),
     "design missing file": (["design", "--design", "/nonexistent.yaml", "--quiet"], "design file not found"),
     "design zero blocks": (["design", "--blocks", "0", "--quiet"], "--blocks must be >= 1"),
 }

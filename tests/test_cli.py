@@ -1,4 +1,5 @@
 import json
+import os
 import re
 import subprocess
 import sys
@@ -32,3 +33,32 @@ def test_walk_writes_all_four_files_and_config_reproduces(tmp_path):
     for key in a.files:
         np.testing.assert_array_equal(a[key], b[key])
     assert not [p for p in out.iterdir() if p.name.startswith(".")]  # no temporary left
+
+
+def test_walk_with_a_named_controller_records_it(tmp_path):
+    """--controller module:function drives the walk, config.yaml records it, and the
+    recorded config reproduces the run."""
+    (tmp_path / "myctl.py").write_text(
+        "from pydrake.systems.framework import LeafSystem\n"
+        "from biped_drake.diagram import actuated_joints\n\n"
+        "class Doubled(LeafSystem):\n"
+        "    def __init__(self, plant, scenario):\n"
+        "        super().__init__()\n"
+        "        n = 2 * len(actuated_joints(scenario))\n"
+        "        self._ff = self.DeclareVectorInputPort('feedforward_activation', n)\n"
+        "        self.DeclareVectorOutputPort('activation', n,\n"
+        "                                     lambda c, o: o.SetFromVector(2.0 * self._ff.Eval(c)))\n")
+    env = {**os.environ, "PYTHONPATH": str(tmp_path)}
+    args = [sys.executable, "-m", "biped_drake.cli", "walk", "--duration", "0.3", "--no-replay", "--quiet"]
+    first, again = tmp_path / "first", tmp_path / "again"
+    done = subprocess.run([*args, "--controller", "myctl:Doubled", "--out", str(first)], capture_output=True,
+                          text=True, env=env)
+    assert done.returncode == 0, done.stderr
+    assert "factory: myctl:Doubled" in (first / "config.yaml").read_text()
+    done = subprocess.run([*args, "--config", str(first / "config.yaml"), "--out", str(again)], env=env)
+    assert done.returncode == 0
+    a, b = np.load(first / "log.npz"), np.load(again / "log.npz")
+    np.testing.assert_array_equal(a["activation"], b["activation"])
+    plain = tmp_path / "plain"
+    assert main(["walk", "--duration", "0.3", "--no-replay", "--quiet", "--out", str(plain)]) == 0
+    np.testing.assert_allclose(a["activation"], 2.0 * np.load(plain / "log.npz")["activation"])
