@@ -1,4 +1,4 @@
-"""Command line: `biped-drake walk | design | tune | sweep` (see `biped-drake -h`).
+"""Command line: `biped-drake walk | design | tune | sweep | evaluate` (see `biped-drake -h`).
 
 Bad input, and any fault that stops a run, ends in one line on stderr naming what is
 wrong, and exit status 2; SIGINT and SIGTERM end a run cleanly with status 130, leaving
@@ -181,6 +181,44 @@ def _sweep(args):
     return 0
 
 
+def _evaluate(args):
+    from biped_drake import batch, evaluate
+
+    _at_least(args, "workers", 1)
+    _positive(args, "duration")
+    scenario = _with_controller(load_scenario(args.config), args.controller)
+    suite = evaluate.load_suite(args.suite)
+    if args.duration is not None:
+        suite = dataclasses.replace(suite, duration=args.duration)
+    for trial in suite.trials:  # a bad trial fails here, before any run starts
+        evaluate.trial_scenario(scenario, trial, suite.duration)
+    if args.scheduler:
+        batch.check_scheduler(args.scheduler)
+    bar = None if args.quiet else _progress_bar(len(suite.trials), "trial")
+
+    def progress(_, result):
+        bar.update(1)
+
+    with OutputFolder(args.out) as folder:
+        try:
+            with batch.open_executor(workers=args.workers, scheduler=args.scheduler) as executor:
+                results = evaluate.evaluate(scenario, suite, executor, replays=args.replays,
+                                            progress=progress if bar else None)
+        finally:
+            if bar is not None:
+                bar.close()
+        card = evaluate.scorecard(suite, results, scenario.controller.factory)
+        out = folder.commit(lambda staging: evaluate.write_scorecard(card, suite, results, staging))
+    if not args.quiet:
+        for row in card["trials"]:
+            if not row["ok"]:
+                print(f"{row['trial']}: crashed ({row['error']})")
+        headline = ", ".join(f"{d} {v:g} N·s" for d, v in card["largest_impulse_survived_N_s"].items())
+        print(f"{card['survived']}/{len(card['trials'])} trials survived; largest push survived: {headline}; "
+              f"scorecard in {out}")
+    return 0
+
+
 def parser():
     p = argparse.ArgumentParser(prog="biped-drake", description="3-D bipedal walking on Drake (Skelly & Chizeck 2001).")
     sub = p.add_subparsers(dest="command", required=True)
@@ -230,6 +268,17 @@ def parser():
     swp.add_argument("--out", default="out/sweep")
     swp.add_argument("--quiet", action="store_true")
     swp.set_defaults(func=_sweep)
+    ev = sub.add_parser("evaluate", help="a controller's scorecard over a suite of disturbance trials")
+    ev.add_argument("--config", type=Path, help="scenario YAML (default: the shipped defaults)")
+    ev.add_argument("--controller", help="module:function of a controller factory (overrides the scenario's)")
+    ev.add_argument("--suite", type=Path, help="suite YAML (default: biped_drake/suite.yaml)")
+    ev.add_argument("--duration", type=float, help="simulated seconds per trial (overrides the suite's)")
+    ev.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local processes")
+    ev.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler instead of local processes")
+    ev.add_argument("--replays", action="store_true", help="write TRIAL/replay.html for each trial")
+    ev.add_argument("--out", default="out/evaluate")
+    ev.add_argument("--quiet", action="store_true")
+    ev.set_defaults(func=_evaluate)
     return p
 
 

@@ -86,3 +86,20 @@ def step_figure(summary, rows, path, parameter_label):
     ax.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=100)
+
+
+def push_recovery_figure(points, path):
+    """Survival against push impulse per direction: points are ((direction, N·s), survived);
+    a filled marker survived, an open one fell."""
+    fig, ax = _subplots(figsize=(6, 4))
+    directions = sorted({d for (d, _), _ in points})
+    for row, direction in enumerate(directions):
+        for (d, impulse), survived in points:
+            if d == direction:
+                ax.plot(impulse, row, "o", color="tab:green" if survived else "tab:red",
+                        mfc="tab:green" if survived else "none")
+    ax.set_yticks(range(len(directions)), directions)
+    ax.set_xlabel("push impulse (N·s)")
+    ax.set_title("Push recovery: filled survived, open fell")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)

@@ -97,7 +97,8 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         html = meshcat.StaticHtml()
 
     simulated = float(root.get_time())
-    weight = w.plant.CalcTotalMass(w.plant.CreateDefaultContext()) * 9.81
+    mass = w.plant.CalcTotalMass(w.plant.CreateDefaultContext())  # with any payload
+    weight = mass * 9.81
     gait_metrics = analysis.analyze(log, weight, skip_cycles=skip_cycles)
     angles = analysis.cycle_angles(log, gait_metrics["cycles"])
     gait_metrics["summary"]["rms_to_normal_deg"] = analysis.rms_to_normal(angles)
@@ -109,6 +110,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         "fall_time_s": fall.get("time"),
         "fall_reason": fall.get("reason"),
         "samples": int(len(log["t"])),
+        "total_mass_kg": mass,
         "gait": gait_metrics,
     }
     return RunResult(log, metrics, scenario, html)

@@ -1,0 +1,211 @@
+"""A controller's scorecard: the scenario walked through a suite of disturbance trials.
+
+A suite (`suite.yaml` ships the default) is a duration and a list of trials, each a name
+and the disturbances it adds to the scenario. The trials run as a batch (`batch.py`: a
+process pool or a Dask cluster, the same results); a trial that crashes is reported and
+never loses the others. Per trial: survived, time to fall, distance, speed, stride mean
+and CV, step asymmetry, HAT effort, positive actuator work per metre and cost of
+transport, RMS difference from normal gait. The headline is the largest push impulse
+survived in each direction, at every phase tried.
+"""
+
+import csv
+import dataclasses as dc
+import io
+import math
+from pathlib import Path
+from typing import List, Union
+
+import numpy as np
+
+from biped_drake.batch import run_jobs
+from biped_drake.config import ConfigError, Ground, Payload, Push, dump_scenario, load_scenario_text, overlay_yaml, \
+    read_text
+
+DEFAULT_SUITE = Path(__file__).with_name("suite.yaml")
+GRAVITY = 9.81  # m/s²
+
+
+@dc.dataclass
+class Trial:
+    name: str = ""
+    disturbances: List[Union[Push, Payload, Ground]] = dc.field(default_factory=list)  # added to the scenario's
+
+
+@dc.dataclass
+class Suite:
+    duration: float = 20.0  # s per trial
+    trials: List[Trial] = dc.field(default_factory=list)
+
+
+def load_suite(path=None) -> Suite:
+    """The suite YAML at `path` (default: the shipped suite.yaml), checked like a scenario."""
+    path = Path(path or DEFAULT_SUITE)
+    suite = overlay_yaml(read_text(path, "suite file"), Suite, Suite(), str(path))
+    if not suite.trials:
+        raise ConfigError(f"{path}: the suite has no trials")
+    names = [t.name for t in suite.trials]
+    if not all(names) or len(set(names)) != len(names):
+        raise ConfigError(f"{path}: every trial needs a name of its own")
+    if not (math.isfinite(suite.duration) and suite.duration > 0):
+        raise ConfigError(f"{path}: duration must be a positive number, got {suite.duration}")
+    return suite
+
+
+def trial_scenario(scenario, trial: Trial, duration):
+    from biped_drake.config import validate
+
+    out = dc.replace(scenario, duration=duration, disturbances=[*scenario.disturbances, *trial.disturbances])
+    try:
+        validate(out)
+    except ConfigError as e:
+        raise ConfigError(f"trial {trial.name!r}: {e}") from None
+    return out
+
+
+def positive_work(log):
+    """Positive mechanical work of the actuators (J): ∫ Σ max(τ·ω, 0) dt over the log."""
+    power = np.maximum(log["actuator_moment"] * log["v"], 0.0).sum(axis=1)
+    return float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(log["t"])))
+
+
+def trial_row(name, metrics, log, mass_kg):
+    """One scorecard row from a run's metrics and log."""
+    g = metrics["gait"]
+    s = g["summary"]
+    distance = s["forward_progress_m"]
+    work = positive_work(log)
+    right, left = s["right_step_length_m"]["mean"], s["left_step_length_m"]["mean"]
+    effort = s["hat_effort_rms"]
+    return {
+        "trial": name,
+        "survived": not metrics["fell"],
+        "time_to_fall_s": metrics["fall_time_s"],
+        "distance_m": distance,
+        "speed_m_per_s": s["speed_m_per_s"],
+        "stride_mean_m": s["stride_length_m"]["mean"],
+        "stride_cv": s["stride_cv"],
+        "step_asymmetry_m": right - left if right is not None and left is not None else None,
+        **{f"hat_{axis}_rms": effort[axis]["mean"] for axis in ("moment_x", "moment_y", "moment_z", "force_x",
+                                                                 "force_y")},
+        "hat_force_x_percent_bw": s["hat_force_rms_percent_body_weight"]["x"],
+        "hat_force_y_percent_bw": s["hat_force_rms_percent_body_weight"]["y"],
+        "positive_work_J_per_m": work / distance if distance > 0.1 else None,
+        "cost_of_transport": work / (mass_kg * GRAVITY * distance) if distance > 0.1 else None,
+        **{f"rms_to_normal_{k}_deg": v for k, v in s.get("rms_to_normal_deg", {}).items()},
+    }
+
+
+def run_trial(job):
+    """Worker: (trial name, scenario YAML, replay) -> {"row": ..., "replay_html": ...}."""
+    from biped_drake import run
+
+    name, scenario_yaml, replay = job
+    result = run.simulate(load_scenario_text(scenario_yaml), replay=replay)
+    row = trial_row(name, result.metrics, result.log, result.metrics["total_mass_kg"])
+    return {"row": row, "replay_html": result.replay_html}
+
+
+def evaluate(scenario, suite: Suite, executor, *, replays=False, progress=None):
+    """Runs every trial of `suite` on `executor`; returns the results in suite order, each
+    {"trial", "ok", "row" | "error", "replay_html"}."""
+    jobs = [(t.name, dump_scenario(trial_scenario(scenario, t, suite.duration)), replays) for t in suite.trials]
+    results = run_jobs(executor, run_trial, jobs, progress=progress)
+    return [{"trial": t.name, **r} for t, r in zip(suite.trials, results)]
+
+
+def push_impulses(trial: Trial):
+    """(direction, impulse N·s) of a trial's single push, or None: "forward" (+x),
+    "backward" (-x), "left" (+y), "right" (-y), by its largest horizontal component."""
+    pushes = [d for d in trial.disturbances if isinstance(d, Push)]
+    if len(pushes) != 1:
+        return None
+    fx, fy, _ = pushes[0].force
+    direction = ("forward" if fx > 0 else "backward") if abs(fx) >= abs(fy) else ("left" if fy > 0 else "right")
+    return direction, float(math.hypot(fx, fy) * pushes[0].duration)
+
+
+def headline(suite: Suite, results):
+    """{direction: largest impulse (N·s) survived at every phase tried, or 0}: every push
+    trial of that direction and impulse survived, and every smaller one too."""
+    survived = {}
+    for trial, r in zip(suite.trials, results):
+        push = push_impulses(trial)
+        if push is not None:
+            survived.setdefault(push[0], {}).setdefault(push[1], []).append(bool(r["ok"] and r["row"]["survived"]))
+    out = {}
+    for direction, by_impulse in survived.items():
+        best = 0.0
+        for impulse in sorted(by_impulse):
+            if not all(by_impulse[impulse]):
+                break
+            best = impulse
+        out[direction] = best
+    return out
+
+
+CSV_FIELDS = ("trial", "ok", "survived", "time_to_fall_s", "distance_m", "speed_m_per_s", "stride_mean_m", "stride_cv",
+              "step_asymmetry_m", "hat_moment_x_rms", "hat_moment_y_rms", "hat_moment_z_rms", "hat_force_x_rms",
+              "hat_force_y_rms", "hat_force_x_percent_bw", "hat_force_y_percent_bw", "positive_work_J_per_m",
+              "cost_of_transport", "rms_to_normal_hip_deg", "rms_to_normal_knee_deg", "rms_to_normal_ankle_deg",
+              "error")
+
+
+def scorecard(suite: Suite, results, controller):
+    """The scorecard.json content."""
+    rows = [{"trial": r["trial"], "ok": r["ok"], **(r["row"] if r["ok"] else {"error": r["error"]})} for r in results]
+    return {"controller": controller or "open-loop schedule", "duration_s": suite.duration,
+            "largest_impulse_survived_N_s": headline(suite, results),
+            "survived": sum(bool(row.get("survived")) for row in rows), "trials": rows}
+
+
+def scorecard_csv(card):
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=CSV_FIELDS, extrasaction="ignore", lineterminator="\n")
+    writer.writeheader()
+    for row in card["trials"]:
+        writer.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()})
+    return buffer.getvalue()
+
+
+def index_html(card, suite: Suite, replays):
+    """A self-contained page: the headline, the push-recovery figure, the table, replays."""
+    import html
+
+    head = "".join(f"<li>{html.escape(d)}: {v:g} N·s</li>" for d, v in card["largest_impulse_survived_N_s"].items())
+    cols = ("trial", "survived", "time_to_fall_s", "distance_m", "stride_mean_m", "stride_cv", "hat_moment_y_rms",
+            "hat_force_y_percent_bw", "cost_of_transport")
+
+    def cell(row, key):
+        v = row.get(key)
+        text = f"{v:.4g}" if isinstance(v, float) else ("" if v is None else str(v))
+        if key == "trial" and replays:
+            return f'<td><a href="{html.escape(row["trial"])}/replay.html">{html.escape(text)}</a></td>'
+        return f"<td>{html.escape(text if row['ok'] or key == 'trial' else row.get('error', ''))}</td>"
+
+    table = "".join("<tr>" + "".join(cell(row, k) for k in cols) + "</tr>" for row in card["trials"])
+    return (f"<!doctype html><html><head><meta charset='utf-8'><title>biped-drake scorecard</title></head><body>"
+            f"<h1>Scorecard: {html.escape(card['controller'])}</h1><p>{len(suite.trials)} trials of "
+            f"{suite.duration:g} s; {card['survived']} survived.</p><h2>Largest push impulse survived</h2><ul>{head}"
+            f"</ul><img src='push_recovery.png' alt='survival against impulse'><h2>Trials</h2><table border='1'>"
+            f"<tr>{''.join(f'<th>{c}</th>' for c in cols)}</tr>{table}</table></body></html>")
+
+
+def write_scorecard(card, suite, results, folder: Path):
+    """scorecard.csv, scorecard.json, push_recovery.png, index.html and the trials' replays."""
+    import json
+
+    from biped_drake import figures
+
+    folder = Path(folder)
+    (folder / "scorecard.json").write_text(json.dumps(card, indent=2))
+    (folder / "scorecard.csv").write_text(scorecard_csv(card))
+    points = [(push_impulses(t), r["ok"] and r["row"]["survived"]) for t, r in zip(suite.trials, results)]
+    with open(folder / "push_recovery.png", "wb") as f:
+        figures.push_recovery_figure([(p, ok) for p, ok in points if p is not None], f)
+    replays = any(r.get("replay_html") for r in results)
+    for r in results:
+        if r.get("replay_html"):
+            (folder / r["trial"]).mkdir()
+            (folder / r["trial"] / "replay.html").write_text(r["replay_html"])
+    (folder / "index.html").write_text(index_html(card, suite, replays))

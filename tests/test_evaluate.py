@@ -1,0 +1,97 @@
+"""`biped-drake evaluate`: the scorecard of a controller over a suite of trials."""
+
+import json
+
+import pytest
+
+from biped_drake import evaluate
+from biped_drake.cli import main
+from biped_drake.config import ConfigError, Push
+
+SUITE = """duration: 5.0
+trials:
+  - {name: nominal}
+  - {name: shove, disturbances: [!Push {body: pelvis, force: [0, 250, 0], duration: 0.1, start_time: 2.0}]}
+"""
+
+
+@pytest.fixture(scope="module")
+def two_trials(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("evaluate")
+    (folder / "suite.yaml").write_text(SUITE)
+    assert main(["evaluate", "--suite", str(folder / "suite.yaml"), "--workers", "2", "--quiet",
+                 "--out", str(folder / "pool")]) == 0
+    return folder
+
+
+def test_scorecard_outputs(two_trials):
+    card = json.loads((two_trials / "pool" / "scorecard.json").read_text())
+    assert [row["trial"] for row in card["trials"]] == ["nominal", "shove"]
+    nominal = card["trials"][0]
+    assert nominal["ok"] and nominal["survived"] and nominal["distance_m"] > 2.0
+    assert 0 < nominal["cost_of_transport"] < 5 and nominal["positive_work_J_per_m"] > 0
+    assert card["largest_impulse_survived_N_s"] == {"left": 25.0}
+    csv_text = (two_trials / "pool" / "scorecard.csv").read_text()
+    assert csv_text.splitlines()[0].split(",") == list(evaluate.CSV_FIELDS) and len(csv_text.splitlines()) == 3
+    assert "push_recovery.png" in (two_trials / "pool" / "index.html").read_text()
+    assert (two_trials / "pool" / "push_recovery.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_dask_cluster_gives_the_pool_scorecard(two_trials):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  host="127.0.0.1") as cluster:
+        assert main(["evaluate", "--suite", str(two_trials / "suite.yaml"), "--scheduler", cluster.scheduler_address,
+                     "--quiet", "--out", str(two_trials / "dask")]) == 0
+    assert (two_trials / "dask" / "scorecard.csv").read_text() == (two_trials / "pool" / "scorecard.csv").read_text()
+
+
+def push(name, force, ok):
+    trial = evaluate.Trial(name, [Push(force=force, duration=0.1, start_time=1.0)])
+    return trial, {"ok": True, "row": {"survived": ok}}
+
+
+def test_headline_is_the_largest_impulse_survived_at_every_phase():
+    pairs = [push("a", [100, 0, 0], True), push("b", [200, 0, 0], True), push("c", [200, 0, 0], False),
+             push("d", [-300, 0, 0], True), push("e", [0, -150, 0], False), push("f", [400, 0, 0], True)]
+    suite = evaluate.Suite(5.0, [t for t, _ in pairs])
+    # Forward: 20 N·s fell at one phase, so 10 N·s is the largest survived at every phase (40 N·s is past a fall).
+    assert evaluate.headline(suite, [r for _, r in pairs]) == {"forward": 10.0, "backward": 30.0, "right": 0.0}
+
+
+def test_positive_work_by_hand():
+    import numpy as np
+
+    log = {"t": np.array([0.0, 1.0, 2.0]), "actuator_moment": np.array([[2.0, 1.0], [2.0, -1.0], [0.0, 0.0]]),
+           "v": np.array([[1.0, 3.0], [1.0, 3.0], [5.0, 5.0]])}
+    # Power 2 + 3 = 5 W, then 2 W (the negative -3 W is not work done), then 0: trapezoids 3.5 + 1.
+    assert evaluate.positive_work(log) == pytest.approx(4.5)
+
+
+@pytest.mark.parametrize("text, needle", [
+    ("duration: 5.0\ntrials: []\n", "no trials"),
+    ("trials:\n  - {disturbances: []}\n", "needs a name"),
+    ("trials:\n  - {name: a, shove: 3}\n", "unknown field 'trials[0].shove'"),
+    ("duration: -1\ntrials:\n  - {name: a}\n", "duration must be a positive number"),
+])
+def test_bad_suites(tmp_path, text, needle):
+    path = tmp_path / "suite.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError, match=needle.replace("[", r"\[").replace("]", r"\]")):
+        evaluate.load_suite(path)
+
+
+def test_a_bad_trial_fails_before_any_run(tmp_path, capsys):
+    path = tmp_path / "suite.yaml"
+    path.write_text("trials:\n  - {name: steep, disturbances: [!Ground {pitch_deg: 40}]}\n")
+    assert main(["evaluate", "--suite", str(path), "--quiet", "--out", str(tmp_path / "o")]) == 2
+    assert "trial 'steep'" in capsys.readouterr().err and not (tmp_path / "o").exists()
+
+
+def test_shipped_suite_covers_the_issue():
+    suite = evaluate.load_suite()
+    pushes = [evaluate.push_impulses(t) for t in suite.trials if evaluate.push_impulses(t)]
+    for direction in ("forward", "backward", "left"):
+        assert len({i for d, i in pushes if d == direction}) >= 4
+    names = [t.name for t in suite.trials]
+    assert {"nominal", "payload_10kg", "payload_20kg", "slope_up_2deg", "slope_down_4deg", "friction_0.4"} <= set(names)
