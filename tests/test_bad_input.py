@@ -91,6 +91,7 @@ BAD_ARGUMENTS = {
     "tune NaN duration": (["tune", "--duration", "nan", "--quiet"], "--duration must be a positive number"),
     "unknown controller module": (WALK + ["--controller", "no_such_module:make"], "cannot import 'no_such_module'"),
     "controller without a function": (WALK + ["--controller", "biped_drake.control:nothing"], "no function"),
+    "evaluate missing suite": (["evaluate", "--suite", "/nonexistent/suite.yaml", "--quiet"], "suite file not found"),
     "design missing file": (["design", "--design", "/nonexistent.yaml", "--quiet"], "design file not found"),
     "design zero blocks": (["design", "--blocks", "0", "--quiet"], "--blocks must be >= 1"),
 }

@@ -81,6 +81,14 @@ def test_bad_suites(tmp_path, text, needle):
         evaluate.load_suite(path)
 
 
+def test_an_empty_suite_is_one_line(tmp_path, capsys):
+    path = tmp_path / "suite.yaml"
+    path.write_text("duration: 5.0\n")
+    assert main(["evaluate", "--suite", str(path), "--quiet", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "no trials" in err and not (tmp_path / "o").exists()
+
+
 def test_a_bad_trial_fails_before_any_run(tmp_path, capsys):
     path = tmp_path / "suite.yaml"
     path.write_text("trials:\n  - {name: steep, disturbances: [!Ground {pitch_deg: 40}]}\n")

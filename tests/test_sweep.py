@@ -1,4 +1,5 @@
 import csv
+import dataclasses
 import io
 import json
 from concurrent.futures import Future
@@ -19,6 +20,9 @@ def test_dotted_path_override(scenario):
     assert scenario.actuation.dofs["hip_flexion"].extensor[2].level == 165.0  # the original is untouched
     assert batch.with_parameter(scenario, "hat_controller.forward_kv", 50).hat_controller.forward_kv == 50.0
     assert batch.with_parameter(scenario, "passive.dofs.knee.a1", 7).passive.dofs["knee"].a1 == 7.0
+    # A controller's parameters sweep like any field: they travel in the scenario's YAML.
+    tuned = dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller, params={"kp": 1.0}))
+    assert batch.with_parameter(tuned, "controller.params.kp", 2.5).controller.params == {"kp": 2.5}
 
 
 @pytest.mark.parametrize(
