@@ -61,10 +61,10 @@ def analyze(log, body_weight_N, skip_cycles=2):
     # Steps after the transient: those at the strikes that start a counted cycle or later.
     right_steps = gait.step_lengths(rs[skip_cycles:], right_ankle, left_ankle)
     left_steps = gait.step_lengths(ls[skip_cycles:], left_ankle, right_ankle)
-    _, right_offs = gait.contact_events(log["right_foot_force"][:, 2])
+    _, right_offs = gait.contact_events(t, log["right_foot_force"][:, 2])
     toe_off = gait.event_percent(right_offs, cycles)
-    in_r = gait.in_contact(log["right_foot_force"][:, 2])
-    in_l = gait.in_contact(log["left_foot_force"][:, 2])
+    in_r = gait.in_contact(t, log["right_foot_force"][:, 2])
+    in_l = gait.in_contact(t, log["left_foot_force"][:, 2])
     hat = log["hat_wrench"]
     effort = gait.rms_per_cycle(hat, cycles) if cycles else np.zeros((0, 6))
     tilt = pelvic_tilt_deg(q, log["position_names"])

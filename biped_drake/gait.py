@@ -1,50 +1,69 @@
 """Gait analysis: pure functions over the run's log.
 
-Events come from the vertical foot contact force with hysteresis thresholds (a strike
-when it rises above `on_N` after having been below `off_N`), by `gait_phase`'s definitions,
-which the GaitPhaseEstimator applies while the walk runs; cycles run from one right heel
-strike to the next. Lengths are in m, times in s, angles in degrees.
+The one definition of the gait events is `gait_phase`'s, which the GaitPhaseEstimator
+applies while the walk runs: a foot's contact begins (a heel strike) once its vertical
+contact force has stayed above `on_N`, and ends (a toe-off) once it has stayed below
+`off_N`, for `min_duration_s`; each event is dated at the first sample of that run. The
+functions here give the same events as sample indices (`contact_events`, built on the same
+`gait_phase.contact_update`). Cycles run from one right heel strike to the next; strides
+and steps are measured between the ankles (foot frame origins) at the strikes. Lengths
+are in m, times in s, angles in degrees.
 """
+
+import math
 
 import numpy as np
 
-from biped_drake.gait_phase import ContactThresholds, contact_update
+from biped_drake.gait_phase import ContactThresholds, contact_update, starts_loaded
 
 _THRESHOLDS = ContactThresholds()
 
 
-def in_contact(force_z, on_N=_THRESHOLDS.on_N, off_N=_THRESHOLDS.off_N):
-    """Boolean per sample: the foot is loaded (`gait_phase.contact_update`'s hysteresis;
-    the first sample sets the starting state)."""
-    thresholds = ContactThresholds(on_N=on_N, off_N=off_N)
-    contact = np.zeros(len(force_z), dtype=bool)
-    loaded = contact_update(False, force_z[0], thresholds)
-    for i, f in enumerate(force_z):
-        loaded = contact_update(loaded, f, thresholds)
-        contact[i] = loaded
-    return contact
+def contact_events(t, force_z, thresholds=_THRESHOLDS):
+    """(strikes, offs): the sample indices at which the foot's contacts begin and end, as
+    `gait_phase.contact_update` dates them (the first sample of the force run that
+    changed the contact; never the first sample). t (n,) s, force_z (n,) N."""
+    loaded, pending = starts_loaded(force_z[0], thresholds), math.nan
+    strikes, offs = [], []
+    start = 0  # the index of the sample at which the pending change began
+    samples = zip(np.asarray(t, dtype=float).tolist(), np.asarray(force_z, dtype=float).tolist())
+    for k, (tk, fz) in enumerate(samples):
+        loaded, since, onset = contact_update(loaded, pending, fz, tk, thresholds)
+        if math.isnan(pending):
+            start = k
+        if not math.isnan(onset):
+            (strikes if loaded else offs).append(start)
+        pending = since
+    return np.array(strikes, dtype=int), np.array(offs, dtype=int)
 
 
-def contact_events(force_z, on_N=_THRESHOLDS.on_N, off_N=_THRESHOLDS.off_N):
-    """(strikes, offs): sample indices where the foot lands and leaves the ground (where
-    `in_contact` rises and falls; never at the first sample)."""
-    contact = in_contact(force_z, on_N, off_N).astype(int)
-    change = np.diff(contact, prepend=contact[:1])
-    return np.flatnonzero(change > 0), np.flatnonzero(change < 0)
+def in_contact(t, force_z, thresholds=_THRESHOLDS):
+    """Boolean per sample: the foot is in contact, from each heel strike of
+    `contact_events` to just before its toe-off (and from the first sample if it starts
+    loaded). The GaitPhaseEstimator's `contact` output is this flag as known at the time:
+    each change shows once confirmed, `min_duration_s` after it."""
+    strikes, offs = contact_events(t, force_z, thresholds)
+    change = np.zeros(len(force_z), dtype=int)
+    change[strikes] += 1
+    change[offs] -= 1
+    change[0] += int(starts_loaded(force_z[0], thresholds))
+    return np.cumsum(change) > 0
 
 
-def strides(t, strikes, heel_x, skip=0):
+def strides(t, strikes, x, skip=0):
     """Per complete cycle of one foot: (start index, end index, cycle time s, stride
-    length m), skipping the first `skip` cycles as transient."""
+    length m: the travel of x, its ankle's world x, from strike to strike), skipping the
+    first `skip` cycles as transient."""
     out = []
     for a, b in zip(strikes[:-1], strikes[1:]):
-        out.append((a, b, t[b] - t[a], heel_x[b] - heel_x[a]))
+        out.append((a, b, t[b] - t[a], x[b] - x[a]))
     return out[skip:]
 
 
-def step_lengths(strikes, heel_x_self, heel_x_other):
-    """At each strike of a foot: its heel's distance ahead of the other foot's (m)."""
-    return heel_x_self[strikes] - heel_x_other[strikes]
+def step_lengths(strikes, x_self, x_other):
+    """At each strike of a foot: its ankle's (x_self) distance ahead of the other
+    foot's (x_other) (m)."""
+    return x_self[strikes] - x_other[strikes]
 
 
 def double_support_percent(right_contact, left_contact):

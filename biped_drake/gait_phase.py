@@ -1,60 +1,96 @@
 """Gait events and phase while the walk runs, from the feet's vertical contact forces.
 
-The one definition of the events, shared with the offline analysis (`gait.py`):
+The one definition of the events, shared with the offline analysis (`gait.py`,
+`analysis.py`):
 
-- A foot is in contact once its vertical contact force rises above `on_N` and until it
-  falls below `off_N` (hysteresis, `contact_update`). The first sample only sets the
-  starting state: a foot loaded from the start has not struck.
-- A heel strike is the sample at which contact begins; a toe-off the one at which it ends.
+- A foot's contact begins once its vertical contact force has stayed above `on_N`, and
+  ends once it has stayed below `off_N`, for `min_duration_s` (hysteresis and a debounce,
+  `contact_update`). The event is dated at the first sample of that run, not at the
+  sample that confirms it, so the debounce delays no event time. The first sample only
+  sets the starting state: a foot loaded from the start has not struck.
+- A heel strike is the beginning of a contact; a toe-off its end.
 - Stride length of a foot: how far its ankle (the foot body's frame origin) moved along
   world x between two successive heel strikes of that foot (m). Cycle time of a leg: the
   time between them (s). Step length at a foot's heel strike: that foot's ankle x minus
-  the other foot's (m).
+  the other foot's (m). Positions are taken at the event's time.
 
 Every per-foot quantity is a pair ordered as `model.FOOT_NAMES`: right, then left.
 
-The events depend on the sampling: a touch or a lift that lasts one plant step counts. In
-the default 10 s walk sampled at its 2.5 ms step (measured when this was written), the
-right swing foot's toe scuffs the floor for one step every other stride and the left
-stance foot lifts for a step or two after some strikes; each is a strike by this
-definition (7 of 18 strikes), and a 5 ms log sees some of them. With `update_period`
-equal to the log's period the GaitPhaseEstimator samples what the log samples, and then
-agrees with `gait.py` on the log sample for sample.
+The events depend on the samples they are computed from. The GaitPhaseEstimator agrees
+with `gait.py` and `analysis.analyze` on the log sample for sample when it samples what
+the log samples: `update_period = 1 / scenario.log.sample_rate` (its default is the
+default log's period).
 """
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.systems.framework import EventStatus, LeafSystem
 
 from biped_drake import model
+from biped_drake.config import LogConfig
 
 # The largest float below 100: where the phase waits when a cycle outlasts the last one,
 # so that phase / 100 stays below 1 (a `% 1.0` of it never wraps to 0 before the strike).
 PHASE_MAX_PERCENT = float(np.nextafter(100.0, 0.0))
+
+# s: sample times are multiples or sums of a period, so a run of 5 samples 5 ms apart may
+# last 0.0249999... s; a run is long enough when it falls short of min_duration_s by less.
+_TIME_TOLERANCE_S = 1e-9
 
 _Z = 2  # the vertical (world z) component of an xyz force
 
 
 @dataclasses.dataclass(frozen=True)
 class ContactThresholds:
-    """Hysteresis thresholds on a foot's vertical contact force."""
+    """When a foot's contact begins and ends, from its vertical contact force."""
 
-    on_N: float = 20.0  # N: contact begins when the force rises above this
-    off_N: float = 5.0  # N: contact ends when the force falls below this
+    on_N: float = 20.0  # N: contact begins once the force has stayed above this ...
+    off_N: float = 5.0  # N: ... and ends once it has stayed below this ...
+    # s: ... for this long. Measured on the default walk logged at its 2.5 ms plant step
+    # (100 s; every case is in its first 10 s): the right swing foot's toe scuffs the floor
+    # for one step (2.5 ms, 0.9-1.5 kN) 65-68 ms after its toe-off, four times, and the
+    # left stance foot lifts for one or two steps (<= 5 ms) 127-135 ms after a strike,
+    # twice; at the 5 ms log they are runs of one or two samples (<= 5 ms from first to
+    # last); with the HAT's forward_kv halved the toe scuffs every stride, again one step,
+    # 78-85 ms after toe-off. Real phases last far longer: stance >= 0.98 s, swing >= 0.72 s.
+    # 25 ms is 5 times the longest false run, and below the 65 ms from a toe-off to its
+    # scuff, which a longer debounce would mistake for the end of the toe-off's run (dating
+    # the toe-off after the scuff).
+    min_duration_s: float = 0.025
 
     def __post_init__(self):
         if not 0.0 <= self.off_N <= self.on_N:
             raise ValueError(f"need 0 <= off_N <= on_N, got off_N={self.off_N}, on_N={self.on_N}")
+        if not 0.0 <= self.min_duration_s < math.inf:
+            raise ValueError(f"min_duration_s must be finite and >= 0, got {self.min_duration_s}")
 
 
-def contact_update(loaded, fz, thresholds: ContactThresholds):
-    """The contact flag after one sample: `loaded` the flag before it, `fz` the vertical
-    force (N). Elementwise on arrays (then `loaded` a bool array).
+def starts_loaded(fz, thresholds: ContactThresholds):
+    """The contact flag of a foot at its first sample, whose vertical force is fz (N): in
+    contact if it is above `on_N` (no debounce: nothing came before it)."""
+    return fz > thresholds.on_N
 
-    `contact_update(False, fz0, thresholds)` is the starting flag of a first sample fz0.
+
+def contact_update(loaded, pending_since, fz, t, thresholds: ContactThresholds):
+    """One foot's contact state after its sample at time t (s) with vertical force fz (N).
+
+    The state is `loaded`, the contact flag, and `pending_since`, when the force began to
+    meet the condition for the flag to change (below `off_N` while loaded, above `on_N`
+    while not; s), NaN while it does not meet it. The flag changes at the sample where the
+    condition has held for `min_duration_s`.
+
+    Returns (loaded, pending_since, onset), Python scalars: onset is, at the sample that
+    changes the flag, the time its condition began (the event's time); NaN otherwise.
+    Scalars only: the estimator calls this at every update (arrays go foot by foot).
     """
-    return (fz > thresholds.on_N) | (loaded & (fz >= thresholds.off_N))
+    if (fz < thresholds.off_N) if loaded else (fz > thresholds.on_N):
+        since = t if math.isnan(pending_since) else pending_since
+        if t - since >= thresholds.min_duration_s - _TIME_TOLERANCE_S:
+            return not loaded, math.nan, since
+        return loaded, since, math.nan
+    return loaded, math.nan, math.nan
 
 
 @dataclasses.dataclass(frozen=True)
@@ -65,7 +101,10 @@ class GaitEvents:
     names. Times of events not yet seen are 0 (`heel_strikes` tells them apart).
     """
 
-    contact: np.ndarray  # 1.0 in contact, 0.0 not
+    contact: np.ndarray  # 1.0 in contact, 0.0 not: the flag, which changes once confirmed
+    pending_since: np.ndarray  # s, `contact_update`'s: when a pending change began, or NaN
+    pending_ankle_x: np.ndarray  # m, world x of the ankle at pending_since
+    pending_step_length: np.ndarray  # m, the ankle x minus the other foot's at pending_since
     heel_strikes: np.ndarray  # count since the start
     last_heel_strike_time: np.ndarray  # s
     last_toe_off_time: np.ndarray  # s
@@ -81,6 +120,9 @@ def initial_gait_events(*, loaded, nominal_cycle_time):
     zero = np.zeros(len(model.FOOT_NAMES))
     return GaitEvents(
         contact=np.asarray(loaded, dtype=float),
+        pending_since=np.full_like(zero, np.nan),
+        pending_ankle_x=zero,
+        pending_step_length=zero,
         heel_strikes=zero,
         last_heel_strike_time=zero,
         last_toe_off_time=zero,
@@ -91,38 +133,56 @@ def initial_gait_events(*, loaded, nominal_cycle_time):
     )
 
 
-def gait_update(previous: GaitEvents, *, t, loaded, ankle_x) -> GaitEvents:
-    """The record after the sample at time t (s) whose contact flags (`contact_update`'s,
-    (2,) bool) are `loaded`, with the ankles at world x `ankle_x` ((2,), m).
+def gait_update(previous: GaitEvents, *, t, force_z, ankle_x, thresholds: ContactThresholds) -> GaitEvents:
+    """The record after the sample at time t (s) with vertical foot forces `force_z` ((2,),
+    N) and the ankles at world x `ankle_x` ((2,), m).
 
-    A foot whose flag rises strikes: its count, strike time and strike ankle x update, its
-    step length is its ankle x minus the other foot's, and from its second strike on, its
-    stride length and cycle time are the ankle's travel and the time since its last strike.
-    A foot whose flag falls has its toe-off time set. Nothing else changes.
+    Each foot's contact state moves on by `contact_update`. Where a pending change begins,
+    the ankle x and the step length (ankle x minus the other foot's) are kept for it. A
+    foot whose contact begins strikes at the change's onset time: its count, strike time
+    and strike ankle x (the one kept at the onset) update, its step length becomes the one
+    kept, and from its second strike on its stride length and cycle time are the ankle's
+    travel and the time since its last strike. A foot whose contact ends has its toe-off
+    time set to the onset. Nothing else changes. `ankle_x` is read only where a pending
+    change begins at t.
     """
-    loaded = np.asarray(loaded, dtype=bool)
+    states = zip(previous.contact.tolist(), previous.pending_since.tolist(), np.asarray(force_z).tolist())
+    feet = [contact_update(c > 0.5, p, f, t, thresholds) for c, p, f in states]
+    loaded = np.array([foot[0] for foot in feet])
+    pending_since = np.array([foot[1] for foot in feet])
+    onset = np.array([foot[2] for foot in feet])
     ankle_x = np.asarray(ankle_x, dtype=float)
-    was = previous.contact > 0.5
-    strike = loaded & ~was
-    off = was & ~loaded
+    # A change pending from this sample on, or one that began and was confirmed at it
+    # (min_duration_s = 0): the positions are the current ones. The other foot of a pair is
+    # the pair reversed.
+    begins = (pending_since == t) | (onset == t)
+    at_onset_x = np.where(begins, ankle_x, previous.pending_ankle_x)
+    at_onset_step = np.where(begins, ankle_x - ankle_x[::-1], previous.pending_step_length)
+    changed = ~np.isnan(onset)
+    strike = changed & loaded
+    off = changed & ~loaded
     measured = strike & (previous.heel_strikes > 0)
     return GaitEvents(
         contact=loaded.astype(float),
+        pending_since=pending_since,
+        pending_ankle_x=at_onset_x,
+        pending_step_length=at_onset_step,
         heel_strikes=previous.heel_strikes + strike,
-        last_heel_strike_time=np.where(strike, t, previous.last_heel_strike_time),
-        last_toe_off_time=np.where(off, t, previous.last_toe_off_time),
-        strike_ankle_x=np.where(strike, ankle_x, previous.strike_ankle_x),
-        stride_length=np.where(measured, ankle_x - previous.strike_ankle_x, previous.stride_length),
-        # The other foot of a pair is the pair reversed.
-        step_length=np.where(strike, ankle_x - ankle_x[::-1], previous.step_length),
-        cycle_time=np.where(measured, t - previous.last_heel_strike_time, previous.cycle_time),
+        last_heel_strike_time=np.where(strike, onset, previous.last_heel_strike_time),
+        last_toe_off_time=np.where(off, onset, previous.last_toe_off_time),
+        strike_ankle_x=np.where(strike, at_onset_x, previous.strike_ankle_x),
+        stride_length=np.where(measured, at_onset_x - previous.strike_ankle_x, previous.stride_length),
+        step_length=np.where(strike, at_onset_step, previous.step_length),
+        cycle_time=np.where(measured, onset - previous.last_heel_strike_time, previous.cycle_time),
     )
 
 
 def phase_percent(t, *, heel_strikes, last_heel_strike_time, cycle_time):
     """Each leg's phase at time t (s), in % of its cycle: 0 at its last heel strike,
     100·(t − t_strike)/cycle_time, held at PHASE_MAX_PERCENT (just under 100) until the next
-    strike, and 0 before the first. Arguments as the GaitEvents fields."""
+    strike, and 0 before the first. Arguments as the GaitEvents fields. A strike is known
+    once confirmed (`min_duration_s` after it), so the phase then drops from its hold to
+    100·min_duration_s/cycle_time."""
     phase = 100.0 * (t - last_heel_strike_time) / cycle_time
     return np.where(heel_strikes > 0, np.clip(phase, 0.0, PHASE_MAX_PERCENT), 0.0)
 
@@ -137,12 +197,11 @@ def track_gait(t, force_z, ankle_x, *, thresholds=ContactThresholds(), nominal_c
     """
     force_z = np.asarray(force_z, dtype=float)
     events = initial_gait_events(
-        loaded=contact_update(False, force_z[0], thresholds), nominal_cycle_time=nominal_cycle_time
+        loaded=[starts_loaded(f, thresholds) for f in force_z[0]], nominal_cycle_time=nominal_cycle_time
     )
     rows = []
-    for tk, fz, x in zip(t, force_z, ankle_x):
-        loaded = contact_update(events.contact > 0.5, fz, thresholds)
-        events = gait_update(events, t=tk, loaded=loaded, ankle_x=x)
+    for tk, fz, x in zip(np.asarray(t, dtype=float).tolist(), force_z, ankle_x):
+        events = gait_update(events, t=tk, force_z=fz, ankle_x=x, thresholds=thresholds)
         rows.append(events)
     out = {f.name: np.array([getattr(e, f.name) for e in rows]) for f in dataclasses.fields(GaitEvents)}
     out["phase"] = phase_percent(
@@ -163,6 +222,10 @@ _STATE_OUTPUTS = (
     "step_length",
     "cycle_time",
 )
+
+# s: the default log's sample period, at which the estimator sees the samples that
+# `analysis.analyze` sees in a log of the shipped scenario.
+DEFAULT_UPDATE_PERIOD = 1.0 / LogConfig().sample_rate
 
 
 class GaitPhaseEstimator(LeafSystem):
@@ -190,16 +253,18 @@ class GaitPhaseEstimator(LeafSystem):
     - ``foot_forces``: 6, the right foot's contact force xyz then the left's (N, world):
       `contact.FootContactForces`'s output. Only the z components are read.
     - ``state``: the plant's [q; v]; it gives the ankles' world x (the frame origins of the
-      bodies ``right_foot`` and ``left_foot``) at heel strikes.
+      bodies ``right_foot`` and ``left_foot``) at the onsets of contact changes.
 
     Outputs: every one has 2 entries, right then left.
 
-    - ``contact``: 1.0 while the foot is in contact, 0.0 otherwise.
+    - ``contact``: 1.0 while the foot is in contact, 0.0 otherwise; it changes once a
+      change is confirmed, `thresholds.min_duration_s` after the event's time.
     - ``phase``: % of the leg's current cycle: 0 at its last heel strike, then
       100·(t − last_heel_strike_time)/cycle_time, held just under 100
-      (`PHASE_MAX_PERCENT`) until the next strike; 0 before the first strike.
-    - ``heel_strikes``: number of heel strikes so far.
-    - ``last_heel_strike_time``, ``last_toe_off_time``: s; 0 before the first such event.
+      (`PHASE_MAX_PERCENT`) until the next strike is confirmed; 0 before the first strike.
+    - ``heel_strikes``: number of heel strikes so far (each counted once confirmed).
+    - ``last_heel_strike_time``, ``last_toe_off_time``: s, the events' onsets; 0 before
+      the first such event.
     - ``stride_length``: m, the ankle's x travel over the leg's last complete cycle; 0
       before one is complete.
     - ``step_length``: m, at the foot's last heel strike its ankle x minus the other
@@ -207,22 +272,24 @@ class GaitPhaseEstimator(LeafSystem):
     - ``cycle_time``: s, the duration of the leg's last complete cycle;
       `nominal_cycle_time` before one is complete.
 
-    The inputs are sampled by one periodic discrete update every `update_period` s (by
-    default the plant's time step), starting at t = 0; an event is timed at the update that
-    sees it. The outputs come from the state and time only (no direct feedthrough), so a
-    controller can feed them back into the plant without an algebraic loop; they show an
-    update from the next step on, like any discrete state. At initialization (the
-    Simulator's `Initialize`) the contact flags are set from the initial forces (above
-    `on_N`: in contact) without counting a strike, as the offline functions treat the first
-    sample; a context that is not initialized starts with both feet out of contact.
+    The inputs are sampled by one periodic discrete update every `update_period` s,
+    starting at t = 0. To agree with `analysis.analyze` on a run's log sample for sample,
+    pass the log's period, ``update_period=1.0 / scenario.log.sample_rate``: the update at
+    a log sample's time then reads the state and forces that the log records at it. The
+    default, DEFAULT_UPDATE_PERIOD, is that of the shipped scenario (5 ms). The outputs
+    come from the state and time only (no direct feedthrough), so a controller can feed
+    them back into the plant without an algebraic loop; they show an update from the next
+    step on, like any discrete state. At initialization (the Simulator's `Initialize`) the
+    contact flags are set from the initial forces (`starts_loaded`) without counting a
+    strike, as the offline functions treat the first sample; a context that is not
+    initialized starts with both feet out of contact.
     """
 
-    def __init__(self, plant, *, thresholds=ContactThresholds(), nominal_cycle_time=1.85, update_period=None):
+    def __init__(self, plant, *, thresholds=ContactThresholds(), nominal_cycle_time=1.85,
+                 update_period=DEFAULT_UPDATE_PERIOD):
         super().__init__()
-        if update_period is None:
-            update_period = plant.time_step()
         if not update_period > 0.0:
-            raise ValueError("update_period must be positive: pass one for a continuous plant")
+            raise ValueError(f"update_period must be positive, got {update_period}")
         if not nominal_cycle_time > 0.0:
             raise ValueError(f"nominal_cycle_time must be positive, got {nominal_cycle_time}")
         self._thresholds = thresholds
@@ -259,27 +326,34 @@ class GaitPhaseEstimator(LeafSystem):
 
     def _initialize(self, context, discrete_state):
         forces = self._forces_port.Eval(context)
-        loaded = contact_update(False, forces[self._fz_indices], self._thresholds)
-        discrete_state.set_value(self._groups["contact"], loaded.astype(float))
+        loaded = [starts_loaded(forces[i], self._thresholds) for i in self._fz_indices]
+        discrete_state.set_value(self._groups["contact"], np.array(loaded, dtype=float))
         return EventStatus.Succeeded()
 
     def _update(self, context, discrete_state):
         # This runs at every update: Python scalars, as numpy calls on 2-vectors cost more.
-        was = [w > 0.5 for w in context.get_discrete_state().get_value(self._groups["contact"]).tolist()]
+        groups, t = self._groups, context.get_time()
+        was = context.get_discrete_state(groups["contact"]).get_value().tolist()
+        pending = context.get_discrete_state(groups["pending_since"]).get_value().tolist()
         forces = self._forces_port.Eval(context).tolist()
-        loaded = [contact_update(w, forces[i], self._thresholds) for w, i in zip(was, self._fz_indices)]
-        if loaded == was:
-            # discrete_state holds the current values on entry: they stay.
+        for w, p, i in zip(was, pending, self._fz_indices):
+            loaded, since, _ = contact_update(w > 0.5, p, forces[i], t, self._thresholds)
+            if loaded != (w > 0.5) or not (since == p or (math.isnan(since) and math.isnan(p))):
+                break
+        else:
+            # No foot's state changed; discrete_state holds the current values on entry.
             return EventStatus.DidNothing()
-        # A contact change (a few per second): only now are the ankles computed.
+        # A pending change began, ended or was confirmed (a few per second): only now are
+        # the ankles computed.
         plant, ctx = self._plant, self._plant_context
         plant.SetPositionsAndVelocities(ctx, self._state_port.Eval(context))
         ankle_x = [foot.EvalPoseInWorld(ctx).translation()[0] for foot in self._feet]
         previous = GaitEvents(
-            **{name: context.get_discrete_state(index).get_value() for name, index in self._groups.items()}
+            **{name: context.get_discrete_state(index).get_value() for name, index in groups.items()}
         )
-        events = gait_update(previous, t=context.get_time(), loaded=loaded, ankle_x=ankle_x)
-        for name, index in self._groups.items():
+        events = gait_update(previous, t=t, force_z=[forces[i] for i in self._fz_indices], ankle_x=ankle_x,
+                             thresholds=self._thresholds)
+        for name, index in groups.items():
             discrete_state.set_value(index, getattr(events, name))
         return EventStatus.Succeeded()
 

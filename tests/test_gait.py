@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 
 from biped_drake import gait
+from biped_drake.gait_phase import ContactThresholds
 
 
 def square_wave(t, period, duty, phase=0.0, high=700.0):
@@ -10,10 +11,26 @@ def square_wave(t, period, duty, phase=0.0, high=700.0):
 
 def test_contact_events_with_hysteresis():
     f = np.array([0, 10, 30, 40, 8, 30, 3, 0, 25, 4])
-    strikes, offs = gait.contact_events(f, on_N=20, off_N=5)
+    t = 0.01 * np.arange(len(f))
+    hysteresis = ContactThresholds(on_N=20, off_N=5, min_duration_s=0.0)
+    strikes, offs = gait.contact_events(t, f, hysteresis)
     np.testing.assert_array_equal(strikes, [2, 8])  # 8 N at index 4 is not an off (hysteresis)
     np.testing.assert_array_equal(offs, [6, 9])
-    np.testing.assert_array_equal(gait.in_contact(f, 20, 5), [0, 0, 1, 1, 1, 1, 0, 0, 1, 0])
+    np.testing.assert_array_equal(gait.in_contact(t, f, hysteresis), [0, 0, 1, 1, 1, 1, 0, 0, 1, 0])
+    # With the default 25 ms debounce no run above 20 N lasts long enough: none counts.
+    strikes, offs = gait.contact_events(t, f)
+    assert len(strikes) == 0 and len(offs) == 0
+
+
+def test_contact_events_with_the_debounce():
+    """10 ms samples: a contact counts once it has held 25 ms, i.e. over 4 samples, and is
+    dated at its first; a 20 ms lift (3 samples at 0 N) does not end it."""
+    f = np.array([0, 30, 30, 0, 30, 30, 30, 30, 0, 0, 0, 30, 30, 30, 0, 0, 0, 0, 0])
+    t = 0.01 * np.arange(len(f))
+    strikes, offs = gait.contact_events(t, f)
+    np.testing.assert_array_equal(strikes, [4])  # 1-2 held 10 ms only
+    np.testing.assert_array_equal(offs, [14])  # 8-10 held 20 ms only
+    np.testing.assert_array_equal(gait.in_contact(t, f), (np.arange(len(f)) >= 4) & (np.arange(len(f)) < 14))
 
 
 def test_strides_and_steps_on_a_synthetic_walk():
@@ -21,15 +38,16 @@ def test_strides_and_steps_on_a_synthetic_walk():
     speed, period = 0.4, 2.0
     right = square_wave(t, period, 0.6, phase=-0.1)
     left = square_wave(t, period, 0.6, phase=0.4)
-    rs, _ = gait.contact_events(right)
-    ls, _ = gait.contact_events(left)
+    rs, _ = gait.contact_events(t, right)
+    ls, _ = gait.contact_events(t, left)
     # A heel lands where the body is then; it stays put while loaded.
     right_x, left_x = speed * t, speed * t
     strides = gait.strides(t, rs, right_x)
     assert len(strides) == 4
     for _, _, cycle, length in strides:
         assert cycle == pytest.approx(period, abs=0.006) and length == pytest.approx(speed * period, abs=0.003)  # 1 sample
-    assert gait.double_support_percent(gait.in_contact(right), gait.in_contact(left)) == pytest.approx(20.0, abs=0.5)
+    double = gait.double_support_percent(gait.in_contact(t, right), gait.in_contact(t, left))
+    assert double == pytest.approx(20.0, abs=0.5)
     np.testing.assert_allclose(gait.step_lengths(rs, right_x + 0.3, left_x), 0.3)
 
 

@@ -6,23 +6,32 @@ import pytest
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import VectorLogSink
 
-from biped_drake import gait, model, run
+from biped_drake import diagram, gait, model, run
+from biped_drake.config import LogConfig
+from biped_drake.contact import FootContactForces
 from biped_drake.gait_phase import (
+    DEFAULT_UPDATE_PERIOD,
     PHASE_MAX_PERCENT,
     ContactThresholds,
     GaitPhaseEstimator,
     contact_update,
     phase_percent,
+    starts_loaded,
     track_gait,
 )
 
-TH = ContactThresholds()  # 20 N on, 5 N off
+TH = ContactThresholds()  # 20 N on, 5 N off, held 25 ms
+HYSTERESIS = ContactThresholds(min_duration_s=0.0)  # the thresholds alone
+NAN = math.nan
 OUTPUTS = ("contact", "phase", "heel_strikes", "last_heel_strike_time", "last_toe_off_time", "stride_length",
            "step_length", "cycle_time")
 
 # A hand-made walk: (t s, right Fz N, left Fz N, right ankle x m, left ankle x m), each
-# sample held until the next. Rows marked "dither" stay between 5 and 20 N: no event.
+# sample held until the next (at least 0.1 s, far beyond min_duration_s). Rows marked
+# "dither" stay between 5 and 20 N: no event.
 WALK = [
     (0.0, 0.0, 400.0, 0.00, 0.30),  # left loaded from the start: not a strike
     (0.5, 300.0, 400.0, 0.20, 0.30),  # right strike 1: step 0.20 - 0.30 = -0.10
@@ -38,7 +47,8 @@ WALK = [
     (3.2, 50.0, 60.0, 1.05, 1.80),  # left strike 2: stride 1.80 - 0.95 = 0.85, cycle 1.8, step 0.75
 ]
 # The outputs at times after the samples before them, worked out from the comments above
-# (phase: 100·(t − last strike)/cycle time, the nominal 1.85 s before a measured one).
+# (phase: 100·(t − last strike)/cycle time, the nominal 1.85 s before a measured one);
+# every check time is at least min_duration_s after the last event, which is then known.
 EXPECTED = {
     0.3: {
         "contact": [0, 1], "phase": [0, 0], "heel_strikes": [0, 0],
@@ -83,50 +93,144 @@ EXPECTED = {
         (True, 300.0, True),
     ],
 )
-def test_contact_update_branches(loaded, fz, expected):
-    assert contact_update(loaded, fz, TH) == expected
+def test_contact_update_hysteresis_branches(loaded, fz, expected):
+    """With no debounce a change is confirmed at the sample that begins it."""
+    loaded_after, pending, onset = contact_update(loaded, NAN, fz, 1.5, HYSTERESIS)
+    assert loaded_after == expected and math.isnan(pending)
+    assert onset == 1.5 if expected != loaded else math.isnan(onset)
 
 
-def test_contact_update_elementwise():
-    loaded = contact_update(np.array([False, True, False]), np.array([25.0, 4.0, 19.0]), TH)
-    np.testing.assert_array_equal(loaded, [True, False, False])
+@pytest.mark.parametrize(
+    "loaded, pending, fz, t, expected",
+    [
+        (False, NAN, 25.0, 1.0, (False, 1.0, NAN)),  # a strike's condition begins: pending
+        (False, 1.0, 25.0, 1.02, (False, 1.0, NAN)),  # held 20 ms < 25 ms: still pending
+        (False, 1.0, 25.0, 1.025, (True, NAN, 1.0)),  # held 25 ms: contact, dated at 1.0
+        (False, 1.0, 19.0, 1.02, (False, NAN, NAN)),  # not above on_N any more: no change
+        (True, NAN, 4.0, 2.0, (True, 2.0, NAN)),  # a toe-off's condition begins
+        (True, 2.0, 6.0, 2.01, (True, NAN, NAN)),  # back above off_N: the lift is forgotten
+        (True, 2.0, 0.0, 2.03, (False, NAN, 2.0)),  # held 30 ms: the toe-off, at 2.0
+        (True, NAN, 300.0, 3.0, (True, NAN, NAN)),  # loaded and loaded: nothing pending
+    ],
+)
+def test_contact_update_debounce_branches(loaded, pending, fz, t, expected):
+    got = contact_update(loaded, pending, fz, t, TH)
+    assert got[0] == expected[0]
+    np.testing.assert_array_equal(got[1:], expected[1:])  # NaN equals NaN here
+
+
+def test_a_run_of_exactly_min_duration_counts_on_a_float_grid():
+    """Five 5 ms intervals are 25 ms even where k·0.005 − j·0.005 is 0.0249999..."""
+    t = np.arange(0, 2001) * 0.005
+    starts = range(0, 1995, 7)
+    assert sum(t[j + 5] - t[j] < 0.025 for j in starts) > 100  # the grid's rounding
+    for j in starts:
+        loaded, pending = False, NAN
+        for k in range(j, j + 6):
+            loaded, pending, onset = contact_update(loaded, pending, 100.0, float(t[k]), TH)
+        assert loaded and onset == t[j], j
 
 
 def test_thresholds():
     with pytest.raises(ValueError):
         ContactThresholds(on_N=5.0, off_N=20.0)
+    for bad in (-0.01, math.inf, math.nan):
+        with pytest.raises(ValueError, match="min_duration_s"):
+            ContactThresholds(min_duration_s=bad)
     with pytest.raises(dataclasses.FrozenInstanceError):
         TH.on_N = 30.0
-    assert (TH.on_N, TH.off_N) == (20.0, 5.0)
+    assert (TH.on_N, TH.off_N, TH.min_duration_s) == (20.0, 5.0, 0.025)
+    assert starts_loaded(25.0, TH) and not starts_loaded(20.0, TH)
 
 
 @pytest.mark.parametrize("start", [0.0, 30.0])
 def test_dithering_between_the_thresholds_never_toggles(start):
     f = np.r_[start, np.tile([6.0, 19.0], 50)]
-    loaded = start > 20.0
+    t = 0.005 * np.arange(len(f))
+    loaded, pending = starts_loaded(start, TH), NAN
     flags = []
-    for fz in f:
-        loaded = contact_update(loaded, fz, TH)
+    for tk, fz in zip(t, f):
+        loaded, pending, _ = contact_update(loaded, pending, fz, tk, TH)
         flags.append(loaded)
     np.testing.assert_array_equal(flags, np.full(len(f), start > 20.0))
-    np.testing.assert_array_equal(gait.in_contact(f), flags)
-    strikes, offs = gait.contact_events(f)
+    np.testing.assert_array_equal(gait.in_contact(t, f), flags)
+    strikes, offs = gait.contact_events(t, f)
     assert len(strikes) == 0 and len(offs) == 0
 
 
-def test_strike_and_toe_off_indices():
+def test_strike_and_toe_off_indices_without_debounce():
     f = np.array([30, 10, 4, 19, 21, 6, 19, 3, 25.0])
+    t = np.arange(len(f), dtype=float)
     # 30: loaded from the first sample (no strike); 4 < 5: off at 2; 19 < 20 stays off;
     # 21: strike at 4; 6, 19 stay on; 3: off at 7; 25: strike at 8.
-    np.testing.assert_array_equal(gait.in_contact(f), [1, 1, 0, 0, 1, 1, 1, 0, 1])
-    strikes, offs = gait.contact_events(f)
+    np.testing.assert_array_equal(gait.in_contact(t, f, HYSTERESIS), [1, 1, 0, 0, 1, 1, 1, 0, 1])
+    strikes, offs = gait.contact_events(t, f, HYSTERESIS)
     np.testing.assert_array_equal(strikes, [4, 8])
     np.testing.assert_array_equal(offs, [2, 7])
-    # Other thresholds through gait's signature: with off_N = 4, 4 N is not below it, so the
-    # foot stays on until the 3 N at 7.
-    strikes, offs = gait.contact_events(f, on_N=18.0, off_N=4.0)
+    # Other thresholds: with off_N = 4, 4 N is not below it, so the foot stays on until
+    # the 3 N at 7.
+    strikes, offs = gait.contact_events(t, f, ContactThresholds(on_N=18.0, off_N=4.0, min_duration_s=0.0))
     np.testing.assert_array_equal(strikes, [8])
     np.testing.assert_array_equal(offs, [7])
+
+
+def scuffed_foot(h):
+    """One foot's vertical force sampled every h s, as the default walk shows it (see
+    ContactThresholds): swing, a one-sample 1.2 kN toe scuff, swing, a strike at 1.0 s,
+    a two-sample lift to 0 N at 1.13 s, stance until the toe-off at 2.0 s, then a
+    one-sample scuff 65 ms later. -> (t, force_z, the strike's index, the toe-off's)."""
+    t = np.arange(0, round(2.5 / h) + 1) * h
+    f = np.where((t >= 1.0 - 1e-9) & (t < 2.0 - 1e-9), 700.0, 0.0)
+    k = np.searchsorted
+    f[k(t, 0.5 - 1e-9)] = 1200.0  # the scuff in swing
+    lift = k(t, 1.13 - 1e-9)
+    f[lift : lift + 2] = 0.0
+    f[k(t, 2.065 - 1e-9)] = 1200.0  # the scuff after the toe-off
+    return t, f, k(t, 1.0 - 1e-9), k(t, 2.0 - 1e-9)
+
+
+@pytest.mark.parametrize("h", [0.0025, 0.005])
+def test_the_debounce_ignores_a_scuff_and_a_lift(h):
+    t, f, strike, off = scuffed_foot(h)
+    raw_strikes, _ = gait.contact_events(t, f, HYSTERESIS)
+    assert len(raw_strikes) == 4  # the scuffs, the strike and the end of the lift
+    strikes, offs = gait.contact_events(t, f)
+    np.testing.assert_array_equal(strikes, [strike])  # dated at its onset, not 25 ms later
+    np.testing.assert_array_equal(offs, [off])
+    k = np.arange(len(t))
+    np.testing.assert_array_equal(gait.in_contact(t, f), (k >= strike) & (k < off))
+    # The same through the estimator's record: one strike, at its onset; the flag rises
+    # once the contact has held 25 ms.
+    force_z = np.column_stack([f, np.zeros_like(f)])
+    ankle_x = np.column_stack([0.1 * t, np.zeros_like(t)])
+    out = track_gait(t, force_z, ankle_x)
+    np.testing.assert_array_equal(out["heel_strikes"][-1], [1, 0])
+    assert out["last_heel_strike_time"][-1, 0] == t[strike]
+    assert out["last_toe_off_time"][-1, 0] == t[off]
+    assert out["step_length"][-1, 0] == pytest.approx(0.1 * t[strike])  # the ankles at the onset
+    confirmed = strike + round(TH.min_duration_s / h)
+    np.testing.assert_array_equal(np.flatnonzero(np.diff(out["contact"][:, 0])) + 1,
+                                  [confirmed, off + round(TH.min_duration_s / h)])
+
+
+def test_a_contact_one_sample_short_of_min_duration_is_ignored():
+    h = 0.005
+    t = np.arange(0, 101) * h
+    n = round(TH.min_duration_s / h)  # samples after the first that make 25 ms
+    for length, counted in ((n, False), (n + 1, True)):
+        f = np.zeros_like(t)
+        f[40 : 40 + length] = 500.0
+        strikes, _ = gait.contact_events(t, f)
+        np.testing.assert_array_equal(strikes, [40] if counted else [])
+
+
+def held_walk(h):
+    """WALK sampled every h s from 0 to 3.5 s, each row held until the next:
+    (t, force_z, ankle_x)."""
+    t_walk, force_walk, x_walk = walk_arrays()
+    t = np.arange(0, round(3.5 / h) + 1) * h
+    held = np.searchsorted(t_walk, t + 1e-9) - 1  # the walk's sample in force at each time
+    return t, force_walk[held], x_walk[held]
 
 
 def walk_arrays():
@@ -135,19 +239,19 @@ def walk_arrays():
 
 
 def test_track_gait_on_the_hand_made_walk():
-    t, force_z, ankle_x = walk_arrays()
+    t, force_z, ankle_x = held_walk(0.005)
     out = track_gait(t, force_z, ankle_x)
     for t_check, expected in EXPECTED.items():
-        k = np.searchsorted(t, t_check) - 1  # the last sample before t_check
+        k = np.searchsorted(t, t_check - 1e-9) - 1  # the last sample before t_check
         for name, value in expected.items():
             got = out[name][k]
             if name == "phase":
                 got = phase_percent(t_check, heel_strikes=out["heel_strikes"][k],
                                     last_heel_strike_time=out["last_heel_strike_time"][k],
                                     cycle_time=out["cycle_time"][k])
-            np.testing.assert_allclose(got, value, atol=1e-12, err_msg=f"{name} at {t_check} s")
-    # Right after a strike the phase is 0; much later it waits just under 100.
-    np.testing.assert_allclose(out["phase"][-1], [100 * 0.9 / 1.8, 0.0])
+            np.testing.assert_allclose(got, value, atol=1e-9, err_msg=f"{name} at {t_check} s")
+    # Right after a strike is known the phase is small; much later it waits just under 100.
+    np.testing.assert_allclose(out["phase"][-1], [100 * 1.2 / 1.8, 100 * 0.3 / 1.8])
     last = {name: out[name][-1] for name in ("heel_strikes", "last_heel_strike_time", "cycle_time")}
     late = phase_percent(9.0, **last)
     np.testing.assert_array_equal(late, [PHASE_MAX_PERCENT, PHASE_MAX_PERCENT])
@@ -155,20 +259,28 @@ def test_track_gait_on_the_hand_made_walk():
 
 
 def test_track_gait_agrees_with_the_array_functions():
-    t, force_z, ankle_x = walk_arrays()
+    h = 0.005
+    t, force_z, ankle_x = held_walk(h)
+    # A one-sample scuff in the right swing and a two-sample lift of the left stance.
+    force_z[np.searchsorted(t, 1.7 - 1e-9), 0] = 900.0
+    force_z[np.searchsorted(t, 2.0 - 1e-9) + np.arange(2), 1] = 0.0
     out = track_gait(t, force_z, ankle_x)
+    delay = round(TH.min_duration_s / h)  # samples from an event to the one confirming it
     for foot in range(2):
         other = 1 - foot
-        strikes, offs = gait.contact_events(force_z[:, foot])
-        np.testing.assert_array_equal(out["contact"][:, foot], gait.in_contact(force_z[:, foot]))
-        np.testing.assert_array_equal(out["heel_strikes"][strikes, foot], np.arange(1, len(strikes) + 1))
-        np.testing.assert_array_equal(out["last_heel_strike_time"][strikes, foot], t[strikes])
-        np.testing.assert_array_equal(out["last_toe_off_time"][offs, foot], t[offs])
-        np.testing.assert_allclose(out["step_length"][strikes, foot],
+        strikes, offs = gait.contact_events(t, force_z[:, foot])
+        assert len(strikes) == 2
+        contact = gait.in_contact(t, force_z[:, foot])
+        np.testing.assert_array_equal(np.flatnonzero(np.diff(out["contact"][:, foot])),
+                                      np.flatnonzero(np.diff(contact)) + delay)
+        np.testing.assert_array_equal(out["heel_strikes"][strikes + delay, foot], [1, 2])
+        np.testing.assert_array_equal(out["last_heel_strike_time"][strikes + delay, foot], t[strikes])
+        np.testing.assert_array_equal(out["last_toe_off_time"][offs + delay, foot], t[offs])
+        np.testing.assert_allclose(out["step_length"][strikes + delay, foot],
                                    gait.step_lengths(strikes, ankle_x[:, foot], ankle_x[:, other]))
         for _, b, cycle, length in gait.strides(t, strikes, ankle_x[:, foot]):
-            assert out["cycle_time"][b, foot] == pytest.approx(cycle, abs=1e-12)
-            assert out["stride_length"][b, foot] == pytest.approx(length, abs=1e-12)
+            assert out["cycle_time"][b + delay, foot] == pytest.approx(cycle, abs=1e-12)
+            assert out["stride_length"][b + delay, foot] == pytest.approx(length, abs=1e-12)
 
 
 # ---- the LeafSystem ----------------------------------------------------------------------
@@ -209,7 +321,9 @@ def test_ports_and_defaults(plant):
         for port in ("foot_forces", "state"):  # a controller may close the loop through it
             assert not system.HasDirectFeedthrough(system.GetInputPort(port).get_index(),
                                                    system.GetOutputPort(name).get_index())
-    assert system.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == plant.time_step()
+    # By default it samples as the shipped scenario's log does.
+    assert system.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == DEFAULT_UPDATE_PERIOD
+    assert DEFAULT_UPDATE_PERIOD == 1.0 / LogConfig().sample_rate == 0.005
     context = system.CreateDefaultContext()
     for name, value in EXPECTED[0.3].items():
         if name != "contact":  # not initialized: both feet start out of contact
@@ -221,8 +335,9 @@ def test_arguments():
     continuous = MultibodyPlant(0.0)
     model.add_biped(continuous)
     continuous.Finalize()
+    assert GaitPhaseEstimator(continuous).GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == 0.005
     with pytest.raises(ValueError, match="update_period"):
-        GaitPhaseEstimator(continuous)
+        GaitPhaseEstimator(continuous, update_period=0.0)
     system = GaitPhaseEstimator(continuous, update_period=0.01, nominal_cycle_time=1.2,
                                 thresholds=ContactThresholds(on_N=50.0, off_N=10.0))
     assert system.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == 0.01
@@ -273,11 +388,11 @@ def drive(plant, system, samples, check_times):
 
 
 def test_leaf_system_on_the_hand_made_walk(plant):
-    system = GaitPhaseEstimator(plant)  # updates every 1 ms, the plant's step
+    system = GaitPhaseEstimator(plant)  # updates every 5 ms
     seen = drive(plant, system, WALK, list(EXPECTED) + [9.0])
     for t_check, expected in EXPECTED.items():
         for name, value in expected.items():
-            # Events are timed at the update that sees them, on the 1 ms grid.
+            # Events are timed at the first update that sees them, on the 5 ms grid.
             np.testing.assert_allclose(seen[t_check][name], value, atol=1e-9, err_msg=f"{name} at {t_check}")
     np.testing.assert_array_equal(seen[9.0]["phase"], [PHASE_MAX_PERCENT, PHASE_MAX_PERCENT])
 
@@ -292,18 +407,24 @@ def test_leaf_system_left_against_right(plant):
 
 
 def test_leaf_system_agrees_with_the_array_functions(plant):
-    """The walk sampled every 10 ms, through the system and through gait.py."""
+    """The walk sampled every 10 ms, with a scuff and a lift, through the system and
+    through gait.py and track_gait."""
     h = 0.01
     system = GaitPhaseEstimator(plant, update_period=h)
-    t_walk, force_walk, x_walk = walk_arrays()
     t = np.arange(0, 351) * h
-    held = np.searchsorted(t_walk, t + 1e-9) - 1  # the walk's sample in force at each time
-    force_z, ankle_x = force_walk[held], x_walk[held]
+    _, force_z, ankle_x = held_walk(h)
+    force_z[np.searchsorted(t, 1.7 - 1e-9), 0] = 900.0  # a one-sample scuff of the right swing
+    force_z[np.searchsorted(t, 2.0 - 1e-9) + np.arange(2), 1] = 0.0  # a two-sample lift of the left
     samples = [(tk, *f, *x) for tk, f, x in zip(t, force_z, ankle_x)]
     end = t[-1] + 0.5 * h  # after the update that sees the last sample
     seen = drive(plant, system, samples, [end])[end]
+    offline = track_gait(t, force_z, ankle_x)
+    for name in OUTPUTS:
+        if name != "phase":
+            np.testing.assert_allclose(seen[name], offline[name][-1], atol=1e-9, err_msg=name)
     for foot, other in ((0, 1), (1, 0)):
-        strikes, offs = gait.contact_events(force_z[:, foot])
+        strikes, offs = gait.contact_events(t, force_z[:, foot])
+        assert len(strikes) == 2
         *_, cycle, stride = gait.strides(t, strikes, ankle_x[:, foot])[-1]
         assert seen["heel_strikes"][foot] == len(strikes)
         assert seen["last_heel_strike_time"][foot] == pytest.approx(t[strikes[-1]], abs=1e-9)
@@ -312,10 +433,10 @@ def test_leaf_system_agrees_with_the_array_functions(plant):
         assert seen["stride_length"][foot] == pytest.approx(stride, abs=1e-9)
         step = gait.step_lengths(strikes, ankle_x[:, foot], ankle_x[:, other])[-1]
         assert seen["step_length"][foot] == pytest.approx(step, abs=1e-9)
-        assert seen["contact"][foot] == gait.in_contact(force_z[:, foot])[-1]
+        assert seen["contact"][foot] == gait.in_contact(t, force_z[:, foot])[-1]
 
 
-# ---- a real walk -------------------------------------------------------------------------
+# ---- real walks --------------------------------------------------------------------------
 
 
 @pytest.fixture(scope="module")
@@ -327,10 +448,9 @@ def walk_log(scenario):
 
 def test_leaf_system_replays_a_real_walk_like_track_gait(plant, walk_log, scenario):
     """A 4 s default walk's log (foot forces and state every 5 ms) fed sample by sample
-    through the system, against `track_gait` on the same samples with the ankles from
-    `model.replay_points`: the system's outputs at each sample time are the record after
-    the sample before it. (build_diagram is not edited here: its integrator wires the
-    system into the walk itself.)"""
+    through the system at its default update period, against `track_gait` on the same
+    samples with the ankles from `model.replay_points`: the system's outputs at each
+    sample time are the record after the sample before it."""
     log = walk_log
     t = log["t"]
     force_z = np.column_stack([log["right_foot_force"][:, 2], log["left_foot_force"][:, 2]])
@@ -339,8 +459,8 @@ def test_leaf_system_replays_a_real_walk_like_track_gait(plant, walk_log, scenar
     nominal = scenario.actuation.period
     offline = track_gait(t, force_z, ankle_x, nominal_cycle_time=nominal)
 
-    h = 1.0 / scenario.log.sample_rate
-    system = GaitPhaseEstimator(plant, update_period=h, nominal_cycle_time=nominal)
+    system = GaitPhaseEstimator(plant, nominal_cycle_time=nominal)
+    assert system.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == 1.0 / scenario.log.sample_rate
     simulator = Simulator(system)
     context = simulator.get_mutable_context()
     x = np.hstack([log["q"], log["v"]])
@@ -362,8 +482,56 @@ def test_leaf_system_replays_a_real_walk_like_track_gait(plant, walk_log, scenar
                                      last_heel_strike_time=offline["last_heel_strike_time"][:-1],
                                      cycle_time=offline["cycle_time"][:-1])
         np.testing.assert_allclose(online[name][1:], expected, atol=1e-6, err_msg=name)
-    # The right leg's cycles are the schedule's period (the left's include a heel bounce).
-    right_strikes, _ = gait.contact_events(force_z[:, 0])
-    assert len(right_strikes) >= 2
-    np.testing.assert_allclose(np.diff(t[right_strikes]), nominal, atol=0.06)
-    assert online["cycle_time"][-1, 0] == pytest.approx(t[right_strikes[-1]] - t[right_strikes[-2]])
+    # Both legs' cycles are the schedule's period: no scuff or lift counts.
+    for foot in range(2):
+        strikes, _ = gait.contact_events(t, force_z[:, foot])
+        assert len(strikes) >= 2
+        np.testing.assert_allclose(np.diff(t[strikes]), nominal, atol=0.06)
+        assert online["cycle_time"][-1, foot] == pytest.approx(t[strikes[-1]] - t[strikes[-2]])
+
+
+def test_the_estimator_in_a_diagram_sees_what_the_log_sees(scenario):
+    """The estimator and VectorLogSinks at the log's rate in one simulation (the body
+    dropped 3 cm with no joint moments: its feet bounce and scuff as it falls): the
+    logged outputs at each sample time are track_gait's record after the sample before."""
+    builder = DiagramBuilder()
+    plant, _, _ = diagram.make_plant(scenario, builder)
+    feet = builder.AddSystem(FootContactForces(plant))
+    builder.Connect(plant.get_contact_results_output_port(), feet.GetInputPort("contact_results"))
+    h = 1.0 / scenario.log.sample_rate
+    estimator = builder.AddSystem(GaitPhaseEstimator(plant, update_period=h))
+    builder.Connect(feet.GetOutputPort("foot_forces"), estimator.GetInputPort("foot_forces"))
+    builder.Connect(plant.get_state_output_port(), estimator.GetInputPort("state"))
+    sources = {"foot_forces": feet.GetOutputPort("foot_forces"), "state": plant.get_state_output_port()}
+    sources.update({name: estimator.GetOutputPort(name) for name in OUTPUTS})
+    loggers = {}
+    for name, port in sources.items():
+        loggers[name] = builder.AddSystem(VectorLogSink(port.size(), h))
+        builder.Connect(port, loggers[name].get_input_port())
+    simulator = Simulator(builder.Build())
+    root = simulator.get_mutable_context()
+    plant_context = plant.GetMyMutableContextFromRoot(root)
+    x0, _ = diagram.initial_state(plant, scenario)
+    plant.SetPositionsAndVelocities(plant_context, x0)
+    pelvis = plant.GetBodyByName("pelvis")
+    X = plant.GetFreeBodyPose(plant_context, pelvis)
+    plant.SetFreeBodyPose(plant_context, pelvis, RigidTransform(X.rotation(), X.translation() + [0, 0, 0.03]))
+    simulator.Initialize()
+    simulator.AdvanceTo(1.0)
+    logged = {name: logger.FindLog(root) for name, logger in loggers.items()}
+    t = logged["state"].sample_times()
+    data = {name: log.data().T for name, log in logged.items()}
+    force_z = data["foot_forces"][:, [2, 5]]
+    raw = [len(gait.contact_events(t, force_z[:, foot], HYSTERESIS)[0]) for foot in range(2)]
+    _, origins = model.replay_points(data["state"][:, : plant.num_positions()])
+    ankle_x = np.column_stack([origins[name][:, 0] for name in model.FOOT_NAMES])
+    offline = track_gait(t, force_z, ankle_x)
+    assert np.all(offline["heel_strikes"][-1] >= 1)
+    assert sum(raw) > offline["heel_strikes"][-1].sum() + 4  # the bounces the debounce ignores
+    for name in OUTPUTS:
+        expected = offline[name][:-1]
+        if name == "phase":
+            expected = phase_percent(t[1:, None], heel_strikes=offline["heel_strikes"][:-1],
+                                     last_heel_strike_time=offline["last_heel_strike_time"][:-1],
+                                     cycle_time=offline["cycle_time"][:-1])
+        np.testing.assert_allclose(data[name][1:], expected, atol=1e-9, err_msg=name)
