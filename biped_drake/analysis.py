@@ -1,9 +1,14 @@
-"""Gait metrics of a run, from its log replayed through the SDF's geometry.
+"""Gait metrics of a run, from its log: the foot forces, and q replayed through the SDF.
 
-A heel strike is where the lowest point of a foot ellipsoid goes below 2 mm after having
-been above 10 mm; cycles run from right heel strike to right heel strike, and a stride
-is the distance between a foot's lowest points at two of its successive strikes. The first
-`skip_cycles` cycles are transient and left out of the summary.
+The gait events are the one definition of `gait_phase`, which the GaitPhaseEstimator
+applies while the walk runs (`gait.contact_events` gives them as log indices): a heel
+strike where a foot's logged vertical contact force has stayed above `on_N` for
+`min_duration_s` (dated at the first sample above it), a toe-off where it has stayed
+below `off_N` as long. Cycles run from right heel strike to right heel strike; a stride
+is how far a foot's ankle (its frame origin) moved along x between two of its successive
+strikes, and a step the striking foot's ankle x minus the other's. The first
+`skip_cycles` cycles are transient and left out of the summary. The flight and
+lowest-point checks stay geometric, on the collision ellipsoids' lowest points.
 """
 
 import numpy as np
@@ -15,21 +20,7 @@ from biped_drake.design import load_kinematics
 
 SAGITTAL = (("hip", "right_hip_flexion", "hip flexion"), ("knee", "right_knee", "knee flexion"),
             ("ankle", "right_ankle", "ankle dorsiflexion"))
-STRIKE_BELOW_M = 0.002
-LIFT_ABOVE_M = 0.010
-FLIGHT_ABOVE_M = 0.005
-
-
-def heel_strikes(height, below=STRIKE_BELOW_M, above=LIFT_ABOVE_M):
-    """Indices where `height` drops below `below` after having been above `above`."""
-    out, lifted = [], False
-    for i, z in enumerate(height):
-        if z > above:
-            lifted = True
-        elif lifted and z < below:
-            out.append(i)
-            lifted = False
-    return np.array(out, dtype=int)
+FLIGHT_ABOVE_M = 0.005  # m: a foot whose lowest point is higher is off the ground
 
 
 def pelvic_tilt_deg(q, position_names):
@@ -45,13 +36,14 @@ def analyze(log, body_weight_N, skip_cycles=2):
     t, q = log["t"], log["q"]
     low, origins = model.replay_points(q)
     right, left = low["right_foot"], low["left_foot"]
-    # Step lengths between the ankles (foot frame origins): a foot's lowest point rolls
+    # Strides and steps between the ankles (foot frame origins): a foot's lowest point rolls
     # from heel to toe during stance, so it is no fixed landmark.
     right_ankle, left_ankle = origins["right_foot"][:, 0], origins["left_foot"][:, 0]
-    rs = heel_strikes(right[:, 2])
-    ls = heel_strikes(left[:, 2])
-    strides = gait.strides(t, rs, right[:, 0], skip=skip_cycles)
-    left_strides = gait.strides(t, ls, left[:, 0], skip=skip_cycles)
+    right_fz, left_fz = log["right_foot_force"][:, 2], log["left_foot_force"][:, 2]
+    rs, right_offs = gait.contact_events(t, right_fz)
+    ls, _ = gait.contact_events(t, left_fz)
+    strides = gait.strides(t, rs, right_ankle, skip=skip_cycles)
+    left_strides = gait.strides(t, ls, left_ankle, skip=skip_cycles)
     cycles = [(a, b) for a, b, _, _ in strides]
     others = [name for name in model.SEGMENT_NAMES if name not in model.FOOT_NAMES]
     lowest_other = min(low[name][:, 2].min() for name in others)
@@ -61,10 +53,9 @@ def analyze(log, body_weight_N, skip_cycles=2):
     # Steps after the transient: those at the strikes that start a counted cycle or later.
     right_steps = gait.step_lengths(rs[skip_cycles:], right_ankle, left_ankle)
     left_steps = gait.step_lengths(ls[skip_cycles:], left_ankle, right_ankle)
-    _, right_offs = gait.contact_events(t, log["right_foot_force"][:, 2])
     toe_off = gait.event_percent(right_offs, cycles)
-    in_r = gait.in_contact(t, log["right_foot_force"][:, 2])
-    in_l = gait.in_contact(t, log["left_foot_force"][:, 2])
+    in_r = gait.in_contact(t, right_fz)
+    in_l = gait.in_contact(t, left_fz)
     hat = log["hat_wrench"]
     effort = gait.rms_per_cycle(hat, cycles) if cycles else np.zeros((0, 6))
     tilt = pelvic_tilt_deg(q, log["position_names"])

@@ -9,7 +9,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import VectorLogSink
 
-from biped_drake import diagram, gait, model, run
+from biped_drake import analysis, anthropometry, diagram, gait, model, run
 from biped_drake.config import LogConfig
 from biped_drake.contact import FootContactForces
 from biped_drake.gait_phase import (
@@ -488,6 +488,31 @@ def test_leaf_system_replays_a_real_walk_like_track_gait(plant, walk_log, scenar
         assert len(strikes) >= 2
         np.testing.assert_allclose(np.diff(t[strikes]), nominal, atol=0.06)
         assert online["cycle_time"][-1, foot] == pytest.approx(t[strikes[-1]] - t[strikes[-2]])
+
+
+def test_analysis_measures_the_estimators_strides(walk_log):
+    """analysis.analyze's strikes, strides, steps and cycle times are the estimator's
+    record at each confirmed strike, on the same log."""
+    log = walk_log
+    t = log["t"]
+    g = analysis.analyze(log, anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
+    force_z = np.column_stack([log["right_foot_force"][:, 2], log["left_foot_force"][:, 2]])
+    _, origins = model.replay_points(log["q"])
+    ankle_x = np.column_stack([origins[name][:, 0] for name in model.FOOT_NAMES])
+    offline = track_gait(t, force_z, ankle_x)
+    for foot, side, prefix in ((0, "right", ""), (1, "left", "left_")):
+        confirmed = np.flatnonzero(np.diff(offline["heel_strikes"][:, foot]) > 0) + 1  # rows of new strikes
+        assert len(confirmed) >= 2
+        measured = confirmed[1:]  # cycles end at the second strike on
+        record = {name: offline[name][:, foot] for name in ("cycle_time", "stride_length", "step_length")}
+        np.testing.assert_allclose(g[f"{prefix}cycle_time_s"], record["cycle_time"][measured], atol=1e-12)
+        np.testing.assert_allclose(g[f"{prefix}stride_length_m"], record["stride_length"][measured],
+                                   atol=1e-12)
+        np.testing.assert_allclose(g[f"{side}_step_length_m"], record["step_length"][confirmed], atol=1e-12)
+        if foot == 0:  # the cycles run between the right strikes, dated at their onsets
+            strike_times = offline["last_heel_strike_time"][confirmed, 0]
+            np.testing.assert_array_equal(t[[a for a, _ in g["cycles"]]], strike_times[:-1])
+            np.testing.assert_array_equal(t[[b for _, b in g["cycles"]]], strike_times[1:])
 
 
 def test_the_estimator_in_a_diagram_sees_what_the_log_sees(scenario):

@@ -1,0 +1,83 @@
+"""analysis.analyze on a synthetic log: the strikes come from the logged foot forces."""
+
+import numpy as np
+import pytest
+
+from biped_drake import analysis, model
+
+H = 0.005  # s, the default log's period
+PERIOD = 1.2  # s, the synthetic gait cycle
+SPEED = 0.7  # m/s of the pelvis
+STANCE = 0.6  # of the cycle
+RIGHT_HIP = 0.2  # rad of right hip flexion, held: the right ankle stays ahead of the left
+
+
+def foot_force(t, start):
+    """Vertical force (N) of a foot loaded for STANCE of each cycle from `start` (s), with a
+    one-sample 1.2 kN toe scuff 65 ms after each toe-off and a two-sample lift 130 ms
+    after each strike, as the default walk shows them (gait_phase.ContactThresholds)."""
+    phase = ((t - start) / PERIOD) % 1.0
+    f = np.where(phase < STANCE - 1e-9, 700.0, 0.0)
+    f[t < start - 1e-9] = 0.0
+    for k in range(-1, int(t[-1] / PERIOD) + 1):
+        strike = start + k * PERIOD
+        off = strike + STANCE * PERIOD
+        if strike >= 0:
+            i = np.searchsorted(t, strike + 0.13 - 1e-9)
+            f[i : i + 2] = 0.0
+        j = np.searchsorted(t, off + 0.065 - 1e-9)
+        if 0 < j < len(t):
+            f[j] = 1200.0
+    return f
+
+
+@pytest.fixture(scope="module")
+def synthetic(plant):
+    t = np.arange(0, round(4.915 / H) + 1) * H  # 15 ms past a right strike
+    names = plant.GetPositionNames(add_model_instance_prefix=False)
+    q = np.tile(plant.GetPositions(plant.CreateDefaultContext()), (len(t), 1))
+    q[:, names.index("pelvis_qw")] = 1.0
+    q[:, names.index("pelvis_x")] = SPEED * t
+    q[:, names.index("right_hip_flexion_q")] = RIGHT_HIP
+    zeros = np.zeros((len(t), 3))
+    right, left = foot_force(t, 0.1), foot_force(t, 0.1 + PERIOD / 2)
+    log = {
+        "t": t,
+        "q": q,
+        "position_names": np.array(names),
+        "right_foot_force": np.column_stack([zeros[:, :2], right]),
+        "left_foot_force": np.column_stack([zeros[:, :2], left]),
+        "hat_wrench": np.zeros((len(t), 6)),
+    }
+    return log, analysis.analyze(log, 700.0, skip_cycles=0)
+
+
+def test_strikes_are_the_force_onsets_not_the_scuffs(synthetic):
+    log, g = synthetic
+    t = log["t"]
+    # Right strikes at 0.1, 1.3, 2.5, 3.7 s (the one at 4.9 s has held only 15 ms when the log ends): three
+    # cycles, each from one onset to the next.
+    np.testing.assert_allclose(t[np.array(g["cycles"])], [[0.1, 1.3], [1.3, 2.5], [2.5, 3.7]], atol=1e-9)
+    assert g["strides"] == 3
+    np.testing.assert_allclose(g["cycle_time_s"], PERIOD, atol=1e-9)
+    # Left strikes at 0.7, 1.9, 3.1, 4.3 s.
+    np.testing.assert_allclose(g["left_cycle_time_s"], [PERIOD] * 3, atol=1e-9)
+    s = g["summary"]
+    assert s["right_toe_off_percent"]["mean"] == pytest.approx(100 * STANCE, abs=0.5)
+    # Both feet loaded for (STANCE − 0.5)·PERIOD = 0.12 s (24 samples) after each strike
+    # but the first (the left is not loaded yet) and the last (not confirmed by the end).
+    overlap = round((STANCE - 0.5) * PERIOD / H)
+    assert s["double_support_percent"] == pytest.approx(100 * 7 * overlap / len(t))
+
+
+def test_strides_and_steps_between_the_ankles(synthetic):
+    log, g = synthetic
+    _, origins = model.replay_points(log["q"][:1])
+    ahead = origins["right_foot"][0, 0] - origins["left_foot"][0, 0]
+    assert ahead > 0.1  # the flexed right hip puts the right ankle ahead
+    # The ankles move with the pelvis: a stride is its travel over a cycle.
+    np.testing.assert_allclose(g["stride_length_m"], SPEED * PERIOD, atol=1e-9)
+    np.testing.assert_allclose(g["left_stride_length_m"], SPEED * PERIOD, atol=1e-9)
+    np.testing.assert_allclose(g["right_step_length_m"], ahead, atol=1e-9)
+    np.testing.assert_allclose(g["left_step_length_m"], -ahead, atol=1e-9)
+    assert g["summary"]["stride_cv"] == pytest.approx(0.0, abs=1e-9)
