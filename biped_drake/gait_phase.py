@@ -55,9 +55,9 @@ class ContactThresholds:
     # twice; at the 5 ms log they are runs of one or two samples (<= 5 ms from first to
     # last); with the HAT's forward_kv halved the toe scuffs every stride, again one step,
     # 78-85 ms after toe-off. Real phases last far longer: stance >= 0.98 s, swing >= 0.72 s.
-    # 25 ms is 5 times the longest false run, and below the 65 ms from a toe-off to its
-    # scuff, which a longer debounce would mistake for the end of the toe-off's run (dating
-    # the toe-off after the scuff).
+    # 25 ms is 5 times the longest false run, and well below the 65 ms from a toe-off to
+    # its scuff: with a debounce longer than that the scuff would break the toe-off's run,
+    # and the toe-off would be dated after the scuff.
     min_duration_s: float = 0.025
 
     def __post_init__(self):
