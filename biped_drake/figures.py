@@ -8,8 +8,8 @@ them never switches the backend of a notebook or a script that imports this modu
 import numpy as np
 from matplotlib.figure import Figure
 
-from biped_drake import gait
-from biped_drake.analysis import SAGITTAL
+from biped_drake import gait_cycles
+from biped_drake.gait_metrics import SAGITTAL
 from biped_drake.design import load_kinematics
 
 
@@ -44,7 +44,7 @@ def hat_control_figure(log, cycles, path):
     fig, axes = _subplots(4, 1, figsize=(6, 9), sharex=True)
     for ax, (k, label) in zip(axes, panels):
         for a, b in cycles:
-            ax.plot(x, gait.resample_cycle(log["hat_wrench"][:, k], a, b), color="tab:red", lw=0.6, alpha=0.5)
+            ax.plot(x, gait_cycles.resample_cycle(log["hat_wrench"][:, k], a, b), color="tab:red", lw=0.6, alpha=0.5)
         ax.axhline(0, color="k", lw=0.5)
         ax.set_ylabel(label, fontsize=8)
     axes[0].set_title(f"HAT controller, {len(cycles)} cycles")

@@ -1,7 +1,7 @@
 """Gait events and phase while the walk runs, from the feet's vertical contact forces.
 
-The one definition of the events, shared with the offline analysis (`gait.py`,
-`analysis.py`):
+The one definition of the events, shared with the offline analysis (`gait_cycles.py`,
+`gait_metrics.py`):
 
 - A foot's contact begins once its vertical contact force has stayed above `on_N`, and
   ends once it has stayed below `off_N`, for `min_duration_s` (hysteresis and a debounce,
@@ -17,7 +17,7 @@ The one definition of the events, shared with the offline analysis (`gait.py`,
 Every per-foot quantity is a pair ordered as `model.FOOT_NAMES`: right, then left.
 
 The events depend on the samples they are computed from. The GaitPhaseEstimator agrees
-with `gait.py` and `analysis.analyze` on the log sample for sample when it samples what
+with `gait_cycles.py` and `gait_metrics.analyze` on the log sample for sample when it samples what
 the log samples: `update_period = 1 / scenario.log.sample_rate` (its default is the
 default log's period).
 """
@@ -224,7 +224,7 @@ _STATE_OUTPUTS = (
 )
 
 # s: the default log's sample period, at which the estimator sees the samples that
-# `analysis.analyze` sees in a log of the shipped scenario.
+# `gait_metrics.analyze` sees in a log of the shipped scenario.
 DEFAULT_UPDATE_PERIOD = 1.0 / LogConfig().sample_rate
 
 
@@ -273,7 +273,7 @@ class GaitPhaseEstimator(LeafSystem):
       `nominal_cycle_time` before one is complete.
 
     The inputs are sampled by one periodic discrete update every `update_period` s,
-    starting at t = 0. To agree with `analysis.analyze` on a run's log sample for sample,
+    starting at t = 0. To agree with `gait_metrics.analyze` on a run's log sample for sample,
     pass the log's period, ``update_period=1.0 / scenario.log.sample_rate``: the update at
     a log sample's time then reads the state and forces that the log records at it. The
     default, DEFAULT_UPDATE_PERIOD, is that of the shipped scenario (5 ms). The outputs

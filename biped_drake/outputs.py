@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from biped_drake import analysis, figures
+from biped_drake import figures, gait_metrics
 from biped_drake.config import dump_scenario
 
 
@@ -161,7 +161,7 @@ def write_walk(result, folder: Path):
     if result.replay_html is not None:
         (folder / "replay.html").write_text(result.replay_html)
     cycles = result.metrics["gait"]["cycles"]
-    angles = analysis.cycle_angles(result.log, cycles)
+    angles = gait_metrics.cycle_angles(result.log, cycles)
     _figure(folder / "joint_angles.png", lambda f: figures.joint_angles_figure(angles, f))
     _figure(folder / "hat_control.png", lambda f: figures.hat_control_figure(result.log, cycles, f))
 

@@ -13,7 +13,7 @@ from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
-from biped_drake import analysis
+from biped_drake import gait_metrics
 from biped_drake.diagram import build_diagram
 from biped_drake.config import Push, Scenario
 from biped_drake.disturbances import draw_push_arrows, ground_pose, push_arrows, scenario_ground
@@ -99,9 +99,9 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
     simulated = float(root.get_time())
     mass = w.plant.CalcTotalMass(w.plant.CreateDefaultContext())  # with any payload
     weight = mass * 9.81
-    gait_metrics = analysis.analyze(log, weight, skip_cycles=skip_cycles)
-    angles = analysis.cycle_angles(log, gait_metrics["cycles"])
-    gait_metrics["summary"]["rms_to_normal_deg"] = analysis.rms_to_normal(angles)
+    gait = gait_metrics.analyze(log, weight, skip_cycles=skip_cycles)
+    angles = gait_metrics.cycle_angles(log, gait["cycles"])
+    gait["summary"]["rms_to_normal_deg"] = gait_metrics.rms_to_normal(angles)
     metrics = {
         "simulated_s": simulated,
         "wall_s": wall,
@@ -111,7 +111,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         "fall_reason": fall.get("reason"),
         "samples": int(len(log["t"])),
         "total_mass_kg": mass,
-        "gait": gait_metrics,
+        "gait": gait,
     }
     return RunResult(log, metrics, scenario, html)
 

@@ -13,11 +13,11 @@ import sys
 
 import numpy as np
 
-from biped_drake import analysis, anthropometry
+from biped_drake import anthropometry, gait_metrics
 
 
 def checks(log, min_strides, duration):
-    g = analysis.analyze(log, anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
+    g = gait_metrics.analyze(log, anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
     s = g["summary"]
     t = log["t"]
     z = log["q"][:, list(log["position_names"]).index("pelvis_z")]

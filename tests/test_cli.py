@@ -62,3 +62,17 @@ def test_walk_with_a_named_controller_records_it(tmp_path):
     plain = tmp_path / "plain"
     assert main(["walk", "--duration", "0.3", "--no-replay", "--quiet", "--out", str(plain)]) == 0
     np.testing.assert_allclose(a["activation"], 2.0 * np.load(plain / "log.npz")["activation"])
+
+
+def test_a_quiet_walk_prints_nothing(tmp_path):
+    """No stray output: Drake's half-space warning for deformable contact had a cause
+    (SceneGraph's default resolution hint on the ground), now removed."""
+    done = run_cli("walk", "--duration", "0.2", "--no-replay", "--quiet", "--out", str(tmp_path / "o"))
+    assert done.returncode == 0 and done.stderr == "" and done.stdout == ""
+
+
+def test_the_dataclass_defaults_are_the_shipped_scenario():
+    from biped_drake.config import Scenario, dump_scenario, load_scenario, validate
+
+    validate(Scenario())
+    assert dump_scenario(Scenario()) == dump_scenario(load_scenario())

@@ -9,7 +9,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import VectorLogSink
 
-from biped_drake import analysis, anthropometry, diagram, gait, model, run
+from biped_drake import anthropometry, diagram, gait_cycles, gait_metrics, model, run
 from biped_drake.config import LogConfig
 from biped_drake.contact import FootContactForces
 from biped_drake.gait_phase import (
@@ -153,8 +153,8 @@ def test_dithering_between_the_thresholds_never_toggles(start):
         loaded, pending, _ = contact_update(loaded, pending, fz, tk, TH)
         flags.append(loaded)
     np.testing.assert_array_equal(flags, np.full(len(f), start > 20.0))
-    np.testing.assert_array_equal(gait.in_contact(t, f), flags)
-    strikes, offs = gait.contact_events(t, f)
+    np.testing.assert_array_equal(gait_cycles.in_contact(t, f), flags)
+    strikes, offs = gait_cycles.contact_events(t, f)
     assert len(strikes) == 0 and len(offs) == 0
 
 
@@ -163,13 +163,13 @@ def test_strike_and_toe_off_indices_without_debounce():
     t = np.arange(len(f), dtype=float)
     # 30: loaded from the first sample (no strike); 4 < 5: off at 2; 19 < 20 stays off;
     # 21: strike at 4; 6, 19 stay on; 3: off at 7; 25: strike at 8.
-    np.testing.assert_array_equal(gait.in_contact(t, f, HYSTERESIS), [1, 1, 0, 0, 1, 1, 1, 0, 1])
-    strikes, offs = gait.contact_events(t, f, HYSTERESIS)
+    np.testing.assert_array_equal(gait_cycles.in_contact(t, f, HYSTERESIS), [1, 1, 0, 0, 1, 1, 1, 0, 1])
+    strikes, offs = gait_cycles.contact_events(t, f, HYSTERESIS)
     np.testing.assert_array_equal(strikes, [4, 8])
     np.testing.assert_array_equal(offs, [2, 7])
     # Other thresholds: with off_N = 4, 4 N is not below it, so the foot stays on until
     # the 3 N at 7.
-    strikes, offs = gait.contact_events(t, f, ContactThresholds(on_N=18.0, off_N=4.0, min_duration_s=0.0))
+    strikes, offs = gait_cycles.contact_events(t, f, ContactThresholds(on_N=18.0, off_N=4.0, min_duration_s=0.0))
     np.testing.assert_array_equal(strikes, [8])
     np.testing.assert_array_equal(offs, [7])
 
@@ -192,13 +192,13 @@ def scuffed_foot(h):
 @pytest.mark.parametrize("h", [0.0025, 0.005])
 def test_the_debounce_ignores_a_scuff_and_a_lift(h):
     t, f, strike, off = scuffed_foot(h)
-    raw_strikes, _ = gait.contact_events(t, f, HYSTERESIS)
+    raw_strikes, _ = gait_cycles.contact_events(t, f, HYSTERESIS)
     assert len(raw_strikes) == 4  # the scuffs, the strike and the end of the lift
-    strikes, offs = gait.contact_events(t, f)
+    strikes, offs = gait_cycles.contact_events(t, f)
     np.testing.assert_array_equal(strikes, [strike])  # dated at its onset, not 25 ms later
     np.testing.assert_array_equal(offs, [off])
     k = np.arange(len(t))
-    np.testing.assert_array_equal(gait.in_contact(t, f), (k >= strike) & (k < off))
+    np.testing.assert_array_equal(gait_cycles.in_contact(t, f), (k >= strike) & (k < off))
     # The same through the estimator's record: one strike, at its onset; the flag rises
     # once the contact has held 25 ms.
     force_z = np.column_stack([f, np.zeros_like(f)])
@@ -220,7 +220,7 @@ def test_a_contact_one_sample_short_of_min_duration_is_ignored():
     for length, counted in ((n, False), (n + 1, True)):
         f = np.zeros_like(t)
         f[40 : 40 + length] = 500.0
-        strikes, _ = gait.contact_events(t, f)
+        strikes, _ = gait_cycles.contact_events(t, f)
         np.testing.assert_array_equal(strikes, [40] if counted else [])
 
 
@@ -268,17 +268,17 @@ def test_track_gait_agrees_with_the_array_functions():
     delay = round(TH.min_duration_s / h)  # samples from an event to the one confirming it
     for foot in range(2):
         other = 1 - foot
-        strikes, offs = gait.contact_events(t, force_z[:, foot])
+        strikes, offs = gait_cycles.contact_events(t, force_z[:, foot])
         assert len(strikes) == 2
-        contact = gait.in_contact(t, force_z[:, foot])
+        contact = gait_cycles.in_contact(t, force_z[:, foot])
         np.testing.assert_array_equal(np.flatnonzero(np.diff(out["contact"][:, foot])),
                                       np.flatnonzero(np.diff(contact)) + delay)
         np.testing.assert_array_equal(out["heel_strikes"][strikes + delay, foot], [1, 2])
         np.testing.assert_array_equal(out["last_heel_strike_time"][strikes + delay, foot], t[strikes])
         np.testing.assert_array_equal(out["last_toe_off_time"][offs + delay, foot], t[offs])
         np.testing.assert_allclose(out["step_length"][strikes + delay, foot],
-                                   gait.step_lengths(strikes, ankle_x[:, foot], ankle_x[:, other]))
-        for _, b, cycle, length in gait.strides(t, strikes, ankle_x[:, foot]):
+                                   gait_cycles.step_lengths(strikes, ankle_x[:, foot], ankle_x[:, other]))
+        for _, b, cycle, length in gait_cycles.strides(t, strikes, ankle_x[:, foot]):
             assert out["cycle_time"][b + delay, foot] == pytest.approx(cycle, abs=1e-12)
             assert out["stride_length"][b + delay, foot] == pytest.approx(length, abs=1e-12)
 
@@ -408,7 +408,7 @@ def test_leaf_system_left_against_right(plant):
 
 def test_leaf_system_agrees_with_the_array_functions(plant):
     """The walk sampled every 10 ms, with a scuff and a lift, through the system and
-    through gait.py and track_gait."""
+    through gait_cycles.py and track_gait."""
     h = 0.01
     system = GaitPhaseEstimator(plant, update_period=h)
     t = np.arange(0, 351) * h
@@ -423,17 +423,17 @@ def test_leaf_system_agrees_with_the_array_functions(plant):
         if name != "phase":
             np.testing.assert_allclose(seen[name], offline[name][-1], atol=1e-9, err_msg=name)
     for foot, other in ((0, 1), (1, 0)):
-        strikes, offs = gait.contact_events(t, force_z[:, foot])
+        strikes, offs = gait_cycles.contact_events(t, force_z[:, foot])
         assert len(strikes) == 2
-        *_, cycle, stride = gait.strides(t, strikes, ankle_x[:, foot])[-1]
+        *_, cycle, stride = gait_cycles.strides(t, strikes, ankle_x[:, foot])[-1]
         assert seen["heel_strikes"][foot] == len(strikes)
         assert seen["last_heel_strike_time"][foot] == pytest.approx(t[strikes[-1]], abs=1e-9)
         assert seen["last_toe_off_time"][foot] == pytest.approx(t[offs[-1]], abs=1e-9)
         assert seen["cycle_time"][foot] == pytest.approx(cycle, abs=1e-9)
         assert seen["stride_length"][foot] == pytest.approx(stride, abs=1e-9)
-        step = gait.step_lengths(strikes, ankle_x[:, foot], ankle_x[:, other])[-1]
+        step = gait_cycles.step_lengths(strikes, ankle_x[:, foot], ankle_x[:, other])[-1]
         assert seen["step_length"][foot] == pytest.approx(step, abs=1e-9)
-        assert seen["contact"][foot] == gait.in_contact(t, force_z[:, foot])[-1]
+        assert seen["contact"][foot] == gait_cycles.in_contact(t, force_z[:, foot])[-1]
 
 
 # ---- real walks --------------------------------------------------------------------------
@@ -484,18 +484,18 @@ def test_leaf_system_replays_a_real_walk_like_track_gait(plant, walk_log, scenar
         np.testing.assert_allclose(online[name][1:], expected, atol=1e-6, err_msg=name)
     # Both legs' cycles are the schedule's period: no scuff or lift counts.
     for foot in range(2):
-        strikes, _ = gait.contact_events(t, force_z[:, foot])
+        strikes, _ = gait_cycles.contact_events(t, force_z[:, foot])
         assert len(strikes) >= 2
         np.testing.assert_allclose(np.diff(t[strikes]), nominal, atol=0.06)
         assert online["cycle_time"][-1, foot] == pytest.approx(t[strikes[-1]] - t[strikes[-2]])
 
 
 def test_analysis_measures_the_estimators_strides(walk_log):
-    """analysis.analyze's strikes, strides, steps and cycle times are the estimator's
+    """gait_metrics.analyze's strikes, strides, steps and cycle times are the estimator's
     record at each confirmed strike, on the same log."""
     log = walk_log
     t = log["t"]
-    g = analysis.analyze(log, anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
+    g = gait_metrics.analyze(log, anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
     force_z = np.column_stack([log["right_foot_force"][:, 2], log["left_foot_force"][:, 2]])
     _, origins = model.replay_points(log["q"])
     ankle_x = np.column_stack([origins[name][:, 0] for name in model.FOOT_NAMES])
@@ -547,7 +547,7 @@ def test_the_estimator_in_a_diagram_sees_what_the_log_sees(scenario):
     t = logged["state"].sample_times()
     data = {name: log.data().T for name, log in logged.items()}
     force_z = data["foot_forces"][:, [2, 5]]
-    raw = [len(gait.contact_events(t, force_z[:, foot], HYSTERESIS)[0]) for foot in range(2)]
+    raw = [len(gait_cycles.contact_events(t, force_z[:, foot], HYSTERESIS)[0]) for foot in range(2)]
     _, origins = model.replay_points(data["state"][:, : plant.num_positions()])
     ankle_x = np.column_stack([origins[name][:, 0] for name in model.FOOT_NAMES])
     offline = track_gait(t, force_z, ankle_x)

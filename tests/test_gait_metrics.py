@@ -1,9 +1,9 @@
-"""analysis.analyze on a synthetic log: the strikes come from the logged foot forces."""
+"""gait_metrics.analyze on a synthetic log: the strikes come from the logged foot forces."""
 
 import numpy as np
 import pytest
 
-from biped_drake import analysis, model
+from biped_drake import gait_metrics, model
 
 H = 0.005  # s, the default log's period
 PERIOD = 1.2  # s, the synthetic gait cycle
@@ -49,7 +49,7 @@ def synthetic(plant):
         "left_foot_force": np.column_stack([zeros[:, :2], left]),
         "hat_wrench": np.zeros((len(t), 6)),
     }
-    return log, analysis.analyze(log, 700.0, skip_cycles=0)
+    return log, gait_metrics.analyze(log, 700.0, skip_cycles=0)
 
 
 def test_strikes_are_the_force_onsets_not_the_scuffs(synthetic):

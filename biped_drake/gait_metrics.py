@@ -1,7 +1,7 @@
 """Gait metrics of a run, from its log: the foot forces, and q replayed through the SDF.
 
 The gait events are the one definition of `gait_phase`, which the GaitPhaseEstimator
-applies while the walk runs (`gait.contact_events` gives them as log indices): a heel
+applies while the walk runs (`gait_cycles.contact_events` gives them as log indices): a heel
 strike where a foot's logged vertical contact force has stayed above `on_N` for
 `min_duration_s` (dated at the first sample above it), a toe-off where it has stayed
 below `off_N` as long. Cycles run from right heel strike to right heel strike; a stride
@@ -15,7 +15,7 @@ import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from biped_drake import gait, model
+from biped_drake import gait_cycles, model
 from biped_drake.design import load_kinematics
 
 SAGITTAL = (("hip", "right_hip_flexion", "hip flexion"), ("knee", "right_knee", "knee flexion"),
@@ -40,10 +40,10 @@ def analyze(log, body_weight_N, skip_cycles=2):
     # from heel to toe during stance, so it is no fixed landmark.
     right_ankle, left_ankle = origins["right_foot"][:, 0], origins["left_foot"][:, 0]
     right_fz, left_fz = log["right_foot_force"][:, 2], log["left_foot_force"][:, 2]
-    rs, right_offs = gait.contact_events(t, right_fz)
-    ls, _ = gait.contact_events(t, left_fz)
-    strides = gait.strides(t, rs, right_ankle, skip=skip_cycles)
-    left_strides = gait.strides(t, ls, left_ankle, skip=skip_cycles)
+    rs, right_offs = gait_cycles.contact_events(t, right_fz)
+    ls, _ = gait_cycles.contact_events(t, left_fz)
+    strides = gait_cycles.strides(t, rs, right_ankle, skip=skip_cycles)
+    left_strides = gait_cycles.strides(t, ls, left_ankle, skip=skip_cycles)
     cycles = [(a, b) for a, b, _, _ in strides]
     others = [name for name in model.SEGMENT_NAMES if name not in model.FOOT_NAMES]
     lowest_other = min(low[name][:, 2].min() for name in others)
@@ -51,15 +51,15 @@ def analyze(log, body_weight_N, skip_cycles=2):
     feet_low = np.minimum(right[:, 2], left[:, 2])
     flight = float(np.mean(feet_low[settled] > FLIGHT_ABOVE_M)) if settled.any() else 0.0
     # Steps after the transient: those at the strikes that start a counted cycle or later.
-    right_steps = gait.step_lengths(rs[skip_cycles:], right_ankle, left_ankle)
-    left_steps = gait.step_lengths(ls[skip_cycles:], left_ankle, right_ankle)
-    toe_off = gait.event_percent(right_offs, cycles)
-    in_r = gait.in_contact(t, right_fz)
-    in_l = gait.in_contact(t, left_fz)
+    right_steps = gait_cycles.step_lengths(rs[skip_cycles:], right_ankle, left_ankle)
+    left_steps = gait_cycles.step_lengths(ls[skip_cycles:], left_ankle, right_ankle)
+    toe_off = gait_cycles.event_percent(right_offs, cycles)
+    in_r = gait_cycles.in_contact(t, right_fz)
+    in_l = gait_cycles.in_contact(t, left_fz)
     hat = log["hat_wrench"]
-    effort = gait.rms_per_cycle(hat, cycles) if cycles else np.zeros((0, 6))
+    effort = gait_cycles.rms_per_cycle(hat, cycles) if cycles else np.zeros((0, 6))
     tilt = pelvic_tilt_deg(q, log["position_names"])
-    tilt_cycles = gait.per_cycle_range(tilt, cycles) if cycles else np.zeros((0, 2))
+    tilt_cycles = gait_cycles.per_cycle_range(tilt, cycles) if cycles else np.zeros((0, 2))
     cycle_times = np.array([s[2] for s in strides])
     lengths = np.array([s[3] for s in strides])
     duration = t[-1] - t[0]
@@ -75,30 +75,30 @@ def analyze(log, body_weight_N, skip_cycles=2):
         "left_stride_length_m": [s[3] for s in left_strides],
         "left_cycle_time_s": [s[2] for s in left_strides],
         "summary": {
-            "stride_length_m": gait.summarize(lengths),
+            "stride_length_m": gait_cycles.summarize(lengths),
             "stride_cv": float(lengths.std() / lengths.mean()) if len(lengths) else None,
-            "cycle_time_s": gait.summarize(cycle_times),
-            "right_step_length_m": gait.summarize(right_steps),
-            "left_step_length_m": gait.summarize(left_steps),
+            "cycle_time_s": gait_cycles.summarize(cycle_times),
+            "right_step_length_m": gait_cycles.summarize(right_steps),
+            "left_step_length_m": gait_cycles.summarize(left_steps),
             "cadence_steps_per_min": 120.0 / cycle_times.mean() if len(cycle_times) else None,
             "speed_m_per_s": float((x[-1] - x[0]) / duration) if duration > 0 else None,
             "forward_progress_m": float(x[-1] - x[0]),
             "lateral_drift_m": float(np.abs(y - y[0]).max()),
-            "double_support_percent": gait.double_support_percent(in_r, in_l),
-            "right_toe_off_percent": gait.summarize(toe_off[np.isfinite(toe_off)]),
+            "double_support_percent": gait_cycles.double_support_percent(in_r, in_l),
+            "right_toe_off_percent": gait_cycles.summarize(toe_off[np.isfinite(toe_off)]),
             "flight_fraction_after_3s": flight,
             "lowest_non_foot_point_m": float(lowest_other),
             "hat_force_x_mean_N": float(hat[:, 3].mean()),
             "hat_effort_rms": {
-                axis: gait.summarize(effort[:, k])
+                axis: gait_cycles.summarize(effort[:, k])
                 for k, axis in enumerate(["moment_x", "moment_y", "moment_z", "force_x", "force_y", "force_z"])
             },
             "hat_force_rms_percent_body_weight": {
                 axis: 100.0 * float(effort[:, k].mean()) / body_weight_N if len(effort) else None
                 for k, axis in ((3, "x"), (4, "y"))
             },
-            "pelvic_tilt_mean_deg": gait.summarize(tilt_cycles[:, 0]),
-            "pelvic_tilt_excursion_deg": gait.summarize(tilt_cycles[:, 1]),
+            "pelvic_tilt_mean_deg": gait_cycles.summarize(tilt_cycles[:, 0]),
+            "pelvic_tilt_excursion_deg": gait_cycles.summarize(tilt_cycles[:, 1]),
         },
         "cycles": [[int(a), int(b)] for a, b in cycles],
     }
@@ -110,7 +110,7 @@ def cycle_angles(log, cycles):
     out = {}
     for key, joint, _ in SAGITTAL:
         column = np.degrees(log["q"][:, names.index(f"{joint}_q")])
-        out[key] = np.array([gait.resample_cycle(column, a, b) for a, b in cycles]).reshape(-1, 101)
+        out[key] = np.array([gait_cycles.resample_cycle(column, a, b) for a, b in cycles]).reshape(-1, 101)
     return out
 
 

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from biped_drake import gait
+from biped_drake import gait_cycles
 from biped_drake.gait_phase import ContactThresholds
 
 
@@ -13,12 +13,12 @@ def test_contact_events_with_hysteresis():
     f = np.array([0, 10, 30, 40, 8, 30, 3, 0, 25, 4])
     t = 0.01 * np.arange(len(f))
     hysteresis = ContactThresholds(on_N=20, off_N=5, min_duration_s=0.0)
-    strikes, offs = gait.contact_events(t, f, hysteresis)
+    strikes, offs = gait_cycles.contact_events(t, f, hysteresis)
     np.testing.assert_array_equal(strikes, [2, 8])  # 8 N at index 4 is not an off (hysteresis)
     np.testing.assert_array_equal(offs, [6, 9])
-    np.testing.assert_array_equal(gait.in_contact(t, f, hysteresis), [0, 0, 1, 1, 1, 1, 0, 0, 1, 0])
+    np.testing.assert_array_equal(gait_cycles.in_contact(t, f, hysteresis), [0, 0, 1, 1, 1, 1, 0, 0, 1, 0])
     # With the default 25 ms debounce no run above 20 N lasts long enough: none counts.
-    strikes, offs = gait.contact_events(t, f)
+    strikes, offs = gait_cycles.contact_events(t, f)
     assert len(strikes) == 0 and len(offs) == 0
 
 
@@ -27,10 +27,10 @@ def test_contact_events_with_the_debounce():
     dated at its first; a 20 ms lift (3 samples at 0 N) does not end it."""
     f = np.array([0, 30, 30, 0, 30, 30, 30, 30, 0, 0, 0, 30, 30, 30, 0, 0, 0, 0, 0])
     t = 0.01 * np.arange(len(f))
-    strikes, offs = gait.contact_events(t, f)
+    strikes, offs = gait_cycles.contact_events(t, f)
     np.testing.assert_array_equal(strikes, [4])  # 1-2 held 10 ms only
     np.testing.assert_array_equal(offs, [14])  # 8-10 held 20 ms only
-    np.testing.assert_array_equal(gait.in_contact(t, f), (np.arange(len(f)) >= 4) & (np.arange(len(f)) < 14))
+    np.testing.assert_array_equal(gait_cycles.in_contact(t, f), (np.arange(len(f)) >= 4) & (np.arange(len(f)) < 14))
 
 
 def test_strides_and_steps_on_a_synthetic_walk():
@@ -38,35 +38,35 @@ def test_strides_and_steps_on_a_synthetic_walk():
     speed, period = 0.4, 2.0
     right = square_wave(t, period, 0.6, phase=-0.1)
     left = square_wave(t, period, 0.6, phase=0.4)
-    rs, _ = gait.contact_events(t, right)
-    ls, _ = gait.contact_events(t, left)
+    rs, _ = gait_cycles.contact_events(t, right)
+    ls, _ = gait_cycles.contact_events(t, left)
     # A heel lands where the body is then; it stays put while loaded.
     right_x, left_x = speed * t, speed * t
-    strides = gait.strides(t, rs, right_x)
+    strides = gait_cycles.strides(t, rs, right_x)
     assert len(strides) == 4
     for _, _, cycle, length in strides:
         # Within one sample.
         assert cycle == pytest.approx(period, abs=0.006) and length == pytest.approx(speed * period, abs=0.003)
-    double = gait.double_support_percent(gait.in_contact(t, right), gait.in_contact(t, left))
+    double = gait_cycles.double_support_percent(gait_cycles.in_contact(t, right), gait_cycles.in_contact(t, left))
     assert double == pytest.approx(20.0, abs=0.5)
-    np.testing.assert_allclose(gait.step_lengths(rs, right_x + 0.3, left_x), 0.3)
+    np.testing.assert_allclose(gait_cycles.step_lengths(rs, right_x + 0.3, left_x), 0.3)
 
 
 def test_rms_and_range_per_cycle():
     signal = np.column_stack([np.ones(100), np.r_[np.full(50, 3.0), np.full(50, -3.0)]])
-    np.testing.assert_allclose(gait.rms_per_cycle(signal, [(0, 100)]), [[1.0, 3.0]])
+    np.testing.assert_allclose(gait_cycles.rms_per_cycle(signal, [(0, 100)]), [[1.0, 3.0]])
     angle = np.sin(np.linspace(0, 2 * np.pi, 201)) * 5 + 10
-    mean, excursion = gait.per_cycle_range(angle, [(0, 200)])[0]
+    mean, excursion = gait_cycles.per_cycle_range(angle, [(0, 200)])[0]
     assert mean == pytest.approx(10, abs=0.05) and excursion == pytest.approx(10, abs=1e-3)
 
 
 def test_resample_and_summary():
-    np.testing.assert_allclose(gait.resample_cycle(np.arange(11.0), 0, 10, n=3), [0, 5, 10])
-    assert gait.summarize([1.0, 3.0]) == {"mean": 2.0, "sd": 1.0, "count": 2}
-    assert gait.summarize([])["count"] == 0
+    np.testing.assert_allclose(gait_cycles.resample_cycle(np.arange(11.0), 0, 10, n=3), [0, 5, 10])
+    assert gait_cycles.summarize([1.0, 3.0]) == {"mean": 2.0, "sd": 1.0, "count": 2}
+    assert gait_cycles.summarize([])["count"] == 0
 
 
 def test_event_percent():
     cycles = [(0, 100), (100, 200), (200, 300)]
-    np.testing.assert_allclose(gait.event_percent(np.array([62, 165, 310]), cycles)[:2], [62.0, 65.0])
-    assert np.isnan(gait.event_percent(np.array([62, 165, 310]), cycles)[2])
+    np.testing.assert_allclose(gait_cycles.event_percent(np.array([62, 165, 310]), cycles)[:2], [62.0, 65.0])
+    assert np.isnan(gait_cycles.event_percent(np.array([62, 165, 310]), cycles)[2])

@@ -1,4 +1,4 @@
-"""Gait analysis: pure functions over the run's log.
+"""Gait cycles from sample arrays: events, strides and steps, per-cycle statistics.
 
 The one definition of the gait events is `gait_phase`'s, which the GaitPhaseEstimator
 applies while the walk runs: a foot's contact begins (a heel strike) once its vertical
