@@ -200,9 +200,15 @@ def write_scorecard(card, suite, results, folder: Path):
     folder = Path(folder)
     (folder / "scorecard.json").write_text(json.dumps(card, indent=2))
     (folder / "scorecard.csv").write_text(scorecard_csv(card))
-    points = [(push_impulses(t), r["ok"] and r["row"]["survived"]) for t, r in zip(suite.trials, results)]
+    points = []
+    for trial, r in zip(suite.trials, results):
+        push = push_impulses(trial)
+        if push is not None:
+            (p,) = [d for d in trial.disturbances if isinstance(d, Push)]
+            timing = f"{p.start_time:g} s" if p.start_time is not None else f"{p.leg} cycle {p.cycle}, {p.percent:g} %"
+            points.append(((*push, timing), bool(r["ok"] and r["row"]["survived"])))
     with open(folder / "push_recovery.png", "wb") as f:
-        figures.push_recovery_figure([(p, ok) for p, ok in points if p is not None], f)
+        figures.push_recovery_figure(points, f)
     replays = any(r.get("replay_html") for r in results)
     for r in results:
         if r.get("replay_html"):

@@ -89,16 +89,22 @@ def step_figure(summary, rows, path, parameter_label):
 
 
 def push_recovery_figure(points, path):
-    """Survival against push impulse per direction: points are ((direction, N·s), survived);
-    a filled marker survived, an open one fell."""
+    """Survival against push impulse per direction: points are ((direction, N·s, label of
+    the push's timing), survived); one row per timing within each direction, filled
+    markers survived, open ones fell."""
     fig, ax = _subplots(figsize=(6, 4))
-    directions = sorted({d for (d, _), _ in points})
+    directions = sorted({d for (d, _, _), _ in points})
+    timings = sorted({w for (_, _, w), _ in points})
+    ticks = []
     for row, direction in enumerate(directions):
-        for (d, impulse), survived in points:
-            if d == direction:
-                ax.plot(impulse, row, "o", color="tab:green" if survived else "tab:red",
-                        mfc="tab:green" if survived else "none")
-    ax.set_yticks(range(len(directions)), directions)
+        for k, timing in enumerate(timings):
+            y = row + 0.25 * (k - (len(timings) - 1) / 2)
+            ticks.append((y, f"{direction}, {timing}"))
+            for (d, impulse, w), survived in points:
+                if (d, w) == (direction, timing):
+                    color = "tab:green" if survived else "tab:red"
+                    ax.plot(impulse, y, "o", color=color, mfc=color if survived else "none")
+    ax.set_yticks([y for y, _ in ticks], [label for _, label in ticks], fontsize=7)
     ax.set_xlabel("push impulse (N·s)")
     ax.set_title("Push recovery: filled survived, open fell")
     fig.tight_layout()
