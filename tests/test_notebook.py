@@ -19,4 +19,5 @@ def test_notebook_executes(tmp_path, monkeypatch):
     NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
     assert (tmp_path / "out" / "notebook" / "joint_angles.png").is_file()
     text = "".join(o.get("text", "") for c in nb.cells for o in c.get("outputs", []))
-    assert "fell: False" in text and "knee flexor range" in text and "live view: http://localhost" in text
+    assert "fell: False" in text and "live view: http://localhost" in text
+    assert "knee flexor above the pattern: 40 N·m" in text and "push from" in text
