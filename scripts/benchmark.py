@@ -123,7 +123,8 @@ def instructions_per_second(duration):
                                    text=True, check=True).stdout
     step = load_scenario().plant.time_step
     lines = [f"(b) under callgrind, the first {duration:g} s in steps of {1e3 * step:g} ms: "
-             f"{total / duration / 1e6:.0f} M instructions per simulated s, {total * step / duration / 1e3:.0f} k per step"]
+             f"{total / duration / 1e6:.0f} M instructions per simulated s, "
+             f"{total * step / duration / 1e3:.0f} k per step"]
     for label, function in INSTRUCTION_SHARES:
         match = re.search(r"^\s*([\d,]+) .*" + re.escape(function), annotated, re.MULTILINE)
         if match:
