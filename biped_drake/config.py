@@ -201,6 +201,22 @@ class ControllerSpec:
 
 
 @dc.dataclass
+class GymConfig:
+    """The Gymnasium environment's settings (biped_drake.gym); a walk ignores them."""
+
+    control_period: float = _default("gym.control_period")  # s, a whole number of plant steps
+    action_mode: str = _default("gym.action_mode")  # "setpoint" | "raw" (GYM_ACTION_MODES)
+    relative: bool = _default("gym.relative")  # actions are offsets from the open-loop pattern
+    max_moment: float = _default("gym.max_moment")  # N·m, each actuator's range is [0, max_moment]
+    target_speed: float = _default("gym.target_speed")  # m/s, forward
+    progress_weight: float = _default("gym.progress_weight")  # 1/s
+    hat_effort_weight: float = _default("gym.hat_effort_weight")  # 1/s
+    actuator_work_weight: float = _default("gym.actuator_work_weight")  # 1/J
+    initial_angle_noise: float = _default("gym.initial_angle_noise")  # rad, SD per joint at reset
+    initial_rate_noise: float = _default("gym.initial_rate_noise")  # rad/s, SD per joint at reset
+
+
+@dc.dataclass
 class Scenario:
     duration: float = _default("duration")  # s
     plant: MultibodyPlantConfig = _section("plant", MultibodyPlantConfig)
@@ -213,6 +229,7 @@ class Scenario:
     log: LogConfig = _section("log", LogConfig)
     numerics: NumericsConfig = _section("numerics", NumericsConfig)
     controller: ControllerSpec = dc.field(default_factory=ControllerSpec)
+    gym: GymConfig = _section("gym", GymConfig)
     disturbances: List[Union[Push, Payload, Ground]] = dc.field(default_factory=list)  # YAML tags !Push ...
 
 
@@ -224,6 +241,7 @@ MAX_PERIOD = 10.0  # s
 DISCRETE_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
 MAX_SLOPE_DEG = 30.0
 CONTACT_MODELS = ("point", "hydroelastic", "hydroelastic_with_fallback")
+GYM_ACTION_MODES = ("setpoint", "raw")
 
 
 # ---------------------------------------------------------------- loading
@@ -515,6 +533,7 @@ def validate(s: Scenario):
                  f"log.{name} must be in (0, {step_rate:g}] Hz (the plant's step rate), got {rate}")
 
     _require(isinstance(s.controller.params, dict), "controller.params must be a mapping")
+    _validate_gym(s)
     grounds = 0
     for i, d in enumerate(s.disturbances):
         where = f"disturbances[{i}]"
@@ -542,3 +561,21 @@ def validate(s: Scenario):
         _require(d.cycle is None or d.cycle >= 1, f"{where}.cycle must be >= 1, got {d.cycle}")
         _require(0 <= d.percent < 100, f"{where}.percent must be in [0, 100), got {d.percent}")
         _require(d.leg in model.SIDES, f"{where}.leg must be 'right' or 'left', got {d.leg!r}")
+
+
+def _validate_gym(s: Scenario):
+    g = s.gym
+    _require(g.action_mode in GYM_ACTION_MODES,
+             f"gym.action_mode must be one of {', '.join(GYM_ACTION_MODES)}, got {g.action_mode!r}")
+    _require(g.control_period > 0, f"gym.control_period must be > 0 s, got {g.control_period}")
+    steps = g.control_period / s.plant.time_step
+    _require(steps >= 1 - 1e-9 and abs(steps - round(steps)) < 1e-6,
+             f"gym.control_period must be a whole number of plant steps ({s.plant.time_step:g} s), "
+             f"got {g.control_period}")
+    _require(g.control_period <= s.duration, f"gym.control_period must be <= duration, got {g.control_period}")
+    largest = max((b.level for p in s.actuation.dofs.values() for b in p.flexor + p.extensor), default=0.0)
+    _require(g.max_moment >= largest,
+             f"gym.max_moment must be >= the largest block level ({largest:g} N·m), got {g.max_moment}")
+    _positive(g, "gym", "target_speed")
+    _non_negative(g, "gym", "progress_weight", "hat_effort_weight", "actuator_work_weight", "initial_angle_noise",
+                  "initial_rate_noise")

@@ -139,6 +139,26 @@ log:
   sample_rate: 200.0  # Hz
   replay_rate: 30.0  # frames/s
 
+gym:  # the Gymnasium environment (biped_drake.gym, README "Gymnasium environment"); walks ignore it
+  control_period: 0.02  # s, each step() holds its action this long: a whole number of plant steps
+  # "setpoint": a set-point (rad) and a stiffness (N·m/rad) per actuated DOF, turned into
+  # flexor and extensor moments by control.equilibrium_point_moments; "raw": the flexor
+  # then the extensor moments (N·m).
+  action_mode: setpoint
+  relative: true  # actions are offsets from the open-loop pattern: a zero action walks as the schedule does
+  max_moment: 500.0  # N·m, each actuator's range is [0, max_moment]; estimated, above the largest block (375)
+  target_speed: 0.7  # m/s, the shipped pattern's speed (README: 0.71 m/s over 100 s)
+  # reward = progress_weight·progress - hat_effort_weight·hat_effort - actuator_work_weight·actuator_work,
+  # each term over one control period (README); estimated so that at a zero action the terms
+  # are of order 1, 0.1 and 0.1 per simulated second.
+  progress_weight: 1.0  # 1/s
+  hat_effort_weight: 1.0  # 1/s
+  actuator_work_weight: 0.001  # 1/J
+  # Reset perturbs every joint angle and rate of initial_state by normal noise of these SDs,
+  # drawn from reset(seed=...)'s generator.
+  initial_angle_noise: 0.01  # rad
+  initial_rate_noise: 0.05  # rad/s
+
 controller:
   factory: ""  # "": the open-loop schedule alone; or module:function, or a shipped short name
   params: {}
