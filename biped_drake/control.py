@@ -129,13 +129,19 @@ def build_controller(controller, plant, scenario):
     return system
 
 
-def check_ports(controller, sizes):
+def check_ports(controller, sizes, exported=()):
     """Raises ConfigError for a controller input the builder does not know, or any port
-    of the wrong size. `sizes`: {port name: size} of `activation` and every known input."""
+    of the wrong size. `sizes`: {port name: size} of `activation` and every known input.
+    `exported`: names of the controller's ports that become the diagram's own, of any size
+    (each must be one of its inputs or outputs)."""
     if not controller.HasOutputPort("activation"):
         raise ConfigError("controller has no output port 'activation'")
+    for name in exported:
+        if not (controller.HasInputPort(name) or controller.HasOutputPort(name)):
+            raise ConfigError(f"controller has no port {name!r} to export")
     ports = [controller.GetOutputPort("activation")]
-    ports += [controller.get_input_port(i) for i in range(controller.num_input_ports())]
+    ports += [controller.get_input_port(i) for i in range(controller.num_input_ports())
+              if controller.get_input_port(i).get_name() not in exported]
     for port in ports:
         name = port.get_name()
         if name not in sizes:

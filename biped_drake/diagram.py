@@ -150,7 +150,7 @@ def _actuator_params(scenario: Scenario, joints):
     )
 
 
-def build_diagram(scenario: Scenario, controller=None, meshcat=None) -> WalkingDiagram:
+def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_ports=()) -> WalkingDiagram:
     """Wires the plant, the ActivationSchedule, the StiffnessFromMomentActuator, the
     PassiveJointMoments, the HatPdController, the FootContactForces sensor and the
     GaitPhaseEstimator, with VectorLogSinks on every logged signal.
@@ -160,6 +160,9 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None) -> WalkingD
     A controller drives the actuator through its `activation` output in place of the
     schedule; its inputs named in `control.CONTROLLER_INPUTS` are connected (the
     schedule's output as `feedforward_activation`, the estimator's outputs by name).
+    export_ports: names of the controller's other ports, which become the diagram's own
+    input and output ports of the same names (a Gym environment's `action` and
+    `observation`, say).
     """
     builder = DiagramBuilder()
     joints = actuated_joints(scenario)
@@ -188,14 +191,22 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None) -> WalkingD
 
     user = control.build_controller(controller, plant, scenario)
     if user is None:
+        if export_ports:
+            raise ConfigError(f"export_ports {', '.join(export_ports)} needs a controller that has them")
         driver = schedule
     else:
         sizes = {name: port.size() for name, port in sources.items()}
-        control.check_ports(user, {**sizes, "activation": 2 * len(joints)})
+        control.check_ports(user, {**sizes, "activation": 2 * len(joints)}, exported=export_ports)
         driver = builder.AddSystem(user)
         for i in range(user.num_input_ports()):
             port = user.get_input_port(i)
-            builder.Connect(sources[port.get_name()], port)
+            if port.get_name() in export_ports:
+                builder.ExportInput(port, port.get_name())
+            else:
+                builder.Connect(sources[port.get_name()], port)
+        for name in export_ports:
+            if user.HasOutputPort(name):
+                builder.ExportOutput(user.GetOutputPort(name), name)
 
     inverse = MeanPassiveInverse(PassiveParams.from_config(scenario.passive, joint_names=joints))
     actuator = builder.AddSystem(StiffnessFromMomentActuator(plant, actuator_params, inverse))

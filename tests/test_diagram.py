@@ -174,3 +174,42 @@ def test_foot_contact_forces_carry_the_weight_on_the_right_foot(scenario, plant)
     assert min(right.min(), left.min()) > -1e-9  # the ground pushes, never pulls
     swing = (t >= period + 0.75 * period) & (t < period + 0.95 * period)  # right swing, before its strike
     assert np.all(right[swing] < 1e-6) and np.mean(left[swing]) > 0.8 * weight
+
+
+class ExtraCoContraction(LeafSystem):
+    """The schedule plus a co-contraction read from an input the builder does not know
+    (`extra`), with the right knee's angle as a second output (`knee_angle`)."""
+
+    def __init__(self, plant, scenario):
+        super().__init__()
+        self._view = control.state_view(plant)
+        n = len(actuated_joints(scenario))
+        self._state = self.DeclareVectorInputPort("state", plant.num_multibody_states())
+        self._feedforward = self.DeclareVectorInputPort("feedforward_activation", 2 * n)
+        self._extra = self.DeclareVectorInputPort("extra", 1)
+        self.DeclareVectorOutputPort("activation", 2 * n, self._calc)
+        self.DeclareVectorOutputPort("knee_angle", 1, self._calc_knee)
+
+    def _calc(self, context, output):
+        output.SetFromVector(self._feedforward.Eval(context) + self._extra.Eval(context)[0])
+
+    def _calc_knee(self, context, output):
+        output.SetFromVector([self._view(self._state.Eval(context)).right_knee_q])
+
+
+def test_exported_controller_ports_become_the_diagrams(short):
+    w = build_diagram(short, controller=ExtraCoContraction, export_ports=("extra", "knee_angle"))
+    assert w.diagram.num_input_ports() == 1 and w.diagram.num_output_ports() == 1
+    context = w.diagram.CreateDefaultContext()
+    w.plant.SetPositionsAndVelocities(w.plant.GetMyMutableContextFromRoot(context), w.initial_state)
+    w.diagram.GetInputPort("extra").FixValue(context, [30.0])
+    activation = w.controller.GetOutputPort("activation").Eval(w.controller.GetMyContextFromRoot(context))
+    feedforward = w.schedule.GetOutputPort("activation").Eval(w.schedule.GetMyContextFromRoot(context))
+    np.testing.assert_array_equal(activation, feedforward + 30.0)
+    knee = w.plant.GetJointByName("right_knee").get_angle(w.plant.GetMyContextFromRoot(context))
+    assert w.diagram.GetOutputPort("knee_angle").Eval(context)[0] == knee
+    for export, needle in ((("wind",), "no port 'wind' to export"), ((), "controller input 'extra'")):
+        with pytest.raises(ConfigError, match=needle):
+            build_diagram(short, controller=ExtraCoContraction, export_ports=export)
+    with pytest.raises(ConfigError, match="needs a controller"):
+        build_diagram(short, export_ports=("extra",))
