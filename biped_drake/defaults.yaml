@@ -149,11 +149,12 @@ gym:  # the Gymnasium environment (biped_drake.gym, README "Gymnasium environmen
   max_moment: 500.0  # N·m, each actuator's range is [0, max_moment]; estimated, above the largest block (375)
   target_speed: 0.7  # m/s, the shipped pattern's speed (README: 0.71 m/s over 100 s)
   # reward = progress_weight·progress - hat_effort_weight·hat_effort - actuator_work_weight·actuator_work,
-  # each term over one control period (README); estimated so that at a zero action the terms
-  # are of order 1, 0.1 and 0.1 per simulated second.
+  # each term over one control period (biped_drake/gym/reward.py). Estimated: at a zero action
+  # (10 s, seed 0) the three shares are 0.70, -0.09 and -0.11 per simulated second (the HAT's
+  # effort 0.043, the actuators' absolute power 440 W).
   progress_weight: 1.0  # 1/s
-  hat_effort_weight: 1.0  # 1/s
-  actuator_work_weight: 0.001  # 1/J
+  hat_effort_weight: 2.0  # 1/s
+  actuator_work_weight: 0.00025  # 1/J
   # Reset perturbs every joint angle and rate of initial_state by normal noise of these SDs,
   # drawn from reset(seed=...)'s generator.
   initial_angle_noise: 0.01  # rad

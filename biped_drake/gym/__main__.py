@@ -1,0 +1,3 @@
+from biped_drake.gym.layout import main
+
+main()
