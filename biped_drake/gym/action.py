@@ -15,7 +15,8 @@ moments are read as the command they give (θ_ff, K_ff), and the activation is
     feedforward + EP(θ_ff + δθ, K_ff + δK) - EP(θ_ff, K_ff),
 
 so that even the hip's push block (which no set-point gives: its moment exceeds the
-capped passive curve) is kept at a zero offset. Every moment is clipped to the actuator's
+capped passive curve) is kept at a zero offset. θ_ff and K_ff are solved only when the
+feedforward changes. Every moment is clipped to the actuator's
 range [0, max_moment]; a set-point to the joint's passive range (where its position limit
 sits), a stiffness to [0, (c_f + c_e)·max_moment].
 """
@@ -24,7 +25,8 @@ import dataclasses
 import functools
 
 import numpy as np
-from pydrake.systems.framework import LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem, ValueProducer
 
 from biped_drake import control, model
 from biped_drake.diagram import actuated_joints
@@ -111,9 +113,21 @@ def _equilibrium_point(theta_ref, stiffness, p: ActionParams):
     return np.concatenate([ep.flexor_moment, ep.extensor_moment])
 
 
-def activation_from_action(action, feedforward, p: ActionParams):
+def feedforward_command(feedforward, p: ActionParams):
+    """(θ_ff, K_ff, EP(θ_ff, K_ff)): the command that the schedule's activation gives (rad,
+    N·m/rad), as the actuator solves it (P_mean(θ_ff) = -(M_f - M_e)), and the moments that
+    command gives back (2n, N·m). They change only with the feedforward."""
+    n = len(p.joint_names)
+    flexor, extensor = feedforward[:n], feedforward[n:]
+    theta = p.inverse(extensor - flexor)
+    stiffness = p.flexor_c * flexor + p.extensor_c * extensor
+    return theta, stiffness, _equilibrium_point(theta, stiffness, p)
+
+
+def activation_from_action(action, feedforward, p: ActionParams, command=None):
     """The 2n flexor then extensor moments (N·m) that `action` commands, given the open-loop
-    schedule's `feedforward` activation (module docstring)."""
+    schedule's `feedforward` activation (module docstring). command: the feedforward's
+    `feedforward_command`, if already known."""
     n = len(p.joint_names)
     if p.mode == "raw":
         activation = feedforward + action if p.relative else action
@@ -121,13 +135,10 @@ def activation_from_action(action, feedforward, p: ActionParams):
     lower, upper = p.passive.saturation_angles
     theta, stiffness = action[:n], action[n:]
     if p.relative:
-        flexor, extensor = feedforward[:n], feedforward[n:]
-        # The command the schedule gives: P_mean(θ_ff) = -(M_f - M_e), as the actuator solves it.
-        theta_ff = p.inverse(extensor - flexor)
-        stiffness_ff = p.flexor_c * flexor + p.extensor_c * extensor
+        theta_ff, stiffness_ff, base = command or feedforward_command(feedforward, p)
         moved = _equilibrium_point(np.clip(theta_ff + theta, lower, upper),
                                    np.clip(stiffness_ff + stiffness, 0.0, p.max_stiffness), p)
-        activation = feedforward + (moved - _equilibrium_point(theta_ff, stiffness_ff, p))
+        activation = feedforward + (moved - base)
     else:
         activation = _equilibrium_point(np.clip(theta, lower, upper), np.clip(stiffness, 0.0, p.max_stiffness), p)
     return np.clip(activation, 0.0, p.max_moment)
@@ -160,11 +171,23 @@ class ActionToActivation(LeafSystem):
             "activation", n, self._calc_activation,
             prerequisites_of_calc={self._feedforward_port.ticket(), self._action_port.ticket()},
         )
+        # The schedule's own command, solved only when the feedforward changes (at block
+        # edges), not at every new action.
+        self._command_cache = self.DeclareCacheEntry(
+            "feedforward command (θ_ff, K_ff, EP)",
+            ValueProducer(allocate=lambda: AbstractValue.Make(None), calc=self._calc_command),
+            prerequisites_of_calc={self._feedforward_port.ticket()},
+        )
 
     @property
     def params(self):
         return self._params
 
+    def _calc_command(self, context, value):
+        value.set_value(feedforward_command(self._feedforward_port.Eval(context), self._params))
+
     def _calc_activation(self, context, output):
+        p = self._params
+        command = self._command_cache.Eval(context) if p.mode == "setpoint" and p.relative else None
         output.SetFromVector(activation_from_action(self._action_port.Eval(context),
-                                                    self._feedforward_port.Eval(context), self._params))
+                                                    self._feedforward_port.Eval(context), p, command))
