@@ -58,7 +58,7 @@ class WalkingDiagram:
     hat_controller: HatPdController
     foot_forces: FootContactForces
     gait_phase: GaitPhaseEstimator
-    state_logger: VectorLogSink
+    state_logger: VectorLogSink  # None when built with log=False
     loggers: dict  # log name -> VectorLogSink
     initial_state: np.ndarray  # the plant's [q; v] at t = 0
 
@@ -150,7 +150,7 @@ def _actuator_params(scenario: Scenario, joints):
     )
 
 
-def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_ports=()) -> WalkingDiagram:
+def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_ports=(), log=True) -> WalkingDiagram:
     """Wires the plant, the ActivationSchedule, the StiffnessFromMomentActuator, the
     PassiveJointMoments, the HatPdController, the FootContactForces sensor and the
     GaitPhaseEstimator, with VectorLogSinks on every logged signal.
@@ -162,7 +162,8 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
     schedule's output as `feedforward_activation`, the estimator's outputs by name).
     export_ports: names of the controller's other ports, which become the diagram's own
     input and output ports of the same names (a Gym environment's `action` and
-    `observation`, say).
+    `observation`, say). log: False leaves the VectorLogSinks out (state_logger None,
+    loggers empty), for runs that read no log.
     """
     builder = DiagramBuilder()
     joints = actuated_joints(scenario)
@@ -230,13 +231,14 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
                "foot_forces": feet, "push": push}
     loggers = {}
     for name, (system, port) in LOGGED_OUTPUTS.items():
-        if systems[system] is None:
+        if systems[system] is None or not log:
             continue
         source = systems[system].GetOutputPort(port)
         loggers[name] = builder.AddSystem(VectorLogSink(source.size(), period))
         builder.Connect(source, loggers[name].get_input_port())
-    state_logger = builder.AddSystem(VectorLogSink(state.size(), period))
-    builder.Connect(state, state_logger.get_input_port())
+    state_logger = builder.AddSystem(VectorLogSink(state.size(), period)) if log else None
+    if log:
+        builder.Connect(state, state_logger.get_input_port())
 
     if meshcat is not None:
         MeshcatVisualizer.AddToBuilder(

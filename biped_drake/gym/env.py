@@ -23,7 +23,7 @@ from biped_drake.diagram import build_diagram, initial_state
 from biped_drake.gym.action import ActionToActivation, action_bounds, action_names
 from biped_drake.gym.observation import WalkerObservation, observation_bounds, observation_names
 from biped_drake.gym.reward import WalkingReward
-from biped_drake.run import _fall_monitor  # the walk's own fall rule
+from biped_drake.run import _fall_monitor, collect_log  # the walk's own fall rule and log
 
 ENV_ID = "BipedDrake-v0"
 EXPORTED_PORTS = ("action", "observation")
@@ -80,7 +80,8 @@ class BipedWalkingEnv(DrakeGymEnv):
     scenario: a Scenario, the path of a scenario YAML, or None for the shipped defaults;
     its `gym:` section sets the control period, the action mode, the reward weights and
     the reset noise. render_mode: None, or "human" for a live Meshcat view (its address
-    in `env.meshcat.web_url()`), drawn while stepping.
+    in `env.meshcat.web_url()`), drawn while stepping. log: keep the walk's log of each
+    episode (`episode_log()`); without it the steps are about 15 % faster.
 
     - action: `action_names` (`env.action_names`), bounded by the actuators' ranges,
       held for `gym.control_period`;
@@ -92,12 +93,12 @@ class BipedWalkingEnv(DrakeGymEnv):
 
     metadata = {"render_modes": ["human"]}
 
-    def __init__(self, scenario=None, render_mode=None):
+    def __init__(self, scenario=None, render_mode=None, log=False):
         scenario = _load(scenario)
         if render_mode not in (None, "human"):
             raise ConfigError(f"render_mode must be None or 'human', got {render_mode!r}")
         meshcat = Meshcat(MeshcatParams(host="localhost")) if render_mode == "human" else None
-        w = build_diagram(scenario, controller=gym_controller, meshcat=meshcat, export_ports=EXPORTED_PORTS)
+        w = build_diagram(scenario, controller=gym_controller, meshcat=meshcat, export_ports=EXPORTED_PORTS, log=log)
         simulator = Simulator(w.diagram)
         self._fall = {}
         simulator.set_monitor(_fall_monitor(w, scenario, self._fall))
@@ -121,7 +122,7 @@ class BipedWalkingEnv(DrakeGymEnv):
         self.action_names = action_names(params)
         self.observation_names = observation_names(w.plant)
         self._zero_action = np.zeros(self.action_space.shape)
-        self._loggers = [w.state_logger, *w.loggers.values()]
+        self._loggers = [w.state_logger, *w.loggers.values()] if log else []
 
     def reset(self, *, seed=None, options=None):
         """The scenario's initial state, perturbed from `self.np_random` (seeded by `seed`),
@@ -165,6 +166,13 @@ class BipedWalkingEnv(DrakeGymEnv):
         info = self._info(root)
         info.update((name, value) for name, value in terms.items() if name != "reward")
         return self.observation_port.Eval(root).copy(), float(terms["reward"]), terminated, bool(truncated), info
+
+    def episode_log(self):
+        """The episode so far as `run.collect_log` gives a walk's log (log.npz's arrays), for
+        `analysis`, `figures` or `scripts/check_walk.py`; needs `log=True`."""
+        if not self._loggers:
+            raise ValueError("episode_log() needs an environment made with log=True")
+        return collect_log(self.walking_diagram, self.simulator.get_context())
 
     def render(self):
         """Nothing to do: in "human" mode the Meshcat view is drawn while stepping, at the
