@@ -68,6 +68,9 @@ BAD_CONFIGS = {
     "slope of 45 deg": ("disturbances:\n  - !Ground {pitch_deg: 45}\n", "pitch_deg must be within"),
     "unknown disturbance": ("disturbances:\n  - !Shove {force: [1, 0, 0]}\n", "needs a tag"),
     "controller params as a list": ("controller:\n  params: [1, 2]\n", "controller.params"),
+    "unknown gym action mode": ("gym:\n  action_mode: torque\n", "gym.action_mode must be one of setpoint, raw"),
+    "negative control period": ("gym:\n  control_period: -0.02\n", "gym.control_period must be > 0"),
+    "word for a reward weight": ("gym:\n  progress_weight: lots\n", "gym.progress_weight: expected a number"),
 }
 
 WALK = ["walk", "--duration", "0.3", "--no-replay", "--quiet"]
