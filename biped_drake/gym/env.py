@@ -152,15 +152,17 @@ class BipedWalkingEnv(DrakeGymEnv):
         diverging contact solver counted as a fall, as `run.simulate` counts it)."""
         root = self.simulator.get_mutable_context()
         self.action_port.FixValue(root, np.asarray(action, dtype=float))
+        start = root.get_time()
         # Whole periods from t = 0, so that the end times do not drift with round-off.
-        end = (round(root.get_time() / self.time_step) + 1) * self.time_step
+        end = (round(start / self.time_step) + 1) * self.time_step
         try:
             self.simulator.AdvanceTo(end)
         except RuntimeError as e:
             if "failed to converge" not in str(e):
                 raise
             self._fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")
-        terms = self._reward.terms(root)
+        # A fall ends the period where the fall rule fired.
+        terms = self._reward.terms(root, period=self.time_step if root.get_time() == end else root.get_time() - start)
         terminated = bool(self._fall)
         truncated = not terminated and root.get_time() >= self.scenario.duration - _END_TOLERANCE
         info = self._info(root)

@@ -3,7 +3,7 @@
 the actuators' work.
 
 Each term covers one control period T and is read from the diagram context at the
-period's end (a rectangle rule at the control rate):
+period's end (a rectangle rule at the control rate; a fall cuts the last period short):
 
 - ``progress`` (s): T·max(0, 1 - |v - v*|/v*), v the centre of mass's velocity along the
   ground's forward axis, v* `gym.target_speed`: T at the target speed, 0 at standstill or
@@ -61,7 +61,8 @@ class WalkingReward:
         self._body_weight = w.plant.CalcTotalMass(w.plant.CreateDefaultContext()) * gravity
         self._gym = scenario.gym
 
-    def terms(self, root_context):
+    def terms(self, root_context, period=None):
+        """The terms over the `period` s (default: the control period) that end now."""
         plant_context = self._plant.GetMyContextFromRoot(root_context)
         v_WCm = self._plant.CalcCenterOfMassTranslationalVelocityInWorld(plant_context)
         return reward_terms(
@@ -70,7 +71,7 @@ class WalkingReward:
             actuator_moment=self._moment.Eval(self._actuator.GetMyContextFromRoot(root_context)),
             rates=self._plant.GetVelocities(plant_context),
             body_weight=self._body_weight,
-            period=self._gym.control_period,
+            period=self._gym.control_period if period is None else period,
             gym=self._gym,
         )
 
