@@ -147,9 +147,12 @@ class BipedWalkingEnv(DrakeGymEnv):
         return self.observation_port.Eval(root).copy(), self._info(root)
 
     def step(self, action):
-        """Holds `action` for one control period (DrakeGymEnv.step, with the fall rule's
-        reason, the reward's terms in `info`, truncation at the scenario's duration, and a
-        diverging contact solver counted as a fall, as `run.simulate` counts it)."""
+        """Holds `action` for one control period, as DrakeGymEnv.step does, with the fall
+        rule's reason and the reward's terms in `info`, truncation at the scenario's
+        duration, and a diverging contact solver counted as a fall, as `run.simulate`
+        counts it. (DrakeGymEnv.step of Drake 1.51.1 never calls its info handler, whose
+        test reads `info_handler is callable(info_handler)`, and reports a solver failure
+        as a truncation.)"""
         root = self.simulator.get_mutable_context()
         self.action_port.FixValue(root, np.asarray(action, dtype=float))
         start = root.get_time()
