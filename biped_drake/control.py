@@ -23,7 +23,7 @@ from biped_drake.config import ConfigError
 from biped_drake.passive import PassiveParams, mean_passive_moment
 
 # Shipped controllers by short name (biped_drake/controllers/).
-SHIPPED = {}
+SHIPPED = {"stride": "biped_drake.controllers.stride:make"}
 
 # Optional controller inputs -> what the builder connects to them.
 CONTROLLER_INPUTS = {

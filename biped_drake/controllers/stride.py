@@ -1,0 +1,434 @@
+"""Stride-length control through the paper's terminal-stance hip-extensor level.
+
+Skelly & Chizeck's Figures 6 and 7 vary one block of the pattern, the hip extensor over
+33-50 % of each leg's own cycle (the paper's asterisk; the push, 165 N·m in the shipped
+pattern), and the stride follows it: the open-loop sweep on the defaults (README, "Sweep
+results") walked from 95 to 225 N·m and measured mean strides of 1.164, 1.257, 1.316,
+1.393 and 1.482 m at 125, 145, 165, 185 and 205 N·m, a slope of 0.0039 m per N·m.
+
+This controller closes that loop. Once per gait cycle, at the right heel strike, it takes
+the right foot's stride just ended, s_k (m), and the target r_k = `target_at(t)` (m), and
+sets one level for both legs' push blocks:
+
+    level_ff(r) = level_0 + (r − stride_0) / slope        the sweep's line (feed-forward)
+    e_k         = r_{k−1} − s_k                           m: s_k answers the level set for r_{k−1}
+    Σ_k         = Σ_{k−1} + e_k                           not summed while the level clips
+    level_k     = clip(level_ff(r_k) + kp·e_k + ki·Σ_k, lo, hi)
+
+`pi_update` is that step. The level acts on the right push at 33-50 % and the left push
+at 83-100 % of the cycle that the strike begins, and the stride that the next right strike
+ends is the first to show it. To the PI law the walker is then a one-cycle delay with the
+sweep's gain g = slope, s_{k+1} ≈ s_ol + g·(level_k − level_0) + d_k, and the loop's
+characteristic polynomial is z² + (a + b − 1)·z − a with a = g·kp, b = g·ki:
+
+- kp = 0 puts the roots at 0 and 1 − b: a model error (the feed-forward line's, or a
+  persistent disturbance's, such as a payload) shrinks by 1 − b per cycle, and b = 1 is
+  deadbeat. Any kp > 0 adds a root at negative z (an alternation from cycle to cycle) and
+  moves the other one toward 1, so on this plant it only slows the loop.
+- A push is a one-cycle d: the walker recovers from it by itself (measured open loop:
+  after pushes of 150 N forward, 150 N back and 250 N sideways on the pelvis, every stride
+  was within 1.3 % of those before the push), and the loop turns it into an error of b·d
+  in the next cycle, decaying by 1 − b. The largest push-cycle error
+  measured was 7 % of the stride, so b <= 0.4 keeps the cycle after a push within ±3 %.
+
+The defaults (`StrideParams`) are kp = 0 and ki = 100 N·m/m (b = 0.39): a model error of
+10 % is within 3 % after 3 cycles, and the stride's own cycle-to-cycle scatter passes
+through 2/(2 − b) = 1.24× in variance. The feed-forward line alone is within 1 % of
+every default target on the shipped scenario, so there the loop trims; with a 10 kg
+backpack the line misses by 2.5-7 %, and the loop closes that gap. The README gives the
+measured tracking. kp stays in the law for patterns whose stride carries over from cycle
+to cycle (a plant pole that a PI zero cancels).
+
+The output is the feed-forward activation (`feedforward_activation`, the schedule's) with
+the push block's level replaced by the controller's, in that block only: everything else
+passes through unchanged.
+
+Guards: a strike is counted from the GaitPhaseEstimator's `heel_strikes` rising, and the
+estimator counts strikes by force thresholds, so a toe scuff or a foot that lifts and
+touches again just after toe-off counts as one (a step of the level from 135 to 199 N·m
+did the latter twice). A measured stride shorter than `min_stride` (0.5 m) or a cycle
+shorter than `min_cycle_time` (1 s) is not a cycle: it is carried to the next strike and
+summed with it (`complete_cycle`), and a strike that completes no cycle changes no sum and
+no error term (the level then follows only a change of target). The estimator's first
+strike has no stride before it and is skipped the same way.
+"""
+
+import dataclasses
+import math
+import numbers
+
+import numpy as np
+from pydrake.systems.framework import EventStatus, LeafSystem
+
+from biped_drake import control, gait, model
+from biped_drake.activation import BlockTable, block_table
+from biped_drake.config import ConfigError
+from biped_drake.diagram import actuated_joints
+
+# The open-loop sweep on the shipped defaults (README, "Sweep results"): the stride at the
+# designed level and the slope of the stride against the level, 125..205 N·m.
+OPEN_LOOP_LEVEL = 165.0  # N·m
+OPEN_LOOP_STRIDE = 1.316  # m
+STRIDE_PER_LEVEL = 0.0039  # m/(N·m)
+WALKABLE_LEVELS = (95.0, 225.0)  # N·m: every level of the sweep in this range walked
+
+# Three targets inside the open-loop range, one change up and one down (s, m).
+DEFAULT_TARGETS = ((0.0, 1.20), (35.0, 1.45), (70.0, 1.30))
+
+# Which block is the push: the sweep's parameter actuation.dofs.hip_flexion.extensor[2].
+PUSH_DOF = "hip_flexion"
+PUSH_BLOCK = 2
+PUSH_OUTPUTS = ("right_hip_flexion_extensor", "left_hip_flexion_extensor")  # activation_view names
+
+
+@dataclasses.dataclass(frozen=True)
+class StrideParams:
+    """The controller's parameters: `controller.params` in a scenario."""
+
+    targets: tuple = DEFAULT_TARGETS  # ((time s, stride m), ...): each target holds from its time on
+    kp: float = 0.0  # N·m per m of the last cycle's error (0: see the module docstring)
+    ki: float = 100.0  # N·m per m of summed error (per cycle): slope·ki = 0.39
+    level_range: tuple = WALKABLE_LEVELS  # N·m, (lo, hi): the level is clipped to it
+    open_loop_level: float = OPEN_LOOP_LEVEL  # N·m: level_0 of the feed-forward line
+    open_loop_stride: float = OPEN_LOOP_STRIDE  # m: stride_0, the stride at level_0
+    stride_per_level: float = STRIDE_PER_LEVEL  # m/(N·m): slope
+    min_stride: float = 0.5  # m: a shorter one is a piece of a cycle split by a miscounted strike
+    min_cycle_time: float = 1.0  # s: likewise
+
+
+def _number(value):
+    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def stride_params(**params) -> StrideParams:
+    """StrideParams from `controller.params` (YAML), or a ConfigError that names the param."""
+    known = [f.name for f in dataclasses.fields(StrideParams)]
+    for name in params:
+        if name not in known:
+            raise ConfigError(f"controller.params.{name}: not a stride controller param; known: {', '.join(known)}")
+    for name in ("kp", "ki", "open_loop_level", "stride_per_level", "open_loop_stride", "min_stride",
+                 "min_cycle_time"):
+        if name in params and not (_number(params[name]) and params[name] >= 0):
+            raise ConfigError(f"controller.params.{name} must be a finite number >= 0, got {params[name]!r}")
+    for name in ("stride_per_level", "open_loop_stride"):
+        if name in params and params[name] == 0:
+            raise ConfigError(f"controller.params.{name} must be > 0, got {params[name]!r}")
+    targets = params.get("targets", DEFAULT_TARGETS)
+    if not (isinstance(targets, (list, tuple)) and targets
+            and all(isinstance(p, (list, tuple)) and len(p) == 2 and all(_number(v) for v in p) for p in targets)):
+        raise ConfigError(f"controller.params.targets must be [[time s, stride m], ...], got {targets!r}")
+    times = [float(t) for t, _ in targets]
+    if times[0] < 0 or any(b <= a for a, b in zip(times, times[1:])) or any(s <= 0 for _, s in targets):
+        raise ConfigError(f"controller.params.targets needs times >= 0 s, increasing, and strides > 0 m, "
+                          f"got {targets!r}")
+    level_range = params.get("level_range", WALKABLE_LEVELS)
+    if not (isinstance(level_range, (list, tuple)) and len(level_range) == 2 and all(_number(v) for v in level_range)
+            and 0 <= level_range[0] < level_range[1]):
+        raise ConfigError(f"controller.params.level_range must be [lo, hi] N·m with 0 <= lo < hi, got {level_range!r}")
+    return StrideParams(**{
+        **params,
+        "targets": tuple((float(t), float(s)) for t, s in targets),
+        "level_range": (float(level_range[0]), float(level_range[1])),
+    })
+
+
+def target_at(t, targets):
+    """The target stride (m) at time t (s): the last of `targets` ((time s, stride m), ...,
+    times increasing) whose time is <= t; the first one before its time."""
+    k = 0
+    for i, (time, _) in enumerate(targets):
+        if time <= t:
+            k = i
+    return targets[k][1]
+
+
+def feedforward_level(target, params: StrideParams):
+    """The level (N·m) that the open-loop sweep's line gives for the stride `target` (m)."""
+    return params.open_loop_level + (target - params.open_loop_stride) / params.stride_per_level
+
+
+def pi_update(*, level_ff, error, integral, kp, ki, level_range):
+    """One cycle of the PI law: (level N·m, new Σe m) from the feed-forward level (N·m),
+    this cycle's error e = target − stride (m) and the sum Σe before it (m).
+
+        level = clip(level_ff + kp·e + ki·(Σe + e), lo, hi)
+
+    Anti-windup (conditional integration): when the level clips and e pushes it further
+    into the limit, e is not summed, and the level is computed from the old sum.
+    """
+    lo, hi = level_range
+    summed = integral + error
+    raw = level_ff + kp * error + ki * summed
+    if (raw > hi and error > 0) or (raw < lo and error < 0):
+        summed = integral
+        raw = level_ff + kp * error + ki * summed
+    return min(max(raw, lo), hi), summed
+
+
+def complete_cycle(*, carried_stride, carried_time, stride, cycle_time, params: StrideParams):
+    """(stride m or None, carried stride m, carried time s) after a right strike whose
+    measured stride and cycle are `stride` (m) and `cycle_time` (s).
+
+    A miscounted strike (a toe scuff, a foot that lifts and touches again) splits a cycle
+    in two. The pieces are carried and summed (the estimator's strides telescope: each is
+    the ankle's travel since the strike before) until they add up to at least `min_stride`
+    and `min_cycle_time`; that sum is the cycle's stride, and the carry starts again at 0.
+    """
+    carried_stride, carried_time = carried_stride + stride, carried_time + cycle_time
+    if carried_stride >= params.min_stride and carried_time >= params.min_cycle_time:
+        return carried_stride, 0.0, 0.0
+    return None, carried_stride, carried_time
+
+
+def push_indices(joint_names):
+    """The activation entries of the right and the left terminal-stance hip extensor."""
+    fields = list(control.activation_view(joint_names).get_fields())
+    return np.array([fields.index(name) for name in PUSH_OUTPUTS])
+
+
+def push_rows(table: BlockTable, *, start_percent, end_percent, left_phase_offset):
+    """(rows, 2) bool: which rows of the block table lie in the push block, right leg then
+    left. The block spans [start_percent, end_percent) of each leg's own cycle; the left
+    leg's is shifted by `left_phase_offset` cycles, as the schedule shifts it."""
+    mids = 0.5 * (table.edges[:-1] + table.edges[1:])
+    columns = []
+    for shift in (0.0, left_phase_offset):
+        if end_percent - start_percent >= 100.0:
+            columns.append(np.ones_like(mids, dtype=bool))
+            continue
+        start, end = (start_percent / 100.0 + shift) % 1.0, (end_percent / 100.0 + shift) % 1.0
+        columns.append((mids >= start) & (mids < end) if start <= end else (mids >= start) | (mids < end))
+    return np.stack(columns, axis=1)
+
+
+def push_active(t, table: BlockTable, rows):
+    """(2,) bool: whether each leg's push block is on at time t (s), by the schedule's own
+    phase (t / period, as `activation.activation_at` reads the table)."""
+    phase = (t / table.period) % 1.0
+    row = np.searchsorted(table.edges, phase, side="right") - 1
+    return rows[min(row, len(rows) - 1)]
+
+
+def modulate(feedforward, *, level, push_level, active, indices):
+    """The feed-forward activation (N·m) with the push's own level `push_level` replaced by
+    `level` (N·m) at the entries `indices` whose leg's block is `active`."""
+    out = np.array(feedforward, dtype=float)
+    on = indices[np.asarray(active, dtype=bool)]
+    out[on] = np.maximum(out[on] + (level - push_level), 0.0)
+    return out
+
+
+def logged_cycles(log, scenario, params: StrideParams):
+    """The right leg's complete cycles in a walk's log (`log.npz`'s arrays) as the controller
+    measures them: strikes where the right foot's vertical force rises through the
+    GaitPhaseEstimator's thresholds (`gait.contact_events`), strides the ankle's x travel
+    between them, pieces of split cycles summed (`complete_cycle`).
+
+    Returns {"start_s", "end_s", "stride_m", "target_m", "level_N_m"}, one entry per cycle:
+    its first and last strike times, its stride, the target at its start, and the level
+    that its right push block played (N·m, from the logged activation; NaN if it played
+    none)."""
+    t = np.asarray(log["t"])
+    strikes = gait.contact_events(np.asarray(log["right_foot_force"])[:, 2])[0]
+    ankle_x = model.replay_points(np.asarray(log["q"])[strikes])[1]["right_foot"][:, 0]
+    start, cycles, carried = (t[strikes[0]] if len(strikes) else None), [], (0.0, 0.0)
+    for j in range(1, len(strikes)):
+        stride, *carried = complete_cycle(carried_stride=carried[0], carried_time=carried[1],
+                                          stride=ankle_x[j] - ankle_x[j - 1],
+                                          cycle_time=t[strikes[j]] - t[strikes[j - 1]], params=params)
+        if stride is not None:
+            cycles.append((start, t[strikes[j]], stride))
+            start = t[strikes[j]]
+    joints = actuated_joints(scenario)
+    table = block_table(scenario.actuation, joints)
+    block = scenario.actuation.dofs[PUSH_DOF].extensor[PUSH_BLOCK]
+    rows = push_rows(table, start_percent=block.start_percent, end_percent=block.end_percent,
+                     left_phase_offset=scenario.actuation.left_phase_offset)
+    right_on = np.array([push_active(tk, table, rows)[0] for tk in t])
+    right_level = np.asarray(log["activation"])[:, push_indices(joints)[0]]
+    levels = []
+    for a, b, _ in cycles:
+        played = right_on & (t >= a) & (t < b)
+        levels.append(float(np.median(right_level[played])) if played.any() else float("nan"))
+    return {
+        "start_s": np.array([c[0] for c in cycles]),
+        "end_s": np.array([c[1] for c in cycles]),
+        "stride_m": np.array([c[2] for c in cycles]),
+        "target_m": np.array([target_at(c[0], params.targets) for c in cycles]),
+        "level_N_m": np.array(levels),
+    }
+
+
+def segment_tracking(cycles, targets, *, tolerance=0.03):
+    """Per target of `targets` ((time s, stride m), ...): the cycles that start from its
+    time until the next one's, the first of them within ±`tolerance` (relative) of the
+    target (`settle_cycles`, counted from 1; None if none is), and the mean and largest
+    absolute relative error of the cycles after that one (`mae`, `max_error`)."""
+    out = []
+    for i, (time, target) in enumerate(targets):
+        end = targets[i + 1][0] if i + 1 < len(targets) else np.inf
+        mine = (cycles["start_s"] >= time) & (cycles["start_s"] < end)
+        errors = np.abs(cycles["stride_m"][mine] - target) / target
+        within = np.flatnonzero(errors <= tolerance)
+        settle = int(within[0]) + 1 if len(within) else None
+        rest = errors[settle:] if settle is not None else np.array([])
+        out.append({
+            "start_s": float(time), "target_m": float(target), "cycles": int(mine.sum()),
+            "settle_cycles": settle,
+            "mae": float(rest.mean()) if len(rest) else None,
+            "max_error": float(rest.max()) if len(rest) else None,
+            "strides_m": cycles["stride_m"][mine].tolist(),
+        })
+    return out
+
+
+def push_starts(log):
+    """The times (s) at which each logged push begins (the log's `push_force` turning on)."""
+    if "push_force" not in log:
+        return []
+    on = np.linalg.norm(np.asarray(log["push_force"]), axis=1) > 0
+    rises = np.flatnonzero(on & ~np.concatenate([[False], on[:-1]]))
+    return [float(log["t"][i]) for i in rises]
+
+
+def push_recovery(cycles, start, *, until=np.inf, tolerance=0.03):
+    """After a push that begins at `start` (s): the error of the cycle it falls in, and the
+    cycles (counted from 1, the first that starts after the push began) until the stride is
+    within ±`tolerance` of its target and stays there through the cycles that start before
+    `until` (s: the next push or change of target); None if it never does."""
+    hit = np.flatnonzero((cycles["start_s"] <= start) & (cycles["end_s"] > start))
+    errors = np.abs(cycles["stride_m"] - cycles["target_m"]) / cycles["target_m"]
+    after = errors[(cycles["start_s"] > start) & (cycles["start_s"] < until)]
+    outside = np.flatnonzero(after > tolerance)
+    recovered = int(outside[-1]) + 2 if len(outside) else 1
+    return {
+        "push_start_s": float(start),
+        "push_cycle_error": float(errors[hit[0]]) if len(hit) else None,
+        "errors_after": after[:8].tolist(),
+        "recovered_cycles": recovered if recovered <= len(after) else None,
+    }
+
+
+class StrideController(LeafSystem):
+    """The paper's pattern with the push level set once per cycle by a PI law on the
+    stride (this module's docstring).
+
+    .. pydrake_system::
+
+        name: StrideController
+        input_ports:
+        - feedforward_activation
+        - heel_strikes
+        - stride_length
+        - cycle_time
+        output_ports:
+        - activation
+        - push_level
+
+    Inputs: ``feedforward_activation``, 2n N·m (the schedule's, flexors then extensors);
+    the GaitPhaseEstimator's ``heel_strikes`` (counts), ``stride_length`` (m) and
+    ``cycle_time`` (s), each 2, right then left; only the right entries are read.
+
+    Outputs: ``activation``, 2n N·m: the feed-forward with the push block's level replaced
+    by the controller's, during that block only; ``push_level``, 1, N·m: the level.
+
+    State (discrete): the level (N·m), the target it was set for (m), the sum of errors (m),
+    the right strikes seen, the
+    stride (m) and time (s) carried from a split cycle (`complete_cycle`), and whether each
+    leg's push block is on. The inputs are sampled every `update_period` s (the
+    estimator's period); a right strike count above the one seen is a new strike, and the
+    level is set then. The block flags are set by events at the schedule's own block edges
+    (same period, same offsets), so the output switches on the steps the schedule does.
+    """
+
+    def __init__(self, plant, scenario, params: StrideParams = StrideParams()):
+        super().__init__()
+        joints = actuated_joints(scenario)
+        n = 2 * len(joints)
+        pattern = scenario.actuation.dofs.get(PUSH_DOF)
+        if pattern is None or len(pattern.extensor) <= PUSH_BLOCK:
+            raise ConfigError(f"stride controller: actuation.dofs.{PUSH_DOF}.extensor[{PUSH_BLOCK}] (the push) "
+                              "is not in the scenario")
+        block = pattern.extensor[PUSH_BLOCK]
+        table = block_table(scenario.actuation, joints)
+        rows = push_rows(table, start_percent=block.start_percent, end_percent=block.end_percent,
+                         left_phase_offset=scenario.actuation.left_phase_offset)
+        self._params = params
+        self._indices = push_indices(joints)
+        self._push_level = float(block.level)
+
+        self._feedforward = self.DeclareVectorInputPort("feedforward_activation", n)
+        self._strikes = self.DeclareVectorInputPort("heel_strikes", 2)
+        self._stride = self.DeclareVectorInputPort("stride_length", 2)
+        self._cycle = self.DeclareVectorInputPort("cycle_time", 2)
+
+        lo, hi = params.level_range
+        target0 = target_at(0.0, params.targets)
+        level0 = min(max(feedforward_level(target0, params), lo), hi)
+        self._level = self.DeclareDiscreteState([level0])
+        self._aim = self.DeclareDiscreteState([target0])  # m: the target the level was set for
+        self._integral = self.DeclareDiscreteState([0.0])
+        self._seen = self.DeclareDiscreteState([0.0])
+        self._carried = self.DeclareDiscreteState([0.0, 0.0])  # m, s: the pieces of a split cycle
+        self._active = self.DeclareDiscreteState(rows[0].astype(float))
+
+        self.DeclareVectorOutputPort(
+            "activation", n, self._calc_activation,
+            prerequisites_of_calc={self._feedforward.ticket(), self.discrete_state_ticket(self._level),
+                                   self.discrete_state_ticket(self._active)},
+        )
+        self.DeclareStateOutputPort("push_level", self._level)
+
+        # The flags change only where a row's differs from the one before it (cyclically).
+        for row in range(len(rows)):
+            if not np.array_equal(rows[row], rows[row - 1]):
+                flags = rows[row].astype(float)
+                self.DeclarePeriodicDiscreteUpdateEvent(
+                    table.period, table.edges[row] * table.period,
+                    lambda context, state, flags=flags: self._set_active(state, flags))
+        self.DeclarePeriodicDiscreteUpdateEvent(1.0 / scenario.log.sample_rate, 0.0, self._on_sample)
+
+    def _set_active(self, discrete_state, flags):
+        discrete_state.set_value(self._active, flags)
+        return EventStatus.Succeeded()
+
+    def _on_sample(self, context, discrete_state):
+        # Runs at every sample: Python scalars only until a new strike is seen.
+        strikes = self._strikes.Eval(context)[0]
+        if strikes <= context.get_discrete_state(self._seen).get_value()[0]:
+            return EventStatus.DidNothing()
+        p = self._params
+        stride, carried_stride, carried_time = None, 0.0, 0.0
+        if strikes >= 2:  # the estimator's first strike has no stride before it
+            stride, carried_stride, carried_time = complete_cycle(
+                carried_stride=context.get_discrete_state(self._carried).get_value()[0],
+                carried_time=context.get_discrete_state(self._carried).get_value()[1],
+                stride=self._stride.Eval(context)[0], cycle_time=self._cycle.Eval(context)[0], params=p)
+        # The stride just ended answers the level set for the target of its start: a change
+        # of target is not an error of that stride, only a new feed-forward.
+        aim = context.get_discrete_state(self._aim).get_value()[0]
+        target = target_at(context.get_time(), p.targets)
+        level, integral = pi_update(
+            level_ff=feedforward_level(target, p), error=0.0 if stride is None else aim - stride,
+            integral=context.get_discrete_state(self._integral).get_value()[0],
+            kp=p.kp, ki=p.ki, level_range=p.level_range)
+        discrete_state.set_value(self._seen, [strikes])
+        discrete_state.set_value(self._carried, [carried_stride, carried_time])
+        discrete_state.set_value(self._level, [level])
+        discrete_state.set_value(self._integral, [integral])
+        discrete_state.set_value(self._aim, [target])
+        return EventStatus.Succeeded()
+
+    def _calc_activation(self, context, output):
+        output.SetFromVector(modulate(
+            self._feedforward.Eval(context),
+            level=context.get_discrete_state(self._level).get_value()[0],
+            push_level=self._push_level,
+            active=context.get_discrete_state(self._active).get_value() > 0.5,
+            indices=self._indices,
+        ))
+
+
+def make(plant, scenario, **params):
+    """The shipped factory (`--controller stride`): params as `StrideParams`' fields."""
+    return StrideController(plant, scenario, stride_params(**params))
