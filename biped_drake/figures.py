@@ -86,3 +86,39 @@ def step_figure(summary, rows, path, parameter_label):
     ax.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=100)
+
+
+def stride_tracking_figure(cycles, targets, path, *, duration, feedforward=None, pushes=(), tolerance=0.03):
+    """The stride controller's run: each cycle's stride (a dot at its middle) against the
+    target schedule with its ±tolerance band, and the push level each cycle played (a
+    step over the cycle), beside the feed-forward level `feedforward(target)` if given.
+    `cycles` as `controllers.stride.logged_cycles` returns them; pushes: start times (s)."""
+    fig, (top, bottom) = _subplots(2, 1, figsize=(8, 6), sharex=True)
+    times = [t for t, _ in targets] + [duration]
+    for (t0, r), t1 in zip(targets, times[1:]):
+        top.plot([t0, t1], [r, r], "k-", lw=1.5)
+        top.fill_between([t0, t1], r * (1 - tolerance), r * (1 + tolerance), color="0.85", lw=0)
+        if feedforward is not None:
+            bottom.plot([t0, t1], [feedforward(r)] * 2, "k--", lw=1)
+    top.plot([], [], "k-", label="target")
+    top.fill_between([], [], [], color="0.85", label=f"±{100 * tolerance:g} %")
+    mid = 0.5 * (np.asarray(cycles["start_s"]) + np.asarray(cycles["end_s"]))
+    top.plot(mid, cycles["stride_m"], "o", ms=4, color="tab:blue", label="stride per cycle (right)")
+    top.set_ylabel("stride (m)")
+    top.legend(loc="lower right", fontsize=8)
+    top.set_title("Stride controller: the right stride per gait cycle against its target")
+    edges = np.column_stack([cycles["start_s"], cycles["end_s"]]).ravel()
+    bottom.plot(edges, np.repeat(cycles["level_N_m"], 2), "-", color="tab:red", label="level played per cycle")
+    if feedforward is not None:
+        bottom.plot([], [], "k--", lw=1, label="feed-forward (the sweep's line)")
+    bottom.set_ylabel("hip-extensor push level (N·m)")
+    bottom.set_xlabel("time (s)")
+    bottom.legend(loc="lower right", fontsize=8)
+    for ax in (top, bottom):
+        for t in pushes:
+            ax.axvline(t, color="tab:orange", lw=1, ls=":")
+    if pushes:
+        top.plot([], [], color="tab:orange", lw=1, ls=":", label="push")
+        top.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)

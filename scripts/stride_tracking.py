@@ -1,0 +1,128 @@
+"""Stride tracking: the stride controller (`--controller stride`) on a scenario over a
+schedule of target strides, and how well it tracks them.
+
+    python scripts/stride_tracking.py [--config FILE] [--duration 100] [--out out/stride_tracking]
+                                      [--targets "[[0, 1.20], [35, 1.45], [70, 1.30]]"] [--kp N] [--ki N]
+
+Writes the usual walk outputs (log.npz, metrics.json, config.yaml, Figures 3 and 5; with
+--replay also replay.html) and, in the same folder, `stride_tracking.png` (the stride per
+cycle against the target, and the level the controller played) and `tracking.json`: per
+target segment the cycles it took to come within ±3 % and the mean absolute error after,
+per push the cycles to recover, and the cycles themselves. Prints them against the bars
+(each target reached within ±3 % in <= 5 cycles and held with a mean absolute error <=
+2 %; recovery within 5 cycles of each push; no fall) and exits 1 if one is missed.
+Pushes come from the scenario (`disturbances: [!Push {...}]`, README "Disturbances"); a
+scenario that names the stride controller keeps its params unless an option overrides one.
+"""
+
+import argparse
+import dataclasses
+import json
+import sys
+
+import numpy as np
+import yaml
+
+from biped_drake import figures, load_scenario, run
+from biped_drake.config import ConfigError, validate
+from biped_drake.controllers import stride
+from biped_drake.outputs import OutputFolder, write_walk
+
+SETTLE_CYCLES = 5
+TOLERANCE = 0.03
+MAX_MAE = 0.02
+
+
+def tracking_report(result, params, cycles):
+    """tracking.json's content from a finished run and its cycles (`stride.logged_cycles`)."""
+    segments = stride.segment_tracking(cycles, params.targets, tolerance=TOLERANCE)
+    starts = stride.push_starts(result.log)
+    changes = [t for t, _ in params.targets[1:]]
+    pushes = []
+    for start in starts:
+        until = min([t for t in starts + changes if t > start], default=np.inf)
+        pushes.append(stride.push_recovery(cycles, start, until=until, tolerance=TOLERANCE))
+    return {
+        "fell": result.metrics["fell"],
+        "fall_time_s": result.metrics["fall_time_s"],
+        "params": dataclasses.asdict(params),
+        "segments": segments,
+        "pushes": pushes,
+        "cycles": {k: v.tolist() for k, v in cycles.items()},
+    }
+
+
+def bars(report):
+    """[(name, ok, detail)] for the issue's acceptance bars."""
+    out = [("no fall", not report["fell"], f"fell at {report['fall_time_s']}" if report["fell"] else "walked")]
+    for s in report["segments"]:
+        name = f"{s['target_m']:.2f} m from {s['start_s']:g} s"
+        settle, mae = s["settle_cycles"], s["mae"]
+        out.append((f"{name}: within ±{100 * TOLERANCE:g} % in <= {SETTLE_CYCLES} cycles",
+                    settle is not None and settle <= SETTLE_CYCLES, f"cycle {settle} of {s['cycles']}"))
+        out.append((f"{name}: mean absolute error after <= {100 * MAX_MAE:g} %", mae is not None and mae <= MAX_MAE,
+                    "none" if mae is None else f"{100 * mae:.2f} % (largest {100 * s['max_error']:.2f} %)"))
+    for p in report["pushes"]:
+        n = p["recovered_cycles"]
+        err = p["push_cycle_error"]
+        out.append((f"push at {p['push_start_s']:.2f} s: recovered in <= {SETTLE_CYCLES} cycles",
+                    n is not None and n <= SETTLE_CYCLES,
+                    f"cycle {n}; the push's cycle off by {'?' if err is None else f'{100 * err:.1f}'} %"))
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--config", help="scenario YAML (default: the shipped scenario)")
+    parser.add_argument("--duration", type=float, default=100.0, help="s (default 100)")
+    parser.add_argument("--out", default="out/stride_tracking", help="output folder")
+    parser.add_argument("--targets", help="YAML [[time s, stride m], ...] (default: the controller's)")
+    parser.add_argument("--kp", type=float, help="N·m per m (default: the controller's)")
+    parser.add_argument("--ki", type=float, help="N·m per m and cycle (default: the controller's)")
+    parser.add_argument("--replay", action="store_true", help="also record replay.html")
+    args = parser.parse_args()
+    try:
+        scenario = load_scenario(args.config)
+        params = dict(scenario.controller.params) if scenario.controller.factory == "stride" else {}
+        if args.targets is not None:
+            params["targets"] = yaml.safe_load(args.targets)
+        for name in ("kp", "ki"):
+            if getattr(args, name) is not None:
+                params[name] = getattr(args, name)
+        typed = stride.stride_params(**params)
+        scenario = dataclasses.replace(scenario, duration=args.duration,
+                                       controller=dataclasses.replace(scenario.controller, factory="stride",
+                                                                      params=params))
+        validate(scenario)
+    except (ConfigError, yaml.YAMLError) as e:
+        print(f"stride_tracking: error: {e}", file=sys.stderr)
+        return 2
+
+    with OutputFolder(args.out) as folder:
+        result = run.simulate(scenario, replay=args.replay)
+        cycles = stride.logged_cycles(result.log, scenario, typed)
+        report = tracking_report(result, typed, cycles)
+
+        def write(staging):
+            write_walk(result, staging)
+            (staging / "tracking.json").write_text(json.dumps(report, indent=2))
+            figures.stride_tracking_figure(
+                cycles, typed.targets, staging / "stride_tracking.png",
+                duration=result.metrics["simulated_s"], feedforward=lambda r: stride.feedforward_level(r, typed),
+                pushes=[p["push_start_s"] for p in report["pushes"]], tolerance=TOLERANCE)
+
+        out = folder.commit(write)
+    m = result.metrics
+    print(f"{m['simulated_s']:.1f} s simulated in {m['wall_s']:.1f} s; outputs in {out}")
+    print(f"kp {typed.kp:g} N·m/m, ki {typed.ki:g} N·m/m per cycle, level range {typed.level_range} N·m")
+    for s in report["segments"]:
+        strides = ", ".join(f"{x:.3f}" for x in s["strides_m"][:7])
+        print(f"  {s['target_m']:.2f} m from {s['start_s']:g} s, {s['cycles']} cycles: {strides}, ...")
+    results = bars(report)
+    for name, ok, detail in results:
+        print(f"{'PASS' if ok else 'FAIL'}  {name}: {detail}")
+    return 0 if all(ok for _, ok, _ in results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
