@@ -12,7 +12,7 @@ sets one level for both legs' push blocks:
 
     level_ff(r) = level_0 + (r − stride_0) / slope        the sweep's line (feed-forward)
     e_k         = r_{k−1} − s_k                           m: s_k answers the level set for r_{k−1}
-    Σ_k         = Σ_{k−1} + e_k                           not summed while the level clips
+    Σ_k         = Σ_{k−1} + e_k                           summed only up to a level limit
     level_k     = clip(level_ff(r_k) + kp·e_k + ki·Σ_k, lo, hi)
 
 `pi_update` is that step. The level acts on the right push at 33-50 % and the left push
@@ -48,9 +48,8 @@ estimator counts strikes by force thresholds, so a toe scuff or a foot that lift
 touches again just after toe-off counts as one (a step of the level from 135 to 199 N·m
 did the latter twice). A measured stride shorter than `min_stride` (0.5 m) or a cycle
 shorter than `min_cycle_time` (1 s) is not a cycle: it is carried to the next strike and
-summed with it (`complete_cycle`), and a strike that completes no cycle changes no sum and
-no error term (the level then follows only a change of target). The estimator's first
-strike has no stride before it and is skipped the same way.
+summed with it (`complete_cycle`); a strike that completes no cycle leaves the level as it
+is. The estimator's first strike has no stride before it and leaves the level as it is too.
 """
 
 import dataclasses
@@ -153,14 +152,16 @@ def pi_update(*, level_ff, error, integral, kp, ki, level_range):
 
         level = clip(level_ff + kp·e + ki·(Σe + e), lo, hi)
 
-    Anti-windup (conditional integration): when the level clips and e pushes it further
-    into the limit, e is not summed, and the level is computed from the old sum.
+    Anti-windup: when the level clips and e pushes it further into the limit, Σe grows
+    only as far as puts the level at the limit, and not at all if it was there already;
+    so an error of the other sign brings the level off the limit at once.
     """
     lo, hi = level_range
     summed = integral + error
     raw = level_ff + kp * error + ki * summed
-    if (raw > hi and error > 0) or (raw < lo and error < 0):
-        summed = integral
+    if ki > 0 and ((raw > hi and error > 0) or (raw < lo and error < 0)):
+        at_limit = ((hi if raw > hi else lo) - level_ff - kp * error) / ki  # the Σe that gives the limit
+        summed = min(max(at_limit, integral), summed) if error > 0 else max(min(at_limit, integral), summed)
         raw = level_ff + kp * error + ki * summed
     return min(max(raw, lo), hi), summed
 
@@ -398,22 +399,24 @@ class StrideController(LeafSystem):
         if strikes <= context.get_discrete_state(self._seen).get_value()[0]:
             return EventStatus.DidNothing()
         p = self._params
-        stride, carried_stride, carried_time = None, 0.0, 0.0
-        if strikes >= 2:  # the estimator's first strike has no stride before it
-            stride, carried_stride, carried_time = complete_cycle(
-                carried_stride=context.get_discrete_state(self._carried).get_value()[0],
-                carried_time=context.get_discrete_state(self._carried).get_value()[1],
-                stride=self._stride.Eval(context)[0], cycle_time=self._cycle.Eval(context)[0], params=p)
+        discrete_state.set_value(self._seen, [strikes])
+        if strikes < 2:  # the estimator's first strike has no stride before it
+            return EventStatus.Succeeded()
+        carried = context.get_discrete_state(self._carried).get_value()
+        stride, *carry = complete_cycle(carried_stride=carried[0], carried_time=carried[1],
+                                        stride=self._stride.Eval(context)[0], cycle_time=self._cycle.Eval(context)[0],
+                                        params=p)
+        discrete_state.set_value(self._carried, carry)
+        if stride is None:  # a piece of a cycle: the level holds
+            return EventStatus.Succeeded()
         # The stride just ended answers the level set for the target of its start: a change
         # of target is not an error of that stride, only a new feed-forward.
         aim = context.get_discrete_state(self._aim).get_value()[0]
         target = target_at(context.get_time(), p.targets)
         level, integral = pi_update(
-            level_ff=feedforward_level(target, p), error=0.0 if stride is None else aim - stride,
+            level_ff=feedforward_level(target, p), error=aim - stride,
             integral=context.get_discrete_state(self._integral).get_value()[0],
             kp=p.kp, ki=p.ki, level_range=p.level_range)
-        discrete_state.set_value(self._seen, [strikes])
-        discrete_state.set_value(self._carried, [carried_stride, carried_time])
         discrete_state.set_value(self._level, [level])
         discrete_state.set_value(self._integral, [integral])
         discrete_state.set_value(self._aim, [target])
