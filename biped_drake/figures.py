@@ -105,7 +105,7 @@ def stride_tracking_figure(cycles, targets, path, *, duration, feedforward=None,
     mid = 0.5 * (np.asarray(cycles["start_s"]) + np.asarray(cycles["end_s"]))
     top.plot(mid, cycles["stride_m"], "o", ms=4, color="tab:blue", label="stride per cycle (right)")
     top.set_ylabel("stride (m)")
-    top.legend(loc="lower right", fontsize=8)
+    top.legend(loc="upper left", fontsize=8)
     top.set_title("Stride controller: the right stride per gait cycle against its target")
     edges = np.column_stack([cycles["start_s"], cycles["end_s"]]).ravel()
     bottom.plot(edges, np.repeat(cycles["level_N_m"], 2), "-", color="tab:red", label="level played per cycle")
@@ -113,12 +113,12 @@ def stride_tracking_figure(cycles, targets, path, *, duration, feedforward=None,
         bottom.plot([], [], "k--", lw=1, label="feed-forward (the sweep's line)")
     bottom.set_ylabel("hip-extensor push level (N·m)")
     bottom.set_xlabel("time (s)")
-    bottom.legend(loc="lower right", fontsize=8)
+    bottom.legend(loc="upper left", fontsize=8)
     for ax in (top, bottom):
         for t in pushes:
             ax.axvline(t, color="tab:orange", lw=1, ls=":")
     if pushes:
         top.plot([], [], color="tab:orange", lw=1, ls=":", label="push")
-        top.legend(loc="lower right", fontsize=8)
+        top.legend(loc="upper left", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
