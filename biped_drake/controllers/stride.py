@@ -59,7 +59,7 @@ import numbers
 import numpy as np
 from pydrake.systems.framework import EventStatus, LeafSystem
 
-from biped_drake import control, gait, model
+from biped_drake import control, gait_cycles, model
 from biped_drake.activation import BlockTable, block_table
 from biped_drake.config import ConfigError
 from biped_drake.diagram import actuated_joints
@@ -222,7 +222,7 @@ def modulate(feedforward, *, level, push_level, active, indices):
 def logged_cycles(log, scenario, params: StrideParams):
     """The right leg's complete cycles in a walk's log (`log.npz`'s arrays) as the controller
     measures them: strikes where the right foot's vertical force rises through the
-    GaitPhaseEstimator's thresholds (`gait.contact_events`), strides the ankle's x travel
+    GaitPhaseEstimator's thresholds (`gait_cycles.contact_events`), strides the ankle's x travel
     between them, pieces of split cycles summed (`complete_cycle`).
 
     Returns {"start_s", "end_s", "stride_m", "target_m", "level_N_m"}, one entry per cycle:
@@ -230,7 +230,7 @@ def logged_cycles(log, scenario, params: StrideParams):
     that its right push block played (N·m, from the logged activation; NaN if it played
     none)."""
     t = np.asarray(log["t"])
-    strikes = gait.contact_events(np.asarray(log["right_foot_force"])[:, 2])[0]
+    strikes = gait_cycles.contact_events(t, np.asarray(log["right_foot_force"])[:, 2])[0]
     ankle_x = model.replay_points(np.asarray(log["q"])[strikes])[1]["right_foot"][:, 0]
     start, cycles, carried = (t[strikes[0]] if len(strikes) else None), [], (0.0, 0.0)
     for j in range(1, len(strikes)):

@@ -174,7 +174,7 @@ class BipedWalkingEnv(DrakeGymEnv):
 
     def episode_log(self):
         """The episode so far as `run.collect_log` gives a walk's log (log.npz's arrays), for
-        `analysis`, `figures` or `scripts/check_walk.py`; needs `log=True`."""
+        `gait_metrics`, `figures` or `scripts/check_walk.py`; needs `log=True`."""
         if not self._loggers:
             raise ValueError("episode_log() needs an environment made with log=True")
         return collect_log(self.walking_diagram, self.simulator.get_context())
