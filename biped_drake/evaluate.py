@@ -5,7 +5,8 @@ and the disturbances it adds to the scenario. The trials run as a batch (`batch.
 process pool or a Dask cluster, the same results); a trial that crashes is reported and
 never loses the others. Per trial: survived, time to fall, distance, speed, stride mean
 and CV, step asymmetry, HAT effort, positive actuator work per metre and cost of
-transport, RMS difference from normal gait. The headline is the largest push impulse
+transport, RMS difference from normal gait, and after a push the cycles until a stride is
+back within ±3 % of the walk's own before it. The headline is the largest push impulse
 survived in each direction, at every phase tried.
 """
 
@@ -69,6 +70,25 @@ def positive_work(log):
     return float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(log["t"])))
 
 
+RECOVERY_BAND = 0.03  # a stride within ±3 % of the walk's own before the push has recovered
+
+
+def recovery_cycles(log, gait, band=RECOVERY_BAND):
+    """Complete cycles after a push's start until a stride within ±band of the mean stride
+    of the cycles that ended before it (None: no push, no stride before it, or none back)."""
+    if "push_force" not in log or not np.any(log["push_force"]):
+        return None
+    t = log["t"]
+    start = t[np.argmax(np.any(log["push_force"] != 0, axis=1))]
+    ends = np.array([t[b] for _, b in gait["cycles"]])
+    strides = np.asarray(gait["stride_length_m"])
+    before, after = strides[ends < start], strides[ends >= start]
+    if not len(before):
+        return None
+    back = np.flatnonzero(np.abs(after / before.mean() - 1.0) <= band)
+    return int(back[0]) + 1 if len(back) else None
+
+
 def trial_row(name, metrics, log, mass_kg):
     """One scorecard row from a run's metrics and log."""
     g = metrics["gait"]
@@ -86,6 +106,7 @@ def trial_row(name, metrics, log, mass_kg):
         "stride_mean_m": s["stride_length_m"]["mean"],
         "stride_cv": s["stride_cv"],
         "step_asymmetry_m": right - left if right is not None and left is not None else None,
+        "push_recovery_cycles": recovery_cycles(log, g),
         **{f"hat_{axis}_rms": effort[axis]["mean"] for axis in ("moment_x", "moment_y", "moment_z", "force_x",
                                                                  "force_y")},
         "hat_force_x_percent_bw": s["hat_force_rms_percent_body_weight"]["x"],
@@ -145,10 +166,10 @@ def headline(suite: Suite, results):
 
 
 CSV_FIELDS = ("trial", "ok", "survived", "time_to_fall_s", "distance_m", "speed_m_per_s", "stride_mean_m", "stride_cv",
-              "step_asymmetry_m", "hat_moment_x_rms", "hat_moment_y_rms", "hat_moment_z_rms", "hat_force_x_rms",
-              "hat_force_y_rms", "hat_force_x_percent_bw", "hat_force_y_percent_bw", "positive_work_J_per_m",
-              "cost_of_transport", "rms_to_normal_hip_deg", "rms_to_normal_knee_deg", "rms_to_normal_ankle_deg",
-              "error")
+              "step_asymmetry_m", "push_recovery_cycles", "hat_moment_x_rms", "hat_moment_y_rms", "hat_moment_z_rms",
+              "hat_force_x_rms", "hat_force_y_rms", "hat_force_x_percent_bw", "hat_force_y_percent_bw",
+              "positive_work_J_per_m", "cost_of_transport", "rms_to_normal_hip_deg", "rms_to_normal_knee_deg",
+              "rms_to_normal_ankle_deg", "error")
 
 
 def scorecard(suite: Suite, results, controller):

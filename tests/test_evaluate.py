@@ -59,6 +59,20 @@ def test_headline_is_the_largest_impulse_survived_at_every_phase():
     assert evaluate.headline(suite, [r for _, r in pairs]) == {"forward": 10.0, "backward": 30.0, "right": 0.0}
 
 
+def test_recovery_cycles_by_hand():
+    import numpy as np
+
+    t = np.arange(0.0, 10.0, 0.5)
+    push = np.zeros((len(t), 3))
+    push[8] = [100.0, 0.0, 0.0]  # at 4 s
+    ends = [2, 4, 6, 8, 10, 12, 14]  # cycle ends at 1, 2, 3 (before) and 4, 5, 6, 7 s (from the push on)
+    gait = {"cycles": [[e - 2, e] for e in ends], "stride_length_m": [1.0, 1.02, 0.98, 0.8, 0.9, 1.01, 1.0]}
+    assert evaluate.recovery_cycles({"t": t, "push_force": push}, gait) == 3  # 1.01 is within 3 % of 1.0
+    assert evaluate.recovery_cycles({"t": t, "push_force": np.zeros((len(t), 3))}, gait) is None
+    never = dict(gait, stride_length_m=[1.0, 1.0, 1.0, 0.5, 0.5, 0.5, 0.5])
+    assert evaluate.recovery_cycles({"t": t, "push_force": push}, never) is None
+
+
 def test_positive_work_by_hand():
     import numpy as np
 
