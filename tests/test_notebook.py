@@ -21,3 +21,4 @@ def test_notebook_executes(tmp_path, monkeypatch):
     text = "".join(o.get("text", "") for c in nb.cells for o in c.get("outputs", []))
     assert "fell: False" in text and "live view: http://localhost" in text
     assert "knee flexor above the pattern: 40 N·m" in text and "push from" in text
+    assert "strides with the controller (m):" in text
