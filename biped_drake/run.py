@@ -3,7 +3,7 @@
 `walk(scenario, out_dir)` writes, each file atomically (a temporary file renamed into
 place, so an interrupted run leaves no half-written file):
   log.npz       t, q, v, their names, and every LeafSystem's output (diagram.LOGGED_OUTPUTS);
-  metrics.json  simulated_s, wall_s, realtime_factor, fell, fall_time_s, ...;
+  metrics.json  simulated_s, wall_s, cpu_s, realtime_factor, fell, fall_time_s, ...;
   config.yaml   the complete resolved scenario (rerunning it reproduces the log);
   replay.html   the Meshcat recording, self-contained (unless replay=False);
   joint_angles.png, hat_control.png   the paper's Figures 3 and 5.
@@ -79,7 +79,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         # Drawing every frame live costs time; only a caller's own Meshcat is watched.
         meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=live)
     simulator.Initialize()
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     try:
         _advance(simulator, scenario.duration, progress)
     except RuntimeError as e:
@@ -87,7 +87,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         if "failed to converge" not in str(e):
             raise
         fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")
-    wall = time.perf_counter() - start
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     log = collect_log(w, root)
     html = None
     if meshcat is not None:
@@ -107,6 +107,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
     metrics = {
         "simulated_s": simulated,
         "wall_s": wall,
+        "cpu_s": cpu,  # CPU time of the same span, which a busy machine does not inflate
         "realtime_factor": simulated / wall if wall > 0 else float("inf"),
         "fell": bool(fall),
         "fall_time_s": fall.get("time"),

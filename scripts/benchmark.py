@@ -1,20 +1,29 @@
-"""Prints realtime factors (simulated s / wall s, median of 3 runs of 10 s) of
-(a) the plant alone with passive joints, (b) the full diagram with point contact,
-(c) the full diagram with hydroelastic contact, a profile of (b), the peak memory of a
-100 s walk, and the sweep's speed-up of a process pool over serial runs.
+"""Speed of biped-drake, each figure a ratio of runs interleaved in the same minutes:
 
-Wall time on a shared virtual machine varies by up to 2x between minutes; with
---instructions it also counts the instructions of (b)'s first simulated second under
-valgrind's callgrind, which gives the same count on every run of the same code.
+  mujoco    the default walk (simulate(): point contact, the four LeafSystems, logging on,
+            no replay) against gymnasium's MuJoCo humanoid stepped from Python at 1 ms with
+            a PD law computed each step (needs `pip install -e .[benchmark]`);
+  accuracy  the default settings' 30 s walk against the same walk at a 1 ms step: stride,
+            cycle time and HAT effort, each with its tolerance and PASS or FAIL;
+  hydro     hydroelastic contact variants against point contact;
+  cases     the plant with passive joints alone, and the full diagram, at the default step;
+  memory    the peak resident memory of a 600 s walk's process;
+  sweep     a sweep's process pool against serial runs;
+  profile   where the Python time of the full diagram goes.
+
+Wall time on a shared virtual machine varies by up to 2x between minutes, so every
+realtime factor is printed beside the one it is compared with, measured in the same
+round. --instructions also counts the full diagram's instructions under valgrind's
+callgrind, which gives the same count on every run of the same code.
 """
 
 import argparse
 import cProfile
+import importlib.resources
 import io
 import os
 import pstats
 import re
-import resource
 import statistics
 import subprocess
 import sys
@@ -22,13 +31,17 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
 from biped_drake import stepping
-from biped_drake.config import load_scenario
+from biped_drake.config import load_scenario, load_scenario_text
 from biped_drake.diagram import build_diagram, connect_joint_moments, initial_state, make_plant
 from biped_drake.passive import PassiveJointMoments, PassiveParams
+from biped_drake.run import simulate
+
+SECTIONS = ("mujoco", "accuracy", "hydro", "cases", "memory", "sweep", "profile")
 
 
 def passive_only(scenario):
@@ -62,17 +75,161 @@ def realtime_factor(make, scenario, duration, profile=None):
     return duration / (time.perf_counter() - start)
 
 
+def _runs(rates):
+    return f"{statistics.median(rates):.2f}x (runs: {', '.join(f'{r:.2f}' for r in rates)})"
+
+
+# --- mujoco -----------------------------------------------------------------------------
+
+
+def mujoco_humanoid_factors(duration, time_step=0.001, kp=100.0, kd=10.0):
+    """Simulated s per wall s and per CPU s of gymnasium's humanoid (Humanoid-v5's humanoid.xml: 23 DOF, 17
+    motors, its own RK4 integrator and PGS solver) stepped by mujoco.mj_step from Python
+    at `time_step`, with a PD law toward the initial pose (kp N·m/rad, kd N·m·s/rad,
+    divided by each motor's gear and clipped to its range) computed before each step.
+    Held by motors this weak it falls within a second and lies on the floor, in 10 or so
+    contacts; the time per step hardly changes after that."""
+    import mujoco
+
+    path = importlib.resources.files("gymnasium") / "envs/mujoco/assets/humanoid.xml"
+    model = mujoco.MjModel.from_xml_path(str(path))
+    model.opt.timestep = time_step
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    joints = model.actuator_trnid[:, 0]
+    q_index, v_index = model.jnt_qposadr[joints], model.jnt_dofadr[joints]
+    gear = model.actuator_gear[:, 0]
+    low, high = model.actuator_ctrlrange.T
+    q_ref = data.qpos[q_index].copy()
+    steps = int(round(duration / time_step))
+    start, cpu_start = time.perf_counter(), time.process_time()
+    for _ in range(steps):
+        data.ctrl[:] = np.clip((kp * (q_ref - data.qpos[q_index]) - kd * data.qvel[v_index]) / gear, low, high)
+        mujoco.mj_step(model, data)
+    simulated = steps * time_step
+    return simulated / (time.perf_counter() - start), simulated / (time.process_time() - cpu_start)
+
+
+def walk_factors(duration):
+    """Simulated s per wall s and per CPU s of the default walk, as `biped-drake walk
+    --no-replay` runs it."""
+    scenario = load_scenario()
+    scenario.duration = duration
+    metrics = simulate(scenario).metrics
+    return metrics["realtime_factor"], metrics["simulated_s"] / metrics["cpu_s"]
+
+
+def against_mujoco(duration, repeats):
+    try:
+        import gymnasium  # noqa: F401
+        import mujoco  # noqa: F401
+    except ImportError:
+        return "mujoco: not installed (pip install -e .[benchmark])"
+    runs = {"walk": [], "humanoid": []}
+    for i in range(repeats):
+        # ABBA order, so a drift of the machine's speed within a round cancels.
+        for which in (("humanoid", "walk") if i % 2 == 0 else ("walk", "humanoid")):
+            runs[which].append(walk_factors(duration) if which == "walk" else mujoco_humanoid_factors(duration))
+    lines = []
+    for k, clock in enumerate(("wall", "CPU")):
+        walk, humanoid = ([r[k] for r in runs[name]] for name in ("walk", "humanoid"))
+        ratios = [w / h for w, h in zip(walk, humanoid)]
+        lines += [
+            f"simulated s per {clock} s, MuJoCo humanoid ({duration:g} s at 1 ms): {_runs(humanoid)}",
+            f"simulated s per {clock} s, biped-drake default walk ({duration:g} s): {_runs(walk)}",
+            f"  ratio biped-drake / MuJoCo by {clock} time: {statistics.median(ratios):.2f} "
+            f"(rounds: {', '.join(f'{r:.2f}' for r in ratios)}; goal >= 1.0, stretch 2.0)",
+        ]
+    return "\n".join(lines)
+
+
+# --- accuracy ---------------------------------------------------------------------------
+
+# (label, metric path in the gait summary, tolerance as a fraction of the reference)
+GUARD = [("stride length", ("stride_length_m",), 0.02), ("cycle time", ("cycle_time_s",), 0.005)] + [
+    (f"HAT effort RMS {axis}", ("hat_effort_rms", axis), 0.05)
+    for axis in ("moment_x", "moment_y", "moment_z", "force_x", "force_y")
+]
+
+
+def _summary_mean(summary, path):
+    for key in path:
+        summary = summary[key]
+    return summary["mean"]
+
+
+def accuracy_guard(duration, reference_step=0.001):
+    scenario = load_scenario()
+    scenario.duration = duration
+    step = scenario.plant.time_step
+    reference = load_scenario()
+    reference.duration = duration
+    reference.plant.time_step = reference_step
+    runs = {h: simulate(s).metrics for h, s in ((step, scenario), (reference_step, reference))}
+    lines = [f"{duration:g} s walk at the default {1e3 * step:g} ms step against {1e3 * reference_step:g} ms:"]
+    passed = True
+    for h, metrics in runs.items():
+        if metrics["fell"]:
+            lines.append(f"  FAIL  the walk at {1e3 * h:g} ms fell at {metrics['fall_time_s']:.2f} s")
+            passed = False
+    if not passed:
+        return "\n".join(lines)
+    test, ref = (runs[h]["gait"]["summary"] for h in (step, reference_step))
+    for label, path, tolerance in GUARD:
+        a, b = _summary_mean(test, path), _summary_mean(ref, path)
+        deviation = (a - b) / b
+        ok = abs(deviation) <= tolerance
+        passed &= ok
+        lines.append(f"  {'PASS' if ok else 'FAIL'}  {label}: {a:.4g} against {b:.4g} ({100 * deviation:+.2f} %, "
+                     f"tolerance {100 * tolerance:g} %)")
+    lines.append(f"  accuracy guard: {'PASS' if passed else 'FAIL'}")
+    return "\n".join(lines)
+
+
+# --- hydro ------------------------------------------------------------------------------
+
+HYDRO = "plant: {contact_model: hydroelastic_with_fallback}\n"
+# (label, scenario YAML over the defaults)
+CONTACT_VARIANTS = [
+    ("point contact (the default)", ""),
+    ("hydroelastic, compliant segments, 2 cm mesh", HYDRO),
+    ("hydroelastic, compliant segments, 4 cm mesh", HYDRO + "contact: {hydroelastic_resolution_hint: 0.04}"),
+    ("hydroelastic, compliant segments, 8 cm mesh", HYDRO + "contact: {hydroelastic_resolution_hint: 0.08}"),
+    ("hydroelastic, rigid segments on a compliant ground, 2 cm mesh",
+     HYDRO + "contact: {hydroelastic_compliant_side: ground}"),
+    ("hydroelastic, rigid segments on a compliant ground, 4 cm mesh",
+     HYDRO + "contact: {hydroelastic_compliant_side: ground, hydroelastic_resolution_hint: 0.04}"),
+]
+
+
+def contact_variants(duration, repeats):
+    rates = {label: [] for label, _ in CONTACT_VARIANTS}
+    for _ in range(repeats):
+        for label, text in CONTACT_VARIANTS:
+            scenario = load_scenario_text(text) if text else load_scenario()
+            rates[label].append(realtime_factor(full, scenario, duration))
+    point = rates[CONTACT_VARIANTS[0][0]]
+    lines = [f"full diagram, {duration:g} s each, every variant once per round:"]
+    for label, r in rates.items():
+        slower = statistics.median([p / x for p, x in zip(point, r)])
+        lines.append(f"  {label}: {_runs(r)}, {slower:.1f}x slower than point contact")
+    return "\n".join(lines)
+
+
+# --- memory, sweep, instructions -----------------------------------------------------------
+
+
 def walk_peak_memory(duration):
-    """Peak resident memory (MB) of a process that runs one default walk of `duration` s."""
-    code = ("from biped_drake.config import load_scenario; from biped_drake.run import simulate; "
-            f"s = load_scenario(); s.duration = {duration!r}; simulate(s)")
-    subprocess.run([sys.executable, "-c", code], check=True, capture_output=True)
-    return resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024  # Linux reports kB
+    """Peak resident memory (MB) of a fresh process that runs one default walk of `duration` s."""
+    code = ("import resource; from biped_drake.config import load_scenario; from biped_drake.run import simulate; "
+            f"s = load_scenario(); s.duration = {duration!r}; simulate(s); "
+            "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)")
+    run = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
+    return int(run.stdout.split()[-1]) / 1024  # Linux reports kB
 
 
 def sweep_speedup(duration):
     """Wall time of a sweep of one level per core, serial against a process pool."""
-    import os
     from concurrent.futures import ProcessPoolExecutor
 
     from biped_drake import sweep
@@ -92,18 +249,15 @@ def sweep_speedup(duration):
 
 
 # Where the instructions of a step go: (label, a Drake function whose inclusive count it is).
-# The two inputs include the Python systems behind them and the Drake calls they make.
 INSTRUCTION_SHARES = [
     ("contact solver (SAP)", "SapSolver<double>::SolveWithGuess("),
     ("contact solver (TAMSI)", "TamsiSolver<double>::SolveWithGuess("),
-    ("HAT controller, through the applied spatial force input", "AddAppliedExternalSpatialForces("),
-    ("schedule, actuator and passive moments, through the Adder", "AddAppliedExternalGeneralizedForces("),
-    ("loggers, with the outputs they are first to evaluate", "VectorLogSink<double>::WriteToLog("),
+    ("free motion (articulated body algorithm)", "CalcFreeMotionVelocities("),
 ]
 
 
 def advance(duration):
-    """Runs (b) for `duration` s: the target that --instructions counts."""
+    """Runs the full diagram for `duration` s: the target that --instructions counts."""
     diagram, plant, x0 = full(load_scenario())
     simulator = Simulator(diagram)
     plant.SetPositionsAndVelocities(plant.GetMyMutableContextFromRoot(simulator.get_mutable_context()), x0)
@@ -122,7 +276,7 @@ def instructions_per_second(duration):
         annotated = subprocess.run(["callgrind_annotate", "--inclusive=yes", str(out)], capture_output=True,
                                    text=True, check=True).stdout
     step = load_scenario().plant.time_step
-    lines = [f"(b) under callgrind, the first {duration:g} s in steps of {1e3 * step:g} ms: "
+    lines = [f"full diagram under callgrind, the first {duration:g} s in steps of {1e3 * step:g} ms: "
              f"{total / duration / 1e6:.0f} M instructions per simulated s, {total * step / duration / 1e3:.0f} k per step"]
     for label, function in INSTRUCTION_SHARES:
         match = re.search(r"^\s*([\d,]+) .*" + re.escape(function), annotated, re.MULTILINE)
@@ -132,11 +286,14 @@ def instructions_per_second(duration):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--duration", type=float, default=10.0)
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--only", nargs="+", choices=SECTIONS, default=SECTIONS, help="sections to run (all)")
+    parser.add_argument("--walk-duration", type=float, default=100.0, help="s of each walk compared with MuJoCo")
+    parser.add_argument("--accuracy-duration", type=float, default=30.0, help="s of the accuracy guard's walks")
+    parser.add_argument("--duration", type=float, default=10.0, help="s of each run in hydro and cases")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--sweep-duration", type=float, default=40.0, help="s per level (the sweep's default)")
-    parser.add_argument("--memory-duration", type=float, default=100.0, help="s of the walk whose memory is measured")
+    parser.add_argument("--memory-duration", type=float, default=600.0, help="s of the walk whose memory is measured")
     parser.add_argument("--instructions", action="store_true", help="also count instructions under valgrind")
     parser.add_argument("--advance", type=float, help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -144,23 +301,33 @@ def main():
         advance(args.advance)
         return
     base = load_scenario()
-    hydro = load_scenario()
-    hydro.plant.contact_model = "hydroelastic_with_fallback"
-    cases = [("(a) plant + passive joints", passive_only, base), ("(b) full diagram, point contact", full, base),
-             ("(c) full diagram, hydroelastic", full, hydro)]
-    for label, make, scenario in cases:
-        rates = [realtime_factor(make, scenario, args.duration) for _ in range(args.repeats)]
-        print(f"{label}: {statistics.median(rates):.2f}x real time (runs: {', '.join(f'{r:.2f}' for r in rates)})")
-    # Before the sweep: the peak is taken over every child process so far.
-    print(f"peak memory of a {args.memory_duration:g} s walk (log included): "
-          f"{walk_peak_memory(args.memory_duration):.0f} MB")
-    print(sweep_speedup(args.sweep_duration))
-    profile = cProfile.Profile()
-    realtime_factor(full, base, min(args.duration, 3.0), profile)
-    text = io.StringIO()
-    pstats.Stats(profile, stream=text).sort_stats("tottime").print_stats(12)
-    print("\nWhere the time goes in (b), by own time:")
-    print("\n".join(text.getvalue().splitlines()[6:22]))
+    print(f"default step {1e3 * base.plant.time_step:g} ms, logging at {base.log.sample_rate:g} Hz\n")
+    if "mujoco" in args.only:
+        print(against_mujoco(args.walk_duration, args.repeats), "\n", flush=True)
+    if "accuracy" in args.only:
+        print(accuracy_guard(args.accuracy_duration), "\n", flush=True)
+    if "hydro" in args.only:
+        print(contact_variants(args.duration, args.repeats), "\n", flush=True)
+    if "cases" in args.only:
+        rates = {label: [] for label in ("plant + passive joints", "full diagram")}
+        for _ in range(args.repeats):
+            for label, make in zip(rates, (passive_only, full)):
+                rates[label].append(realtime_factor(make, base, args.duration))
+        for label, r in rates.items():
+            print(f"{label}, {args.duration:g} s: {_runs(r)}")
+        print(flush=True)
+    if "memory" in args.only:
+        print(f"peak memory of a {args.memory_duration:g} s walk's process (log included): "
+              f"{walk_peak_memory(args.memory_duration):.0f} MB\n", flush=True)
+    if "sweep" in args.only:
+        print(sweep_speedup(args.sweep_duration), "\n", flush=True)
+    if "profile" in args.only:
+        profile = cProfile.Profile()
+        realtime_factor(full, base, min(args.duration, 3.0), profile)
+        text = io.StringIO()
+        pstats.Stats(profile, stream=text).sort_stats("tottime").print_stats(12)
+        print("Where the time goes in the full diagram, by own time:")
+        print("\n".join(text.getvalue().splitlines()[6:22]))
     if args.instructions:
         print()
         print(instructions_per_second(1.0))
