@@ -121,6 +121,9 @@ class NumericsConfig:
     # A joint damping D inside the plant, cancelled by +D·ω in the applied moments, so
     # that SAP or lagged integrate the explicit damping implicitly (stepping.py).
     implicit_damping: bool = True
+    # D as a fraction of the worst explicit damping (stepping.py): the step is stable for
+    # explicit damping up to 2D; 0.5, the trapezoidal rule at the worst, adds least inertia.
+    implicit_damping_fraction: float = 0.5  # 1
 
 
 @dc.dataclass
@@ -190,6 +193,10 @@ def validate(s: Scenario):
         not (s.numerics.implicit_damping and s.plant.discrete_contact_approximation == "tamsi"),
         "numerics.implicit_damping needs plant.discrete_contact_approximation sap, lagged or similar "
         "(TAMSI integrates joint damping explicitly)",
+    )
+    _require(
+        s.numerics.implicit_damping_fraction >= 0.5,
+        "numerics.implicit_damping_fraction must be >= 0.5 (below, the worst explicit damping is unstable)",
     )
     _require(
         s.contact.hydroelastic_compliant_side in ("segments", "ground"),

@@ -21,6 +21,10 @@ plant:  # Drake's MultibodyPlantConfig
 
 numerics:
   implicit_damping: true  # stepping.py: stable explicit damping at any time step
+  # The plant's joint damping D as a fraction of the worst explicit damping: 0.5 is the
+  # trapezoidal rule at the worst, stable up to the schedule's strongest activation;
+  # 1.0 is stable for activations 4x as strong, at twice the added inertia h·D.
+  implicit_damping_fraction: 0.5
 
 contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm
   friction: 0.9

@@ -141,11 +141,9 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
     joints = actuated_joints(scenario)
     table = block_table(scenario.actuation, joints)
     actuator_params = _actuator_params(scenario, joints)
-    damping = {}
-    if scenario.numerics.implicit_damping:
-        damping = stepping.worst_explicit_damping(
-            PassiveParams.from_config(scenario.passive), actuator_params, table.levels
-        )
+    damping = stepping.plant_damping(
+        scenario.numerics, PassiveParams.from_config(scenario.passive), actuator_params, table.levels
+    )
     plant, scene_graph, passive_params = make_plant(scenario, builder, damping)
     x0, context0 = initial_state(plant, scenario)
 

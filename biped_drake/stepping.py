@@ -9,13 +9,18 @@ SAP and lagged (not TAMSI) integrate the plant's own joint damping implicitly. S
 joint gets a damping D in the plant and +D·ω added to the applied moments: the two cancel
 in continuous time, so the model is unchanged, and the step becomes
 
-    (M + hD)·Δv = h·(τ - B·ω)   (the damping part of τ written out),
+    (M + hD)·Δv = -h·B·ω + h·(the other moments),
 
-which is stable for every explicit damping B <= 2D, at any h. D is the worst explicit
-damping the joint can meet: its actuators' largest over the schedule (activations up to
-4x as strong still have B <= 2D, since B grows as √M) plus the passive band's largest
-(at the moment cap). The price is an O(h·D) lag on the joint's fast modes, which no
-step of this size resolves anyway.
+which is stable for every explicit damping B <= 2D, at any h: the step's factor
+(M + hD)⁻¹·hB has its eigenvalues in [0, 2). The price is the hD beside M, an inertia the
+continuous model does not have, so D is kept as small as that bound allows:
+D = `fraction`·B_worst, B_worst the worst explicit damping the joint can meet (its
+actuators' largest over the schedule plus the passive band's largest, at the moment
+cap). The default fraction 0.5 makes the step at B_worst the trapezoidal rule,
+-B·(ω_n + ω_n+1)/2, second-order accurate; fraction 1 makes it backward Euler, at twice
+the added inertia, and leaves room for activations 4x as strong as the schedule's (B
+grows as √M). The 30 s walk at a 5 ms step strides 1.8 % shorter than at 1 ms with
+fraction 1, 1.0 % with 0.5.
 """
 
 import numpy as np
@@ -37,6 +42,16 @@ def worst_explicit_damping(passive: PassiveParams, actuator: ActuatorParams = No
         for joint, b in zip(actuator.joint_names, worst):
             damping[joint] += float(b)
     return damping
+
+
+def plant_damping(numerics, passive: PassiveParams, actuator: ActuatorParams = None, activation_rows=()):
+    """{joint: D} in N·m·s/rad: the plant joint damping that `numerics` (a NumericsConfig)
+    asks for, `implicit_damping_fraction` of the worst explicit damping; {} without
+    implicit damping."""
+    if not numerics.implicit_damping:
+        return {}
+    worst = worst_explicit_damping(passive, actuator, activation_rows)
+    return {joint: numerics.implicit_damping_fraction * b for joint, b in worst.items()}
 
 
 def compensation_gain(plant, damping):

@@ -47,7 +47,7 @@ SECTIONS = ("mujoco", "accuracy", "hydro", "cases", "memory", "sweep", "profile"
 def passive_only(scenario):
     builder = DiagramBuilder()
     params = PassiveParams.from_config(scenario.passive)
-    damping = stepping.worst_explicit_damping(params) if scenario.numerics.implicit_damping else {}
+    damping = stepping.plant_damping(scenario.numerics, params)
     plant, _, params = make_plant(scenario, builder, damping)
     passive = builder.AddSystem(PassiveJointMoments(plant, params))
     builder.Connect(plant.get_state_output_port(), passive.GetInputPort("state"))
@@ -101,7 +101,7 @@ def mujoco_humanoid_factors(duration, time_step=0.001, kp=100.0, kd=10.0):
     gear = model.actuator_gear[:, 0]
     low, high = model.actuator_ctrlrange.T
     q_ref = data.qpos[q_index].copy()
-    steps = int(round(duration / time_step))
+    steps = round(duration / time_step)
     start, cpu_start = time.perf_counter(), time.process_time()
     for _ in range(steps):
         data.ctrl[:] = np.clip((kp * (q_ref - data.qpos[q_index]) - kd * data.qvel[v_index]) / gear, low, high)
@@ -137,8 +137,8 @@ def against_mujoco(duration, repeats):
         lines += [
             f"simulated s per {clock} s, MuJoCo humanoid ({duration:g} s at 1 ms): {_runs(humanoid)}",
             f"simulated s per {clock} s, biped-drake default walk ({duration:g} s): {_runs(walk)}",
-            f"  ratio biped-drake / MuJoCo by {clock} time: {statistics.median(ratios):.2f} "
-            f"(rounds: {', '.join(f'{r:.2f}' for r in ratios)}; goal >= 1.0, stretch 2.0)",
+            (f"  ratio biped-drake / MuJoCo by {clock} time: {statistics.median(ratios):.2f} "
+             f"(rounds: {', '.join(f'{r:.2f}' for r in ratios)}; goal >= 1.0, stretch 2.0)"),
         ]
     return "\n".join(lines)
 

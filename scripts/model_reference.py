@@ -113,7 +113,8 @@ def text():
     if s.numerics.implicit_damping:
         walking = build_diagram(s).plant
         out += ["## Implicit joint damping (numerics, `biped_drake/stepping.py`)", "",
-                "D inside the plant, cancelled by +D·ω in the applied moments: the worst explicit damping "
+                "D inside the plant, cancelled by +D·ω in the applied moments: "
+                f"{s.numerics.implicit_damping_fraction:g} times the worst explicit damping "
                 "of the joint's actuators over the schedule plus the passive band's.", "",
                 _row("joint", "D", "unit"), _row("---", "---", "---")]
         out += [_row(j, _f(walking.GetJointByName(j).default_damping()), "N·m·s/rad") for j in model.JOINT_NAMES]

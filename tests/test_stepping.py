@@ -1,3 +1,5 @@
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -25,6 +27,21 @@ def test_worst_explicit_damping_by_hand(scenario):
     assert damping["left_ankle"] == pytest.approx(band + ankle)
     assert set(damping) == set(model.JOINT_NAMES)
     assert damping["lumbar_extension"] == pytest.approx(band)
+
+
+@pytest.mark.parametrize("fraction", [0.5, 1.0])
+def test_plant_damping_is_the_fraction_of_the_worst(scenario, fraction):
+    passive = PassiveParams.from_config(scenario.passive)
+    numerics = dataclasses.replace(scenario.numerics, implicit_damping_fraction=fraction)
+    worst = stepping.worst_explicit_damping(passive)
+    damping = stepping.plant_damping(numerics, passive)
+    assert damping == pytest.approx({joint: fraction * b for joint, b in worst.items()})
+    assert stepping.plant_damping(dataclasses.replace(numerics, implicit_damping=False), passive) == {}
+
+
+def test_fraction_below_a_half_is_refused():
+    with pytest.raises(ConfigError, match="implicit_damping_fraction"):
+        load_scenario_text("numerics:\n  implicit_damping_fraction: 0.4\n")
 
 
 def test_compensation_gain_reads_each_joint_rate(plant):
@@ -69,16 +86,19 @@ def test_applied_moment_is_the_model_plus_the_cancelling_term(walking):
 
 
 def test_default_step_is_beyond_the_explicit_damping_limit(walking, scenario):
-    """h·λmax(M⁻¹B) > 2 for B the worst explicit damping (which D equals, by the test
+    """h·λmax(M⁻¹B) > 2 for B the worst explicit damping (D / fraction, by the test
     above): without the implicit part the default step would be unstable. With it the
-    step's factor (M + hD)⁻¹·hB has its eigenvalues in (0, 1) for any M."""
+    step's factor (M + hD)⁻¹·hB has its eigenvalues in [0, 2) for any M."""
     w = walking
     h = scenario.plant.time_step
     context = w.plant.CreateDefaultContext()
     w.plant.SetPositionsAndVelocities(context, w.initial_state)
     mass = w.plant.CalcMassMatrix(context)
-    b = np.diag(_plant_damping(w.plant))
+    d = np.diag(_plant_damping(w.plant))
+    b = d / scenario.numerics.implicit_damping_fraction
     assert h * np.linalg.eigvals(np.linalg.solve(mass, b)).real.max() > 2
+    step_factor = np.linalg.eigvals(np.linalg.solve(mass + h * d, h * b)).real
+    assert step_factor.min() >= -1e-12 and step_factor.max() < 2
 
 
 def test_tamsi_cannot_take_implicit_damping():
