@@ -84,9 +84,10 @@ class HatPdController(LeafSystem):
         super().__init__()
         self._plant = plant
         self._gains = gains
-        self._R_RefW = RollPitchYaw(reference_rpy).ToRotationMatrix().inverse()
+        self._R_RefW = RollPitchYaw(reference_rpy).ToRotationMatrix().inverse().matrix()
         self._y_ref = float(y_ref)
         self._hat = plant.GetBodyByName("hat")
+        self._hat_index = self._hat.index()
         # A scratch plant context, overwritten from the input at every evaluation (it
         # carries nothing from one evaluation to the next).
         self._plant_context = plant.CreateDefaultContext()
@@ -108,14 +109,16 @@ class HatPdController(LeafSystem):
         plant, ctx = self._plant, self._plant_context
         plant.SetPositionsAndVelocities(ctx, self._state_port.Eval(context))
         X_WH = self._hat.EvalPoseInWorld(ctx)
-        R_error = (X_WH.rotation() @ self._R_RefW).matrix()  # R_WH·R_WRefᵀ
+        # numpy 3x3 products: cheaper than RotationMatrix and RigidTransform calls.
+        R_WH = X_WH.rotation().matrix()
         w_WH = self._hat.EvalSpatialVelocityInWorld(ctx).rotational()
         p_WCm = plant.CalcCenterOfMassPositionInWorld(ctx)
         v_WCm = plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx)
         applied = ExternallyAppliedSpatialForce()
-        applied.body_index = self._hat.index()
-        applied.p_BoBq_B = X_WH.inverse().multiply(p_WCm)  # the centre of mass, in the HAT frame
-        applied.F_Bq_W = SpatialForce(hat_wrench(R_error, w_WH, p_WCm, v_WCm, self._y_ref, self._gains))
+        applied.body_index = self._hat_index
+        applied.p_BoBq_B = (p_WCm - X_WH.translation()) @ R_WH  # R_WHᵀ·p_HoCm_W: the centre of mass in the HAT frame
+        wrench = hat_wrench(R_WH @ self._R_RefW, w_WH, p_WCm, v_WCm, self._y_ref, self._gains)  # R_WH·R_WRefᵀ
+        applied.F_Bq_W = SpatialForce(wrench)
         output.set_value([applied])
 
     def _calc_wrench(self, context, output):
