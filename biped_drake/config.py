@@ -122,8 +122,8 @@ class NumericsConfig:
     # that SAP or lagged integrate the explicit damping implicitly (stepping.py).
     implicit_damping: bool = True
     # D as a fraction of the worst explicit damping (stepping.py): the step is stable for
-    # explicit damping up to 2D; 0.5, the trapezoidal rule at the worst, adds least inertia.
-    implicit_damping_fraction: float = 0.5  # 1
+    # explicit damping up to 2D, and the smaller D the less inertia h·D it adds.
+    implicit_damping_fraction: float = 0.6  # 1
 
 
 @dc.dataclass

@@ -3,10 +3,11 @@
 duration: 10.0  # s
 
 plant:  # Drake's MultibodyPlantConfig
-  # s; 200 Hz logs take every other step. With numerics.implicit_damping the 30 s walk's
-  # stride is 1.332, 1.336, 1.322, 1.323, 1.305 m at 1, 2, 2.5, 3, 4 ms; without it the
-  # step must stay under 1.4 ms (stepping.py).
-  time_step: 0.0025
+  # s; one step per 200 Hz log sample: a sample between steps costs a contact solve of its
+  # own (4 ms takes 1.6x the instructions of 5 ms). With numerics.implicit_damping the 30 s
+  # walk's stride is 1.335, 1.331, 1.331, 1.341, 1.317, 1.320 m at 1, 2, 2.5, 3, 4, 5 ms;
+  # without it the step must stay under 1.4 ms (stepping.py).
+  time_step: 0.005
   # SAP integrates joint damping implicitly, which implicit_damping needs (TAMSI does
   # not, and Drake deprecates it).
   discrete_contact_approximation: sap
@@ -21,10 +22,12 @@ plant:  # Drake's MultibodyPlantConfig
 
 numerics:
   implicit_damping: true  # stepping.py: stable explicit damping at any time step
-  # The plant's joint damping D as a fraction of the worst explicit damping: 0.5 is the
-  # trapezoidal rule at the worst, stable up to the schedule's strongest activation;
-  # 1.0 is stable for activations 4x as strong, at twice the added inertia h·D.
-  implicit_damping_fraction: 0.5
+  # The plant's joint damping D as a fraction of the worst explicit damping (stepping.py):
+  # 0.5 would be the trapezoidal rule at the worst; 0.6 also keeps the ankles' passive
+  # stiffness at the cap stable at 5 ms; 1.0 is stable for activations 4x as strong as
+  # the schedule's, at about twice the added inertia h·D (the 5 ms walk strides 1.8 %
+  # shorter than at 1 ms with 1.0, 1.1 % with 0.6).
+  implicit_damping_fraction: 0.6
 
 contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm
   friction: 0.9

@@ -13,14 +13,15 @@ in continuous time, so the model is unchanged, and the step becomes
 
 which is stable for every explicit damping B <= 2D, at any h: the step's factor
 (M + hD)⁻¹·hB has its eigenvalues in [0, 2). The price is the hD beside M, an inertia the
-continuous model does not have, so D is kept as small as that bound allows:
-D = `fraction`·B_worst, B_worst the worst explicit damping the joint can meet (its
-actuators' largest over the schedule plus the passive band's largest, at the moment
-cap). The default fraction 0.5 makes the step at B_worst the trapezoidal rule,
--B·(ω_n + ω_n+1)/2, second-order accurate; fraction 1 makes it backward Euler, at twice
-the added inertia, and leaves room for activations 4x as strong as the schedule's (B
-grows as √M). The 30 s walk at a 5 ms step strides 1.8 % shorter than at 1 ms with
-fraction 1, 1.0 % with 0.5.
+continuous model does not have, so D is kept small: D = `fraction`·B_worst, B_worst the
+worst explicit damping the joint can meet (its actuators' largest over the schedule plus
+the passive band's largest, at the moment cap). Fraction 0.5 would make the step at
+B_worst the trapezoidal rule, -B·(ω_n + ω_n+1)/2; the default 0.6 keeps a margin for the
+explicit passive stiffness K at the cap, which one joint's step bears while
+h²K/J < 4 + 2h(2D - B)/J (tests/test_passive.py: at 5 ms the ankles need it). Fraction 1,
+backward Euler at B_worst, doubles the added inertia and leaves room for activations 4x
+as strong as the schedule's (B grows as √M). The 30 s walk at a 5 ms step strides 1.8 %
+shorter than at 1 ms with fraction 1, 1.1 % with 0.6.
 """
 
 import numpy as np

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from biped_drake import model, passive
+from biped_drake.diagram import build_diagram
 from biped_drake.passive import PassiveJointMoments, PassiveParams
 
 
@@ -78,12 +79,18 @@ def test_inverse_clamps_beyond_range(params):
 
 
 def test_explicit_stiffness_is_stable(plant, params, scenario):
-    """h²·K/J_eff < 4 for the capped exponentials' stiffness at the default step (their
-    band damping is integrated implicitly: tests/test_stepping.py)."""
+    """The capped exponentials' stiffness K = k·cap is explicit in the step, beside the
+    worst explicit damping B and the plant's implicit D (stepping.py). One joint's step,
+    (J + hD)·ω_n+1 = (J + hD - hB)·ω_n - hK·θ_n, is stable while
+    h²K/J < 4 + 2h(2D - B)/J: at 5 ms the ankles (the foot alone, J = 0.017 kg·m²,
+    h²K/J = 5.6) need the margin that D above B/2 gives."""
     h = scenario.plant.time_step
     j_eff = model.effective_inertia(plant, plant.CreateDefaultContext(), params.joint_names)
     k_max = np.maximum(params.k1, -params.k2) * params.moment_cap
-    assert np.all(h**2 * k_max / j_eff < 4)
+    walking = build_diagram(scenario).plant
+    d = np.array([walking.GetJointByName(j).default_damping() for j in params.joint_names])
+    b = d / scenario.numerics.implicit_damping_fraction
+    assert np.all(h**2 * k_max / j_eff < 4 + 2 * h * (2 * d - b) / j_eff)
 
 
 def test_leaf_system(plant, params):
