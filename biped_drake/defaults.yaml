@@ -5,7 +5,7 @@ duration: 10.0  # s
 plant:  # Drake's MultibodyPlantConfig
   # s; one step per 200 Hz log sample: a sample between steps costs a contact solve of its
   # own (4 ms takes 1.6x the instructions of 5 ms). With numerics.implicit_damping the 30 s
-  # walk's stride is 1.335, 1.331, 1.331, 1.341, 1.317, 1.320 m at 1, 2, 2.5, 3, 4, 5 ms;
+  # walk's stride is 1.335, 1.331, 1.331, 1.342, 1.327, 1.335 m at 1, 2, 2.5, 3, 4, 5 ms;
   # without it the step must stay under 1.4 ms (stepping.py).
   time_step: 0.005
   # SAP integrates joint damping implicitly, which implicit_damping needs (TAMSI does
@@ -13,6 +13,11 @@ plant:  # Drake's MultibodyPlantConfig
   discrete_contact_approximation: sap
   contact_model: point  # point | hydroelastic | hydroelastic_with_fallback
   penetration_allowance: 0.001
+  # SAP's near-rigid regime caps each contact's stiffness at what the step resolves for
+  # the mass it carries: at 5 ms that cap (β = 1, Drake's default) is below the feet's
+  # 2e5 N/m, so 2e5, 4e5 and 1e6 gave one and the same walk, strides 1.1 % shorter than at
+  # 1 ms. 0 turns the cap off: the 5 ms walk strides as the 1 ms one, at no extra cost.
+  sap_near_rigid_threshold: 0.0
   # m/s, TAMSI's slip speed under static friction (SAP regularizes friction its own
   # way); for TAMSI, 1e-3 took 12 % fewer instructions than 1e-4, with the same walk.
   stiction_tolerance: 0.001
@@ -25,8 +30,8 @@ numerics:
   # The plant's joint damping D as a fraction of the worst explicit damping (stepping.py):
   # 0.5 would be the trapezoidal rule at the worst; 0.6 also keeps the ankles' passive
   # stiffness at the cap stable at 5 ms; 1.0 is stable for activations 4x as strong as
-  # the schedule's, at about twice the added inertia h·D (the 5 ms walk strides 1.8 %
-  # shorter than at 1 ms with 1.0, 1.1 % with 0.6).
+  # the schedule's, at about twice the added inertia h·D (the 5 ms walk strides 1.0 %
+  # shorter than at 1 ms with 1.0, as long with 0.6).
   implicit_damping_fraction: 0.6
 
 contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm

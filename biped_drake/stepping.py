@@ -20,8 +20,8 @@ B_worst the trapezoidal rule, -B·(ω_n + ω_n+1)/2; the default 0.6 keeps a mar
 explicit passive stiffness K at the cap, which one joint's step bears while
 h²K/J < 4 + 2h(2D - B)/J (tests/test_passive.py: at 5 ms the ankles need it). Fraction 1,
 backward Euler at B_worst, doubles the added inertia and leaves room for activations 4x
-as strong as the schedule's (B grows as √M). The 30 s walk at a 5 ms step strides 1.8 %
-shorter than at 1 ms with fraction 1, 1.1 % with 0.6.
+as strong as the schedule's (B grows as √M). Against its 1 ms self, the 30 s walk at a
+5 ms step strides 1.0 % shorter with fraction 1, 0.7 % with 0.5 and as long with 0.6.
 """
 
 import numpy as np
