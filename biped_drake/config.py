@@ -28,7 +28,7 @@ class ContactConfig:
     point_stiffness: float = 2e5  # N/m, point contact
     hunt_crossley_dissipation: float = 5.0  # s/m
     hydroelastic_modulus: float = 1e6  # Pa
-    hydroelastic_resolution_hint: float = 0.02  # m, mesh size of compliant ellipsoids
+    hydroelastic_resolution_hint: float = 0.08  # m, mesh size of the ellipsoids
     hydroelastic_slab_thickness: float = 0.05  # m, of a compliant ground
     # "segments": compliant segments on a rigid ground; "ground": rigid segments on a
     # compliant ground. Only used when plant.contact_model is hydroelastic.

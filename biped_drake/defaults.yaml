@@ -39,7 +39,12 @@ contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm
   point_stiffness: 200000.0  # N/m
   hunt_crossley_dissipation: 5.0  # s/m
   hydroelastic_modulus: 1000000.0  # Pa
-  hydroelastic_resolution_hint: 0.02  # m
+  # m, the ellipsoids' mesh size. Only the feet's meshes meet the ground, and the contact
+  # solve takes one constraint per face of their contact surface: 220 faces at 2 cm, 66 at
+  # 4 cm, 24 at 6 to 8 cm (one mesh). The 30 s walk strides 0.2 % and 1.1 % shorter at 4
+  # and 8 cm than at 2 cm, with the HAT's effort within 1 %; 8 cm runs 2.0x slower than
+  # point contact, 2 cm 11x (scripts/benchmark.py --only hydro).
+  hydroelastic_resolution_hint: 0.08
   hydroelastic_slab_thickness: 0.05  # m
   hydroelastic_compliant_side: segments
 

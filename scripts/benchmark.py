@@ -189,16 +189,15 @@ def accuracy_guard(duration, reference_step=0.001):
 # --- hydro ------------------------------------------------------------------------------
 
 HYDRO = "plant: {contact_model: hydroelastic_with_fallback}\n"
+_CONTACT = load_scenario().contact
 # (label, scenario YAML over the defaults)
-CONTACT_VARIANTS = [
-    ("point contact (the default)", ""),
-    ("hydroelastic, compliant segments, 2 cm mesh", HYDRO),
-    ("hydroelastic, compliant segments, 4 cm mesh", HYDRO + "contact: {hydroelastic_resolution_hint: 0.04}"),
-    ("hydroelastic, compliant segments, 8 cm mesh", HYDRO + "contact: {hydroelastic_resolution_hint: 0.08}"),
-    ("hydroelastic, rigid segments on a compliant ground, 2 cm mesh",
-     HYDRO + "contact: {hydroelastic_compliant_side: ground}"),
-    ("hydroelastic, rigid segments on a compliant ground, 4 cm mesh",
-     HYDRO + "contact: {hydroelastic_compliant_side: ground, hydroelastic_resolution_hint: 0.04}"),
+CONTACT_VARIANTS = [("point contact (the default)", "")] + [
+    (f"hydroelastic, {label}, {cm:g} cm mesh"
+     + (" (the hydroelastic defaults)" if (side, cm / 100) == (_CONTACT.hydroelastic_compliant_side,
+                                                                 _CONTACT.hydroelastic_resolution_hint) else ""),
+     HYDRO + f"contact: {{hydroelastic_compliant_side: {side}, hydroelastic_resolution_hint: {cm / 100}}}")
+    for side, label in (("segments", "compliant segments"), ("ground", "rigid segments on a compliant ground"))
+    for cm in (2, 4, 8)
 ]
 
 
@@ -276,8 +275,8 @@ def instructions_per_second(duration):
         annotated = subprocess.run(["callgrind_annotate", "--inclusive=yes", str(out)], capture_output=True,
                                    text=True, check=True).stdout
     step = load_scenario().plant.time_step
-    lines = [f"full diagram under callgrind, the first {duration:g} s in steps of {1e3 * step:g} ms: "
-             f"{total / duration / 1e6:.0f} M instructions per simulated s, {total * step / duration / 1e3:.0f} k per step"]
+    lines = [(f"full diagram under callgrind, the first {duration:g} s in steps of {1e3 * step:g} ms: "
+              f"{total / duration / 1e6:.0f} M instructions per simulated s, {total * step / duration / 1e3:.0f} k per step")]
     for label, function in INSTRUCTION_SHARES:
         match = re.search(r"^\s*([\d,]+) .*" + re.escape(function), annotated, re.MULTILINE)
         if match:
