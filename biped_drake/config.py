@@ -110,10 +110,20 @@ class FallConfig:
     max_hat_tilt: float = 45.0  # deg from vertical
 
 
+# The system outputs a run can log beside the state (diagram.LOGGED_OUTPUTS), and those the
+# gait metrics read.
+LOG_OUTPUTS = ("activation", "passive_moment", "actuator_moment", "hat_wrench", "foot_forces")
+LOG_OUTPUTS_NEEDED = ("hat_wrench", "foot_forces")
+
+
 @dc.dataclass
 class LogConfig:
     sample_rate: float = 200.0  # Hz
     replay_rate: float = 30.0  # frames/s of the Meshcat recording
+    # The outputs logged beside the state, a subset of LOG_OUTPUTS that holds
+    # LOG_OUTPUTS_NEEDED; without the three moments a run grows by 0.26 MB per simulated
+    # second instead of 0.46.
+    outputs: list[str] = dc.field(default_factory=lambda: list(LOG_OUTPUTS))
 
 
 @dc.dataclass
@@ -242,3 +252,7 @@ def validate(s: Scenario):
             _require(name in model.JOINT_NAMES, f"initial_state.{field}: unknown joint name {name!r}")
     _require(0 < s.fall.pelvis_height_fraction < 1, "fall.pelvis_height_fraction must be in (0, 1)")
     _require(s.log.sample_rate > 0 and s.log.replay_rate > 0, "log rates must be positive")
+    for name in s.log.outputs:
+        _require(name in LOG_OUTPUTS, f"log.outputs: unknown output {name!r} (known: {', '.join(LOG_OUTPUTS)})")
+    for name in LOG_OUTPUTS_NEEDED:
+        _require(name in s.log.outputs, f"log.outputs must hold {name} (the gait metrics read it)")

@@ -155,3 +155,6 @@ fall:
 log:
   sample_rate: 200.0  # Hz
   replay_rate: 30.0  # frames/s
+  # Logged beside the state; hat_wrench and foot_forces feed the gait metrics. A 600 s
+  # walk's process peaks at 465 MB with all five, 344 MB with those two alone.
+  outputs: [activation, passive_moment, actuator_moment, hat_wrench, foot_forces]

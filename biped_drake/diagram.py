@@ -181,6 +181,8 @@ def build_diagram(scenario: Scenario, controller: LeafSystem = None, meshcat=Non
                "foot_forces": feet}
     loggers = {}
     for name, (system, port) in LOGGED_OUTPUTS.items():
+        if name not in scenario.log.outputs:
+            continue
         source = systems[system].GetOutputPort(port)
         loggers[name] = builder.AddSystem(VectorLogSink(source.size(), period))
         builder.Connect(source, loggers[name].get_input_port())

@@ -218,10 +218,14 @@ def contact_variants(duration, repeats):
 # --- memory, sweep, instructions -----------------------------------------------------------
 
 
-def walk_peak_memory(duration):
-    """Peak resident memory (MB) of a fresh process that runs one default walk of `duration` s."""
-    code = ("import resource; from biped_drake.config import load_scenario; from biped_drake.run import simulate; "
-            f"s = load_scenario(); s.duration = {duration!r}; simulate(s); "
+LEAN_LOG = "log: {outputs: [hat_wrench, foot_forces]}"
+
+
+def walk_peak_memory(duration, text=""):
+    """Peak resident memory (MB) of a fresh process that runs one walk of `duration` s on
+    the defaults overlaid with the scenario YAML `text`."""
+    code = ("import resource; from biped_drake.config import load_scenario_text; from biped_drake.run import simulate; "
+            f"s = load_scenario_text({text or '{}'!r}); s.duration = {duration!r}; simulate(s); "
             "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)")
     run = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
     return int(run.stdout.split()[-1]) / 1024  # Linux reports kB
@@ -316,8 +320,10 @@ def main():
             print(f"{label}, {args.duration:g} s: {_runs(r)}")
         print(flush=True)
     if "memory" in args.only:
-        print(f"peak memory of a {args.memory_duration:g} s walk's process (log included): "
-              f"{walk_peak_memory(args.memory_duration):.0f} MB\n", flush=True)
+        for label, text in (("", ""), (f", with {LEAN_LOG}", LEAN_LOG)):
+            print(f"peak memory of a {args.memory_duration:g} s walk's process{label}: "
+                  f"{walk_peak_memory(args.memory_duration, text):.0f} MB", flush=True)
+        print()
     if "sweep" in args.only:
         print(sweep_speedup(args.sweep_duration), "\n", flush=True)
     if "profile" in args.only:

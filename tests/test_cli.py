@@ -41,6 +41,8 @@ BAD_YAML = {
     "negative stiffness": ("actuation:\n  dofs:\n    knee: {flexor_c: -1.0}\n", "stiffness constant"),
     "unknown joint": ("initial_state:\n  joint_angles: {right_elbow: 0.1}\n", "right_elbow"),
     "unknown actuated joint": ("actuation:\n  dofs:\n    elbow: {flexor_c: 1.0}\n", "elbow"),
+    "unknown log output": ("log:\n  outputs: [hat_wrench, foot_forces, torque]\n", "torque"),
+    "log without what the metrics read": ("log:\n  outputs: [activation, hat_wrench]\n", "foot_forces"),
 }
 
 

@@ -5,7 +5,8 @@ import pytest
 from pydrake.systems.framework import LeafSystem
 
 from biped_drake import model, run
-from biped_drake.diagram import actuated_joints
+from biped_drake.config import LOG_OUTPUTS, LOG_OUTPUTS_NEEDED
+from biped_drake.diagram import LOGGED_OUTPUTS, actuated_joints
 
 
 @pytest.fixture(scope="module")
@@ -35,6 +36,17 @@ def test_log_is_finite_with_expected_shapes(result, short):
     assert list(log["position_names"][7:]) == [f"{j}_q" for j in model.JOINT_NAMES]
     assert np.all(log["hat_wrench"][:, 5] == 0)  # no vertical force
     assert not result.metrics["fell"]
+
+
+def test_lean_log_keeps_the_state_and_what_the_metrics_read(result, short):
+    lean = dataclasses.replace(short, log=dataclasses.replace(short.log, outputs=list(LOG_OUTPUTS_NEEDED)))
+    lean_result = run.simulate(lean)
+    assert set(LOGGED_OUTPUTS) == set(LOG_OUTPUTS)
+    for key in ("activation", "passive_moment", "actuator_moment"):
+        assert key not in lean_result.log
+    for key in ("q", "v", "hat_wrench", "right_foot_force", "left_foot_force"):
+        np.testing.assert_array_equal(lean_result.log[key], result.log[key])
+    assert lean_result.metrics["gait"]["summary"] == result.metrics["gait"]["summary"]
 
 
 def test_same_scenario_same_log(result, short):
