@@ -123,7 +123,7 @@ class LogConfig:
     # The outputs logged beside the state, a subset of LOG_OUTPUTS that holds
     # LOG_OUTPUTS_NEEDED; without the three moments a run grows by 0.26 MB per simulated
     # second instead of 0.46.
-    outputs: list[str] = dc.field(default_factory=lambda: list(LOG_OUTPUTS))
+    outputs: List[str] = dc.field(default_factory=lambda: list(LOG_OUTPUTS))
 
 
 @dc.dataclass
