@@ -146,10 +146,20 @@ class FallConfig:
     max_hat_tilt: float = _default("fall.max_hat_tilt")  # deg from vertical
 
 
+# The system outputs a run can log beside the state (diagram.LOGGED_OUTPUTS), and those the
+# gait metrics read.
+LOG_OUTPUTS = ("activation", "passive_moment", "actuator_moment", "hat_wrench", "foot_forces")
+LOG_OUTPUTS_NEEDED = ("hat_wrench", "foot_forces")
+
+
 @dc.dataclass
 class LogConfig:
     sample_rate: float = _default("log.sample_rate")  # Hz, at most the plant's step rate
     replay_rate: float = _default("log.replay_rate")  # frames/s of the Meshcat recording
+    # The system outputs logged beside the state (diagram.LOGGED_OUTPUTS): a subset of
+    # LOG_OUTPUTS that holds LOG_OUTPUTS_NEEDED. Without the three moments a run grows by
+    # 0.26 MB per simulated second instead of 0.46 (evaluate's work needs actuator_moment).
+    outputs: List[str] = _default("log.outputs")
 
 
 @dc.dataclass
@@ -157,6 +167,9 @@ class NumericsConfig:
     # A joint damping D inside the plant, cancelled by +D·ω in the applied moments, so
     # that SAP or lagged integrate the explicit damping implicitly (implicit_damping.py).
     implicit_damping: bool = _default("numerics.implicit_damping")
+    # D as a fraction of the worst explicit damping (implicit_damping.py): the step is stable
+    # for explicit damping up to 2D, and the smaller D the less inertia h·D it adds.
+    implicit_damping_fraction: float = _default("numerics.implicit_damping_fraction")  # 1
 
 
 @dc.dataclass
@@ -468,6 +481,10 @@ def validate(s: Scenario):
         "numerics.implicit_damping needs plant.discrete_contact_approximation sap, lagged or similar "
         "(TAMSI integrates joint damping explicitly)",
     )
+    _require(
+        s.numerics.implicit_damping_fraction >= 0.5,
+        "numerics.implicit_damping_fraction must be >= 0.5 (below, the worst explicit damping is unstable)",
+    )
 
     c = s.contact
     _require(c.hydroelastic_compliant_side in ("segments", "ground"),
@@ -531,6 +548,11 @@ def validate(s: Scenario):
         rate = getattr(s.log, name)
         _require(0 < rate <= step_rate * (1 + 1e-9),
                  f"log.{name} must be in (0, {step_rate:g}] Hz (the plant's step rate), got {rate}")
+
+    for name in s.log.outputs:
+        _require(name in LOG_OUTPUTS, f"log.outputs: unknown output {name!r} (known: {', '.join(LOG_OUTPUTS)})")
+    for name in LOG_OUTPUTS_NEEDED:
+        _require(name in s.log.outputs, f"log.outputs must hold {name} (the gait metrics read it)")
 
     _require(isinstance(s.controller.params, dict), "controller.params must be a mapping")
     _validate_gym(s)

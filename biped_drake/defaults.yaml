@@ -3,15 +3,21 @@
 duration: 10.0  # s
 
 plant:  # Drake's MultibodyPlantConfig
-  # s; 200 Hz logs take every other step. With numerics.implicit_damping the 30 s walk's
-  # stride is 1.332, 1.336, 1.322, 1.323, 1.305 m at 1, 2, 2.5, 3, 4 ms; without it the
-  # step must stay under 1.4 ms (implicit_damping.py).
-  time_step: 0.0025
+  # s; one step per 200 Hz log sample: a sample between steps costs a contact solve of its
+  # own (4 ms takes 1.6x the instructions of 5 ms). With numerics.implicit_damping the 30 s
+  # walk's stride is 1.335, 1.331, 1.331, 1.342, 1.327, 1.335 m at 1, 2, 2.5, 3, 4, 5 ms;
+  # without it the step must stay under 1.4 ms (implicit_damping.py).
+  time_step: 0.005
   # SAP integrates joint damping implicitly, which implicit_damping needs (TAMSI does
   # not, and Drake deprecates it).
   discrete_contact_approximation: sap
   contact_model: point  # point | hydroelastic | hydroelastic_with_fallback
   penetration_allowance: 0.001
+  # SAP's near-rigid regime caps each contact's stiffness at what the step resolves for
+  # the mass it carries: at 5 ms that cap (β = 1, Drake's default) is below the feet's
+  # 2e5 N/m, so 2e5, 4e5 and 1e6 gave one and the same walk, strides 1.1 % shorter than at
+  # 1 ms. 0 turns the cap off: the 5 ms walk strides as the 1 ms one, at no extra cost.
+  sap_near_rigid_threshold: 0.0
   # m/s, TAMSI's slip speed under static friction (SAP regularizes friction its own
   # way); for TAMSI, 1e-3 took 12 % fewer instructions than 1e-4, with the same walk.
   stiction_tolerance: 0.001
@@ -21,13 +27,24 @@ plant:  # Drake's MultibodyPlantConfig
 
 numerics:
   implicit_damping: true  # implicit_damping.py: stable explicit damping at any time step
+  # The plant's joint damping D as a fraction of the worst explicit damping (implicit_damping.py):
+  # 0.5 would be the trapezoidal rule at the worst; 0.6 also keeps the ankles' passive
+  # stiffness at the cap stable at 5 ms; 1.0 is stable for activations 4x as strong as
+  # the schedule's, at about twice the added inertia h·D (the 5 ms walk strides 1.0 %
+  # shorter than at 1 ms with 1.0, as long with 0.6).
+  implicit_damping_fraction: 0.6
 
 contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm
   friction: 0.9
   point_stiffness: 200000.0  # N/m
   hunt_crossley_dissipation: 5.0  # s/m
   hydroelastic_modulus: 1000000.0  # Pa
-  hydroelastic_resolution_hint: 0.02  # m
+  # m, the ellipsoids' mesh size. Only the feet's meshes meet the ground, and the contact
+  # solve takes one constraint per face of their contact surface: 220 faces at 2 cm, 66 at
+  # 4 cm, 24 at 6 to 8 cm (one mesh). The 30 s walk strides 0.2 % and 1.1 % shorter at 4
+  # and 8 cm than at 2 cm, with the HAT's effort within 1 %; 8 cm runs 2.0x slower than
+  # point contact, 2 cm 11x (scripts/benchmark.py --only hydro).
+  hydroelastic_resolution_hint: 0.08
   hydroelastic_slab_thickness: 0.05  # m
   hydroelastic_compliant_side: segments
 
@@ -138,6 +155,9 @@ fall:
 log:
   sample_rate: 200.0  # Hz
   replay_rate: 30.0  # frames/s
+  # Logged beside the state; hat_wrench and foot_forces feed the gait metrics. A 600 s
+  # walk's process peaks at 465 MB with all five, 344 MB with those two alone.
+  outputs: [activation, passive_moment, actuator_moment, hat_wrench, foot_forces]
 
 gym:  # the Gymnasium environment (biped_drake.gym, README "Gymnasium environment"); walks ignore it
   control_period: 0.02  # s, each step() holds its action this long: a whole number of plant steps

@@ -28,7 +28,7 @@ from pydrake.systems.primitives import Adder, MatrixGain, VectorLogSink
 from biped_drake import control, implicit_damping, model
 from biped_drake.activation import ActivationSchedule, block_table
 from biped_drake.actuators import ActuatorParams, StiffnessFromMomentActuator
-from biped_drake.config import ConfigError, Scenario
+from biped_drake.config import LOG_OUTPUTS, ConfigError, Scenario
 from biped_drake.contact import FootContactForces, add_ground_and_contact
 from biped_drake.disturbances import add_disturbances, add_payloads, ground_pose, scenario_ground
 from biped_drake.gait_phase import GaitPhaseEstimator
@@ -169,11 +169,9 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
     joints = actuated_joints(scenario)
     table = block_table(scenario.actuation, joints)
     actuator_params = _actuator_params(scenario, joints)
-    damping = {}
-    if scenario.numerics.implicit_damping:
-        damping = implicit_damping.worst_explicit_damping(
-            PassiveParams.from_config(scenario.passive), actuator_params, table.levels
-        )
+    damping = implicit_damping.plant_damping(
+        scenario.numerics, PassiveParams.from_config(scenario.passive), actuator_params, table.levels
+    )
     plant, scene_graph, passive_params = make_plant(scenario, builder, damping)
     x0, context0 = initial_state(plant, scenario)
 
@@ -231,7 +229,8 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
                "foot_forces": feet, "push": push}
     loggers = {}
     for name, (system, port) in LOGGED_OUTPUTS.items():
-        if systems[system] is None or not log:
+        # Signals left out of log.outputs are not logged (a long run stays lean); a push's always is.
+        if systems[system] is None or not log or (name in LOG_OUTPUTS and name not in scenario.log.outputs):
             continue
         source = systems[system].GetOutputPort(port)
         loggers[name] = builder.AddSystem(VectorLogSink(source.size(), period))
