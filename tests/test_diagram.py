@@ -42,7 +42,7 @@ def test_log_is_finite_with_expected_shapes(result, short):
 def test_lean_log_keeps_the_state_and_what_the_metrics_read(result, short):
     lean = dataclasses.replace(short, log=dataclasses.replace(short.log, outputs=list(LOG_OUTPUTS_NEEDED)))
     lean_result = run.simulate(lean)
-    assert set(LOGGED_OUTPUTS) == set(LOG_OUTPUTS)
+    assert set(LOGGED_OUTPUTS) == set(LOG_OUTPUTS) | {"push_force"}  # a push's force is logged whenever it acts
     for key in ("activation", "passive_moment", "actuator_moment"):
         assert key not in lean_result.log
     for key in ("q", "v", "hat_wrench", "right_foot_force", "left_foot_force"):
