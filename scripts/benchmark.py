@@ -60,23 +60,27 @@ def full(scenario):
     return w.diagram, w.plant, w.initial_state
 
 
-def realtime_factor(make, scenario, duration, profile=None):
+def realtime_factors(make, scenario, duration, profile=None):
+    """Simulated s per wall s and per CPU s of the diagram `make` builds."""
     diagram, plant, x0 = make(scenario)
     simulator = Simulator(diagram)
     root = simulator.get_mutable_context()
     plant.SetPositionsAndVelocities(plant.GetMyMutableContextFromRoot(root), x0)
     simulator.Initialize()
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     if profile:
         profile.enable()
     simulator.AdvanceTo(duration)
     if profile:
         profile.disable()
-    return duration / (time.perf_counter() - start)
+    return duration / (time.perf_counter() - start), duration / (time.process_time() - cpu_start)
 
 
 def _runs(rates):
     return f"{statistics.median(rates):.2f}x (runs: {', '.join(f'{r:.2f}' for r in rates)})"
+
+
+CLOCKS = ("wall", "CPU")
 
 
 # --- mujoco -----------------------------------------------------------------------------
@@ -131,7 +135,7 @@ def against_mujoco(duration, repeats):
         for which in (("humanoid", "walk") if i % 2 == 0 else ("walk", "humanoid")):
             runs[which].append(walk_factors(duration) if which == "walk" else mujoco_humanoid_factors(duration))
     lines = []
-    for k, clock in enumerate(("wall", "CPU")):
+    for k, clock in enumerate(CLOCKS):
         walk, humanoid = ([r[k] for r in runs[name]] for name in ("walk", "humanoid"))
         ratios = [w / h for w, h in zip(walk, humanoid)]
         lines += [
@@ -203,15 +207,16 @@ CONTACT_VARIANTS = [("point contact (the default)", "")] + [
 
 def contact_variants(duration, repeats):
     rates = {label: [] for label, _ in CONTACT_VARIANTS}
-    for _ in range(repeats):
-        for label, text in CONTACT_VARIANTS:
+    for i in range(repeats):
+        for label, text in CONTACT_VARIANTS[:: 1 if i % 2 == 0 else -1]:
             scenario = load_scenario_text(text) if text else load_scenario()
-            rates[label].append(realtime_factor(full, scenario, duration))
+            rates[label].append(realtime_factors(full, scenario, duration))
     point = rates[CONTACT_VARIANTS[0][0]]
-    lines = [f"full diagram, {duration:g} s each, every variant once per round:"]
+    lines = [f"full diagram, {duration:g} s each, every variant once per round (simulated s per wall s; "
+             "how many times slower than point contact in the same round, by wall and by CPU time):"]
     for label, r in rates.items():
-        slower = statistics.median([p / x for p, x in zip(point, r)])
-        lines.append(f"  {label}: {_runs(r)}, {slower:.1f}x slower than point contact")
+        slower = [statistics.median([p[k] / x[k] for p, x in zip(point, r)]) for k in range(2)]
+        lines.append(f"  {label}: {_runs([x[0] for x in r])}; {slower[0]:.1f}x, {slower[1]:.1f}x")
     return "\n".join(lines)
 
 
@@ -224,11 +229,13 @@ LEAN_LOG = "log: {outputs: [hat_wrench, foot_forces]}"
 def walk_peak_memory(duration, text=""):
     """Peak resident memory (MB) of a fresh process that runs one walk of `duration` s on
     the defaults overlaid with the scenario YAML `text`."""
-    code = ("import resource; from biped_drake.config import load_scenario_text; from biped_drake.run import simulate; "
+    # VmHWM, not getrusage's maxrss: the latter keeps the parent's resident size across
+    # the fork and exec, so a benchmark grown large would inflate it.
+    code = ("from biped_drake.config import load_scenario_text; from biped_drake.run import simulate; "
             f"s = load_scenario_text({text or '{}'!r}); s.duration = {duration!r}; simulate(s); "
-            "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)")
+            "print(next(line.split()[1] for line in open('/proc/self/status') if line.startswith('VmHWM')))")
     run = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
-    return int(run.stdout.split()[-1]) / 1024  # Linux reports kB
+    return int(run.stdout.split()[-1]) / 1024  # kB
 
 
 def sweep_speedup(duration):
@@ -315,9 +322,10 @@ def main():
         rates = {label: [] for label in ("plant + passive joints", "full diagram")}
         for _ in range(args.repeats):
             for label, make in zip(rates, (passive_only, full)):
-                rates[label].append(realtime_factor(make, base, args.duration))
+                rates[label].append(realtime_factors(make, base, args.duration))
         for label, r in rates.items():
-            print(f"{label}, {args.duration:g} s: {_runs(r)}")
+            for k, clock in enumerate(CLOCKS):
+                print(f"{label}, {args.duration:g} s, simulated s per {clock} s: {_runs([x[k] for x in r])}")
         print(flush=True)
     if "memory" in args.only:
         for label, text in (("", ""), (f", with {LEAN_LOG}", LEAN_LOG)):
@@ -328,7 +336,7 @@ def main():
         print(sweep_speedup(args.sweep_duration), "\n", flush=True)
     if "profile" in args.only:
         profile = cProfile.Profile()
-        realtime_factor(full, base, min(args.duration, 3.0), profile)
+        realtime_factors(full, base, min(args.duration, 3.0), profile)
         text = io.StringIO()
         pstats.Stats(profile, stream=text).sort_stats("tottime").print_stats(12)
         print("Where the time goes in the full diagram, by own time:")
