@@ -3,22 +3,21 @@
 duration: 10.0  # s
 
 plant:  # Drake's MultibodyPlantConfig
-  # s. With numerics.implicit_damping the 30 s walk's stride is 1.335, 1.331, 1.331, 1.342,
-  # 1.327, 1.335 m at 1, 2, 2.5, 3, 4, 5 ms; without it the step must stay under 1.4 ms
-  # (implicit_damping.py). 5 ms (one step per 200 Hz log sample) takes 1.87x fewer
-  # instructions and passes the benchmark's accuracy guard with sap_near_rigid_threshold 0
-  # and numerics.implicit_damping_fraction 0.6 (README, "Speed"); the controllers and the
-  # scorecards in the README were tuned and measured at 2.5 ms, so it stays the default.
-  time_step: 0.0025
+  # s; one step per 200 Hz log sample: a sample between steps costs a contact solve of its
+  # own (4 ms takes 1.6x the instructions of 5 ms). With numerics.implicit_damping the 30 s
+  # walk's stride is 1.335, 1.331, 1.331, 1.342, 1.327, 1.335 m at 1, 2, 2.5, 3, 4, 5 ms;
+  # without it the step must stay under 1.4 ms (implicit_damping.py).
+  time_step: 0.005
   # SAP integrates joint damping implicitly, which implicit_damping needs (TAMSI does
   # not, and Drake deprecates it).
   discrete_contact_approximation: sap
   contact_model: point  # point | hydroelastic | hydroelastic_with_fallback
   penetration_allowance: 0.001
   # SAP's near-rigid regime caps each contact's stiffness at what the step resolves for
-  # the mass it carries (β = 1, Drake's default). At 5 ms that cap is below the feet's
-  # 2e5 N/m and strides come out 1.1 % shorter than at 1 ms; 0 turns it off there.
-  sap_near_rigid_threshold: 1.0
+  # the mass it carries: at 5 ms that cap (β = 1, Drake's default) is below the feet's
+  # 2e5 N/m, so 2e5, 4e5 and 1e6 gave one and the same walk, strides 1.1 % shorter than at
+  # 1 ms. 0 turns the cap off: the 5 ms walk strides as the 1 ms one, at no extra cost.
+  sap_near_rigid_threshold: 0.0
   # m/s, TAMSI's slip speed under static friction (SAP regularizes friction its own
   # way); for TAMSI, 1e-3 took 12 % fewer instructions than 1e-4, with the same walk.
   stiction_tolerance: 0.001
@@ -29,10 +28,11 @@ plant:  # Drake's MultibodyPlantConfig
 numerics:
   implicit_damping: true  # implicit_damping.py: stable explicit damping at any time step
   # The plant's joint damping D as a fraction of the worst explicit damping (implicit_damping.py):
-  # 0.5 would be the trapezoidal rule at the worst; 1.0 is stable for activations 4x as
-  # strong as the schedule's, at about twice the added inertia h·D. At 5 ms, 0.6 keeps the
-  # ankles' capped passive stiffness stable and strides as at 1 ms (1.0: 1.0 % shorter).
-  implicit_damping_fraction: 1.0
+  # 0.5 would be the trapezoidal rule at the worst; 0.6 also keeps the ankles' passive
+  # stiffness at the cap stable at 5 ms; 1.0 is stable for activations 4x as strong as
+  # the schedule's, at about twice the added inertia h·D (the 5 ms walk strides 1.0 %
+  # shorter than at 1 ms with 1.0, as long with 0.6).
+  implicit_damping_fraction: 0.6
 
 contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm
   friction: 0.9
