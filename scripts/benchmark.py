@@ -7,13 +7,15 @@
             cycle time and HAT effort, each with its tolerance and PASS or FAIL;
   hydro     hydroelastic contact variants against point contact;
   cases     the plant with passive joints alone, and the full diagram, at the default step;
-  memory    the peak resident memory of a 600 s walk's process;
+  memory    the peak resident memory of a 600 s walk's process, with the full log and
+            with log.outputs cut to what the gait metrics read;
   sweep     a sweep's process pool against serial runs;
   profile   where the Python time of the full diagram goes.
 
 Wall time on a shared virtual machine varies by up to 2x between minutes, so every
 realtime factor is printed beside the one it is compared with, measured in the same
-round. --instructions also counts the full diagram's instructions under valgrind's
+round, by wall time and by the process's CPU time (which the machine's other jobs do not
+inflate). --instructions also counts the full diagram's instructions under valgrind's
 callgrind, which gives the same count on every run of the same code.
 """
 
@@ -212,8 +214,8 @@ def contact_variants(duration, repeats):
             scenario = load_scenario_text(text) if text else load_scenario()
             rates[label].append(realtime_factors(full, scenario, duration))
     point = rates[CONTACT_VARIANTS[0][0]]
-    lines = [f"full diagram, {duration:g} s each, every variant once per round (simulated s per wall s; "
-             "how many times slower than point contact in the same round, by wall and by CPU time):"]
+    lines = [(f"full diagram, {duration:g} s each, every variant once per round (simulated s per wall s; "
+              "how many times slower than point contact in the same round, by wall and by CPU time):")]
     for label, r in rates.items():
         slower = [statistics.median([p[k] / x[k] for p, x in zip(point, r)]) for k in range(2)]
         lines.append(f"  {label}: {_runs([x[0] for x in r])}; {slower[0]:.1f}x, {slower[1]:.1f}x")
