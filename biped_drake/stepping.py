@@ -31,7 +31,8 @@ from biped_drake.passive import PassiveParams, max_band_damping
 
 
 def worst_explicit_damping(passive: PassiveParams, actuator: ActuatorParams = None, activation_rows=()):
-    """{joint: D} in N·m·s/rad for every passive joint.
+    """{joint: B_worst} in N·m·s/rad for every passive joint: the largest explicit damping
+    the joint meets.
 
     actuator, activation_rows: the actuators, if any, and the (rows, 2n) flexor then
     extensor moments (N·m) they meet, e.g. the rows of the schedule's BlockTable.
