@@ -24,6 +24,7 @@ from biped_drake.passive import PassiveParams, mean_passive_moment
 
 # Shipped controllers by short name (biped_drake/controllers/).
 SHIPPED = {}
+SHIPPED["balance"] = "biped_drake.controllers.balance:make"
 
 # Optional controller inputs -> what the builder connects to them.
 CONTROLLER_INPUTS = {

@@ -1,0 +1,8 @@
+"""Shipped controllers, each a thin LeafSystem over tested pure functions, named by a
+short name in `biped_drake.control.SHIPPED` (`controller: {factory: NAME}` in a scenario,
+`biped-drake walk --controller NAME`):
+
+- `balance` (`balance.py`): SIMBICON-style balance through the paper's actuators alone:
+  the HAT's world orientation servoed by the stance hip, the swing foot placed from the
+  centre of mass's state.
+"""

@@ -1,0 +1,61 @@
+# Defaults of the balance controller (controllers/balance.py; README, "The balance
+# controller"). A scenario's `controller: {factory: balance, params: {...}}` overrides
+# any of them. Every value was chosen by the scans the README records (20 s walks on
+# the default scenario with the HAT controller at its shipped gains); "0: off" marks
+# the SIMBICON terms that measured worse here and are kept for experiments.
+
+# The base pattern: design.py's equilibrium-point design over design.yaml with these
+# overrides ("design"), or the scenario's own schedule ("feedforward").
+base_pattern: design
+design:
+  hip_push: false  # every block a set-point: the servo cannot act through a push (K ≈ 16 N·m/rad)
+  # A smaller swing bump than design.yaml's (knee 15°, ankle 8°): closer to normal gait,
+  # and with the push-off below the foot still clears the floor.
+  swing_bump: {knee_deg: 12.0, ankle_deg: 7.0}
+hip_amplitude: 1.0  # 1, the base hip flexion set-points' excursion about their cycle mean
+update_period: 0.005  # s, the controller's sample time (the log's rate)
+
+# Torso servo: the HAT's world orientation error through the stance hips.
+pitch_kp: 0.0  # N·m/rad; 0: off (1000-2000 coupled into the speed and walked backward)
+pitch_kd: 350.0  # N·m·s/rad
+pitch_ki: 0.0  # N·m/(rad·s); 0: off (the mean back-lean is the stance hip's push; taking it away stalls the walk)
+roll_kp: 0.0  # N·m/rad; 0: off (the stance leg pivots on one contact point and tips instead)
+roll_kd: 0.0  # N·m·s/rad; 0: off
+roll_ki: 0.0  # N·m/(rad·s)
+yaw_kp: 0.0  # N·m/rad
+yaw_kd: 0.0  # N·m·s/rad
+integral_limit: 100.0  # N·m
+max_shift: 0.35  # rad, the largest set-point shift of the servo and the placement
+swing_compensation: 0.0  # 0..1, SIMBICON's -τ_swing in the stance hip; 0: off
+gravity_roll: 0.0  # 0..1, of the gravity moment about the stance hip; 0: off
+gravity_pitch: 0.0  # 0..1; 0: off
+follow_flexion: 0.0  # 0..1; 0: off (1: SIMBICON's torque-only stance hip; it fell backward in 2 s)
+follow_adduction: 0.0  # 0..1; 0: off
+follow_rotation: 0.0  # 0..1; 0: off
+ramp_in_percent: 10.0  # % of the gait phase after heel strike over which a leg takes the servo
+stance_end_percent: 62.0  # %, by which it has handed it on (design.yaml's stance end)
+ramp_out_percent: 12.0  # %
+
+# Ankle push-off: the propulsion the stance hip no longer has to give (it pitched the
+# trunk back: the HAT's mean pitch moment falls from 37 to 7 N·m).
+push_off: 0.3  # rad of plantarflexion in the stance ankle's set-point
+push_kv: 1.0  # rad per m/s above speed_target taken off the push
+push_max: 0.5  # rad
+push_start_percent: 35.0  # % of the leg's gait phase
+push_end_percent: 62.0  # %
+
+# Speed and foot placement.
+speed_target: 0.35  # m/s, the HAT controller's forward_v_ref
+speed_from_com: true  # the centre of mass's forward speed (false: the last strides')
+speed_ki: 0.0  # 1/s
+speed_integral_limit: 0.3  # m/s
+# rad per m/s: the cadence is the schedule's, so a walk faster than speed_target takes
+# a shorter step (the swing hip flexes less), the opposite of SIMBICON's c_v.
+sagittal_kv: 0.3
+lateral_weight: 1.0  # 0..1, the swing hip adduction's share of the lateral placement
+# Laterally the feet land near one line under the centre of mass: every metre of step
+# width is a lateral sway that the HAT's 1000 N/m spring pays for.
+lateral_offset: 0.0  # m, outside the target on each foot's side (Hof's b)
+lateral_gain: 0.25  # 1, of ξ - y_ref (Hof: 1)
+leg_length: 0.9  # m, ω0 = √(g/l) of the extrapolated centre of mass
+max_adduction: 0.3  # rad, the swing hip adduction's limit either way
