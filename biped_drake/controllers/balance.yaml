@@ -16,11 +16,13 @@ hip_amplitude: 1.0  # 1, the base hip flexion set-points' excursion about their 
 update_period: 0.005  # s, the controller's sample time (the log's rate)
 
 # Torso servo: the HAT's world orientation error through the stance hips.
-pitch_kp: 0.0  # N·m/rad; 0: off (1000-2000 coupled into the speed and walked backward)
-pitch_kd: 350.0  # N·m·s/rad
+# N·m/rad: small, since the stance hip that holds the trunk also drives the walk (at
+# 1000-2000 with the push-off it slowed the walk until it walked backward).
+pitch_kp: 800.0
+pitch_kd: 450.0  # N·m·s/rad
 pitch_ki: 0.0  # N·m/(rad·s); 0: off (the mean back-lean is the stance hip's push; taking it away stalls the walk)
 roll_kp: 0.0  # N·m/rad; 0: off (the stance leg pivots on one contact point and tips instead)
-roll_kd: 0.0  # N·m·s/rad; 0: off
+roll_kd: 50.0  # N·m·s/rad
 roll_ki: 0.0  # N·m/(rad·s)
 yaw_kp: 0.0  # N·m/rad
 yaw_kd: 0.0  # N·m·s/rad
@@ -36,9 +38,10 @@ ramp_in_percent: 10.0  # % of the gait phase after heel strike over which a leg 
 stance_end_percent: 62.0  # %, by which it has handed it on (design.yaml's stance end)
 ramp_out_percent: 12.0  # %
 
-# Ankle push-off: the propulsion the stance hip no longer has to give (it pitched the
-# trunk back: the HAT's mean pitch moment falls from 37 to 7 N·m).
-push_off: 0.3  # rad of plantarflexion in the stance ankle's set-point
+# Ankle push-off: propulsion the stance hip then need not give (its push pitches the
+# trunk back: the HAT's mean pitch moment was 37 N·m without it, 14 with it); more push
+# cuts that further but walks faster than speed_target (0.3 rad: 7 N·m, 0.42 m/s).
+push_off: 0.2  # rad of plantarflexion in the stance ankle's set-point
 push_kv: 1.0  # rad per m/s above speed_target taken off the push
 push_max: 0.5  # rad
 push_start_percent: 35.0  # % of the leg's gait phase
@@ -56,6 +59,6 @@ lateral_weight: 1.0  # 0..1, the swing hip adduction's share of the lateral plac
 # Laterally the feet land near one line under the centre of mass: every metre of step
 # width is a lateral sway that the HAT's 1000 N/m spring pays for.
 lateral_offset: 0.0  # m, outside the target on each foot's side (Hof's b)
-lateral_gain: 0.25  # 1, of ξ - y_ref (Hof: 1)
+lateral_gain: 0.15  # 1, of ξ - y_ref (Hof: 1)
 leg_length: 0.9  # m, ω0 = √(g/l) of the extrapolated centre of mass
 max_adduction: 0.3  # rad, the swing hip adduction's limit either way
