@@ -92,6 +92,7 @@ class BalanceParams:
     pitch_kp: float = _default("pitch_kp")  # N·m/rad
     pitch_kd: float = _default("pitch_kd")  # N·m·s/rad
     pitch_ki: float = _default("pitch_ki")  # N·m/(rad·s)
+    pitch_p_limit: float = _default("pitch_p_limit")  # N·m
     roll_kp: float = _default("roll_kp")  # N·m/rad
     roll_kd: float = _default("roll_kd")  # N·m·s/rad
     roll_ki: float = _default("roll_ki")  # N·m/(rad·s)
@@ -118,6 +119,8 @@ class BalanceParams:
     speed_ki: float = _default("speed_ki")  # 1/s
     speed_integral_limit: float = _default("speed_integral_limit")  # m/s
     sagittal_kv: float = _default("sagittal_kv")  # rad per m/s
+    step_kv: float = _default("step_kv")  # rad per m/s
+    step_deadband: float = _default("step_deadband")  # m/s
     lateral_weight: float = _default("lateral_weight")  # 0..1
     lateral_offset: float = _default("lateral_offset")  # m
     lateral_gain: float = _default("lateral_gain")  # 1
@@ -126,10 +129,11 @@ class BalanceParams:
 
 
 NON_NEGATIVE = ("update_period", "pitch_kp", "pitch_kd", "pitch_ki", "roll_kp", "roll_kd", "roll_ki", "yaw_kp",
-                "yaw_kd", "integral_limit", "max_shift", "ramp_in_percent", "stance_end_percent",
+                "yaw_kd", "pitch_p_limit", "integral_limit", "max_shift", "ramp_in_percent", "stance_end_percent",
                 "ramp_out_percent", "push_off", "push_kv", "push_max", "push_start_percent", "push_end_percent",
-                "speed_target", "speed_ki", "speed_integral_limit", "sagittal_kv", "lateral_offset", "lateral_gain",
-                "max_adduction")
+                "speed_target", "speed_ki", "speed_integral_limit", "sagittal_kv", "step_kv", "step_deadband",
+                "lateral_offset",
+                "lateral_gain", "max_adduction")
 FRACTIONS = ("swing_compensation", "gravity_roll", "gravity_pitch", "follow_flexion",
              "follow_adduction", "follow_rotation", "lateral_weight")
 POSITIVE = ("update_period", "hip_amplitude", "leg_length", "stance_end_percent")
@@ -190,12 +194,15 @@ def rotation_error(R_WH, R_WRef):
 
 def trunk_moment(error, rate, integral, p: BalanceParams):
     """The moment (N·m, world) the torso servo asks the stance hips to put on the pelvis:
-    -(kp·e + kd·ω) - the integral, per axis (roll x, pitch y, yaw z), from the HAT's
+    -(kp·e + kd·ω) - the integral, per axis (roll x, pitch y, yaw z; the pitch's kp·e
+    within ±pitch_p_limit), from the HAT's
     rotation error and angular velocity (world, rad and rad/s) and the integral moments
     ((3,), N·m)."""
     kp = np.array([p.roll_kp, p.pitch_kp, p.yaw_kp])
     kd = np.array([p.roll_kd, p.pitch_kd, p.yaw_kd])
-    return -(kp * np.asarray(error) + kd * np.asarray(rate)) - np.asarray(integral)
+    proportional = kp * np.asarray(error)
+    proportional[1] = np.clip(proportional[1], -p.pitch_p_limit, p.pitch_p_limit)
+    return -(proportional + kd * np.asarray(rate)) - np.asarray(integral)
 
 
 def pelvis_moment(axes, tau):
@@ -310,7 +317,7 @@ def push_off_shift(*, contact, phase, speed_error, p: BalanceParams):
 
 
 def swing_setpoints(*, theta_base, contact, swing_adduction, speed_error, hips: HipIndices, p: BalanceParams,
-                    ankles=None, push=(0.0, 0.0)):
+                    ankles=None, push=(0.0, 0.0), com_speed_error=None):
     """The set-points (rad) with the swing hips' foot placement: a leg out of contact
     (contact[i] = 0) has its hip flexion moved by sagittal_kv·speed_error (m/s,
     v_x - speed_target) and its adduction `lateral_weight` of the way to
@@ -320,7 +327,10 @@ def swing_setpoints(*, theta_base, contact, swing_adduction, speed_error, hips: 
     if ankles is not None:
         out[ankles] += push
     swing = 1.0 - np.asarray(contact, float)
-    out[hips.flexion] -= swing * np.clip(p.sagittal_kv * speed_error, -p.max_shift, p.max_shift)
+    fast = speed_error if com_speed_error is None else com_speed_error
+    beyond = np.sign(fast) * max(abs(fast) - p.step_deadband, 0.0)
+    step = p.step_kv * beyond - p.sagittal_kv * speed_error
+    out[hips.flexion] += swing * np.clip(step, -p.max_shift, p.max_shift)
     a = hips.adduction
     out[a] += swing * p.lateral_weight * (np.asarray(swing_adduction) - out[a])
     return out
@@ -523,7 +533,8 @@ class BalanceController(LeafSystem):
         speed_error = speed - p.speed_target + speed_integral
         push = push_off_shift(contact=contact, phase=phase, speed_error=speed_error, p=p)
         theta_ref = swing_setpoints(theta_base=theta_base, contact=contact, swing_adduction=swing_adduction,
-                                    speed_error=speed_error, hips=self._hips, p=p, ankles=self._ankles, push=push)
+                                    speed_error=speed_error, hips=self._hips, p=p, ankles=self._ankles, push=push,
+                                    com_speed_error=v_com[0] - p.speed_target)
         swing_moments = np.zeros((2, 3))
         if p.swing_compensation > 0 and contact.min() < 0.5:
             m_f, m_e = self._moments(theta_ref, stiffness)

@@ -20,6 +20,11 @@ update_period: 0.005  # s, the controller's sample time (the log's rate)
 # 1000-2000 with the push-off it slowed the walk until it walked backward).
 pitch_kp: 800.0
 pitch_kd: 450.0  # N·m·s/rad
+# N·m, the largest moment of the pitch servo's kp·e: the stance hip that holds the
+# trunk also drives the walk, and a trunk leaning back for long (a payload behind it,
+# uphill) must not brake the walk to a stop (without the limit both trials walked
+# backward and fell; at 25 N·m uphill still did).
+pitch_p_limit: 15.0
 pitch_ki: 0.0  # N·m/(rad·s); 0: off (the mean back-lean is the stance hip's push; taking it away stalls the walk)
 roll_kp: 0.0  # N·m/rad; 0: off (the stance leg pivots on one contact point and tips instead)
 roll_kd: 50.0  # N·m·s/rad
@@ -55,6 +60,11 @@ speed_integral_limit: 0.3  # m/s
 # rad per m/s: the cadence is the schedule's, so a walk faster than speed_target takes
 # a shorter step (the swing hip flexes less), the opposite of SIMBICON's c_v.
 sagittal_kv: 0.3
+# rad per m/s of the centre of mass's speed error beyond step_deadband: SIMBICON's c_v,
+# a longer step when fast, which catches a push (without it every forward push of
+# 20 N·s fell); the deadband keeps it out of the steady walk, which sagittal_kv holds.
+step_kv: 1.5
+step_deadband: 0.12  # m/s
 lateral_weight: 1.0  # 0..1, the swing hip adduction's share of the lateral placement
 # Laterally the feet land near one line under the centre of mass: every metre of step
 # width is a lateral sway that the HAT's 1000 N/m spring pays for.
