@@ -37,17 +37,31 @@ def joint_angles_figure(angles, path):
     fig.savefig(path, dpi=100)
 
 
-def hat_control_figure(log, cycles, path):
-    panels = ((3, "force x (N)"), (4, "force y (N)"), (0, "frontal-plane moment, about x (N·m)"),
+HAT_PANELS = ((3, "force x (N)"), (4, "force y (N)"), (0, "frontal-plane moment, about x (N·m)"),
               (1, "sagittal-plane moment, about y (N·m)"))
+
+
+def hat_control_figure(log, cycles, path):
+    hat_control_comparison_figure({"": (log, cycles)}, path)
+
+
+def hat_control_comparison_figure(runs, path):
+    """Figure 5 for one or more runs on the same axes: runs is {label: (log, cycles)}, each
+    run's cycles drawn in its own colour (Figure 5 itself when there is one, unlabelled)."""
     x = np.linspace(0, 100, 101)
     fig, axes = _subplots(4, 1, figsize=(6, 9), sharex=True)
-    for ax, (k, label) in zip(axes, panels):
-        for a, b in cycles:
-            ax.plot(x, gait_cycles.resample_cycle(log["hat_wrench"][:, k], a, b), color="tab:red", lw=0.6, alpha=0.5)
+    colors = ("tab:red", "tab:blue", "tab:green", "tab:purple")
+    for ax, (k, label) in zip(axes, HAT_PANELS):
+        for (name, (log, cycles)), color in zip(runs.items(), colors):
+            for i, (a, b) in enumerate(cycles):
+                ax.plot(x, gait_cycles.resample_cycle(log["hat_wrench"][:, k], a, b), color=color, lw=0.6, alpha=0.5,
+                        label=name if name and i == 0 else None)
         ax.axhline(0, color="k", lw=0.5)
         ax.set_ylabel(label, fontsize=8)
-    axes[0].set_title(f"HAT controller, {len(cycles)} cycles")
+    counts = ", ".join(f"{name + ': ' if name else ''}{len(cycles)} cycles" for name, (_, cycles) in runs.items())
+    axes[0].set_title(f"HAT controller, {counts}", fontsize=9)
+    if any(runs):
+        axes[0].legend(fontsize=8)
     axes[-1].set_xlabel("% gait cycle")
     fig.tight_layout()
     fig.savefig(path, dpi=100)

@@ -27,7 +27,7 @@ pitch_kd: 450.0  # N·m·s/rad
 pitch_p_limit: 15.0
 pitch_ki: 0.0  # N·m/(rad·s); 0: off (the mean back-lean is the stance hip's push; taking it away stalls the walk)
 roll_kp: 0.0  # N·m/rad; 0: off (the stance leg pivots on one contact point and tips instead)
-roll_kd: 50.0  # N·m·s/rad
+roll_kd: 120.0  # N·m·s/rad; at the 5 ms step, 30 s walks: HAT frontal moment 10.5, 10.0, 9.6, 9.0 N·m RMS at 50, 80, 120, 200
 roll_ki: 0.0  # N·m/(rad·s)
 yaw_kp: 0.0  # N·m/rad
 yaw_kd: 0.0  # N·m·s/rad
