@@ -20,8 +20,8 @@ from typing import List, Union
 import numpy as np
 
 from biped_drake.batch import run_jobs
-from biped_drake.config import ConfigError, Ground, Payload, Push, dump_scenario, load_scenario_text, overlay_yaml, \
-    read_text
+from biped_drake.config import (ConfigError, Ground, Payload, Push, dump_scenario, load_scenario_text, overlay_yaml,
+                                read_text, validate)
 
 DEFAULT_SUITE = Path(__file__).with_name("suite.yaml")
 GRAVITY = 9.81  # m/s²
@@ -54,8 +54,7 @@ def load_suite(path=None) -> Suite:
 
 
 def trial_scenario(scenario, trial: Trial, duration):
-    from biped_drake.config import validate
-
+    """`scenario` with the trial's disturbances added, for `duration` s, validated."""
     out = dc.replace(scenario, duration=duration, disturbances=[*scenario.disturbances, *trial.disturbances])
     try:
         validate(out)
@@ -94,7 +93,9 @@ def trial_row(name, metrics, log, mass_kg):
     g = metrics["gait"]
     s = g["summary"]
     distance = s["forward_progress_m"]
-    work = positive_work(log)
+    # A lean log (log.outputs without actuator_moment) has no work to report.
+    work = positive_work(log) if "actuator_moment" in log else None
+    moving = work is not None and distance > 0.1
     right, left = s["right_step_length_m"]["mean"], s["left_step_length_m"]["mean"]
     effort = s["hat_effort_rms"]
     return {
@@ -111,8 +112,8 @@ def trial_row(name, metrics, log, mass_kg):
                                                                  "force_y")},
         "hat_force_x_percent_bw": s["hat_force_rms_percent_body_weight"]["x"],
         "hat_force_y_percent_bw": s["hat_force_rms_percent_body_weight"]["y"],
-        "positive_work_J_per_m": work / distance if distance > 0.1 else None,
-        "cost_of_transport": work / (mass_kg * GRAVITY * distance) if distance > 0.1 else None,
+        "positive_work_J_per_m": work / distance if moving else None,
+        "cost_of_transport": work / (mass_kg * GRAVITY * distance) if moving else None,
         **{f"rms_to_normal_{k}_deg": v for k, v in s.get("rms_to_normal_deg", {}).items()},
     }
 
