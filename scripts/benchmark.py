@@ -10,6 +10,7 @@
   memory    the peak resident memory of a 600 s walk's process, with the full log and
             with log.outputs cut to what the gait metrics read;
   sweep     a sweep's process pool against serial runs;
+  gym       the Gymnasium environment's steps per second (zero action) against the simulator;
   profile   where the Python time of the full diagram goes.
 
 Wall time on a shared virtual machine varies by up to 2x between minutes, so every
@@ -43,7 +44,7 @@ from biped_drake.diagram import build_diagram, connect_joint_moments, initial_st
 from biped_drake.passive import PassiveJointMoments, PassiveParams
 from biped_drake.run import simulate
 
-SECTIONS = ("mujoco", "accuracy", "hydro", "cases", "memory", "sweep", "profile")
+SECTIONS = ("mujoco", "accuracy", "hydro", "cases", "memory", "sweep", "gym", "profile")
 
 
 def passive_only(scenario):
@@ -337,6 +338,11 @@ def main():
         print()
     if "sweep" in args.only:
         print(sweep_speedup(args.sweep_duration), "\n", flush=True)
+    if "gym" in args.only:
+        # The Gym layer's cost: its own script times the environment against the simulator.
+        script = Path(__file__).with_name("random_policy.py")
+        print(subprocess.run([sys.executable, str(script), "--benchmark"], capture_output=True, text=True,
+                             check=True).stdout, flush=True)
     if "profile" in args.only:
         profile = cProfile.Profile()
         realtime_factors(full, base, min(args.duration, 3.0), profile)
