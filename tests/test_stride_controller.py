@@ -58,18 +58,52 @@ def test_pi_update_leaves_a_saturated_level_at_once():
     assert level == pytest.approx(220.0) and summed == pytest.approx(0.0)
 
 
+def _delay_plant(d, *, target=1.45, ki=stride.StrideParams().ki, minmod=True):
+    """The module docstring's plant, s_{k+1} = s_ol + g·(level_k − 165) + d_k, under the
+    law with kp = 0 (the default ki): the errors e_k, one per cycle of d (m)."""
+    g, params = stride.STRIDE_PER_LEVEL, stride.StrideParams()
+    level_ff = stride.feedforward_level(target, params)
+    level, summed, last, errors = level_ff, 0.0, 0.0, []
+    for dk in d:
+        e = target - (stride.OPEN_LOOP_STRIDE + g * (level - stride.OPEN_LOOP_LEVEL) + dk)
+        errors.append(e)
+        taken = stride.law_error(e, last, split=False) if minmod else e
+        level, summed = stride.pi_update(level_ff=level_ff, error=taken, integral=summed, kp=0.0, ki=ki,
+                                         level_range=(95.0, 225.0))
+        last = e
+    return np.array(errors)
+
+
 def test_the_loop_on_a_one_cycle_delay_plant():
-    """The module docstring's plant, s_{k+1} = s_ol + g·(level_k − 165) + d, with a model
-    error d = −0.1 m: with kp = 0 the error shrinks by 1 − g·ki each cycle."""
-    g, ki, target = stride.STRIDE_PER_LEVEL, 100.0, 1.45
-    params = stride.StrideParams()
-    level, summed, errors = stride.feedforward_level(target, params), 0.0, []
-    for _ in range(6):
-        s = stride.OPEN_LOOP_STRIDE + g * (level - stride.OPEN_LOOP_LEVEL) - 0.1
-        errors.append(target - s)
-        level, summed = stride.pi_update(level_ff=stride.feedforward_level(target, params), error=target - s,
-                                         integral=summed, kp=0.0, ki=ki, level_range=(95.0, 225.0))
-    np.testing.assert_allclose(errors, 0.1 * (1 - g * ki) ** np.arange(6), rtol=1e-9)
+    """A model error d = −0.1 m: minmod passes nothing in the first cycle (no error before
+    it), then the error shrinks by 1 − g·ki each cycle, as the law without it did from the
+    first."""
+    b = stride.STRIDE_PER_LEVEL * stride.StrideParams().ki
+    np.testing.assert_allclose(_delay_plant([-0.1] * 7), 0.1 * np.r_[1.0, (1 - b) ** np.arange(6)], rtol=1e-9)
+    np.testing.assert_allclose(_delay_plant([-0.1] * 6, minmod=False), 0.1 * (1 - b) ** np.arange(6), rtol=1e-9)
+
+
+def test_a_one_cycle_push_is_not_summed():
+    """A push's cycle 0.5 m short of 1.20 m, then none: the law without minmod comes back
+    with an error of −b·0.5 m (an overshoot: 210 N·m) and decays by 1 − b; with it nothing
+    is summed."""
+    b = stride.STRIDE_PER_LEVEL * stride.StrideParams().ki
+    d = [0.0, -0.5, 0.0, 0.0, 0.0]
+    np.testing.assert_allclose(_delay_plant(d, target=1.20), [0.0, 0.5, 0.0, 0.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(_delay_plant(d, target=1.20, minmod=False),
+                               [0.0, 0.5, -0.5 * b, -0.5 * b * (1 - b), -0.5 * b * (1 - b) ** 2], atol=1e-12)
+
+
+@pytest.mark.parametrize("error, last, split, taken", [
+    (0.1, 0.0, False, 0.0),     # a first far cycle: nothing before it to confirm it
+    (0.1, 0.3, False, 0.1),     # the same sign: the smaller, here this one
+    (0.3, 0.1, False, 0.1),     # ... here the last one
+    (-0.04, -0.02, False, -0.02),
+    (0.1, -0.05, False, 0.0),   # signs differ: nothing
+    (0.1, 0.3, True, 0.0),      # a split cycle: nothing
+])
+def test_law_error_by_hand(error, last, split, taken):
+    assert stride.law_error(error, last, split=split) == pytest.approx(taken)
 
 
 def test_feedforward_level_is_the_sweeps_line():
@@ -102,6 +136,31 @@ def test_a_cycle_split_by_a_miscounted_strike_is_summed():
     # A long piece over too short a time is carried too.
     assert stride.complete_cycle(carried_stride=0.0, carried_time=0.0, stride=0.9, cycle_time=0.6,
                                  params=params) == (None, 0.9, 0.6)
+    # A toe scuff 0.015 m back is a piece like any other.
+    assert stride.complete_cycle(carried_stride=0.0, carried_time=0.0, stride=-0.015, cycle_time=0.14,
+                                 params=params) == (None, -0.015, 0.14)
+    # A step 0.55 m back (walking backward) is none: the carry starts again.
+    assert stride.complete_cycle(carried_stride=0.45, carried_time=2.0, stride=-0.55, cycle_time=1.2,
+                                 params=params) == (None, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("level, piece, piece_time, expected", [
+    (134.0, 0.31, 1.34, 165.0),   # a cycle's time for 0.31 m: slowed down, at least 165 N·m
+    (199.0, 0.33, 1.08, 199.0),   # ... already above it
+    (134.0, -0.015, 0.14, 134.0),  # a scuff soon after the strike: the level as it was
+    (134.0, 0.1, 0.56, 134.0),
+    (134.0, -0.55, 1.2, 225.0),   # a step backward: the top of the range
+    (134.0, -0.15, 1.2, 165.0),   # 0.15 m back is not (backward_stride 0.2 m), but slow
+])
+def test_split_level_by_hand(level, piece, piece_time, expected):
+    assert stride.split_level(level, piece, piece_time, stride.StrideParams()) == pytest.approx(expected)
+
+
+def test_split_level_within_the_range():
+    params = stride.stride_params(level_range=[100.0, 160.0], recovery_level=165.0)
+    assert stride.split_level(134.0, 0.3, 1.3, params) == 160.0
+    assert stride.split_level(134.0, -0.5, 1.3, params) == 160.0
+    assert stride.split_level(134.0, 0.3, 1.3, stride.stride_params(recovery_level=0.0)) == 134.0
 
 
 def test_push_entries_by_name(scenario):
@@ -219,9 +278,9 @@ def test_output_is_the_feedforward_except_in_the_push_block(plant, scenario):
 
 
 def test_the_level_changes_at_a_right_strike_only(plant, scenario):
-    system, simulator, context, _ = _controller(plant, scenario, targets=[[0.0, 1.20], [3.0, 1.45]], kp=20.0,
+    system, simulator, context, _ = _controller(plant, scenario, targets=[[0.0, 1.20], [4.0, 1.45]], kp=20.0,
                                                 ki=100.0)
-    params = stride.stride_params(targets=[[0.0, 1.20], [3.0, 1.45]])
+    params = stride.stride_params(targets=[[0.0, 1.20], [4.0, 1.45]])
     level = system.GetOutputPort("push_level")
     level0 = stride.feedforward_level(1.20, params)
     # The estimator's first strike has no stride: nothing to correct.
@@ -232,20 +291,37 @@ def test_the_level_changes_at_a_right_strike_only(plant, scenario):
     system.GetInputPort("heel_strikes").FixValue(context, [1.0, 5.0])
     simulator.AdvanceTo(1.0)
     assert level.Eval(context)[0] == pytest.approx(level0)
-    # A right strike with a 1.10 m stride against 1.20 m: e = 0.1, level = ff + 20·0.1 + 100·0.1.
+    # A right strike with a 1.10 m stride against 1.20 m: e = 0.1, but no error before it
+    # (minmod): the level stays.
     _fix_strike(system, context, 2.0, 1.10, PERIOD)
     simulator.AdvanceTo(1.5)
-    assert level.Eval(context)[0] == pytest.approx(level0 + 12.0)
-    # A strike that splits a cycle (0.2 m in 1.08 s): the level holds.
-    _fix_strike(system, context, 3.0, 0.2, 1.08)
+    assert level.Eval(context)[0] == pytest.approx(level0)
+    # Then 1.12 m: e = 0.08, minmod(0.08, 0.1) = 0.08; level = ff + 20·0.08 + 100·0.08.
+    _fix_strike(system, context, 3.0, 1.12, PERIOD)
     simulator.AdvanceTo(2.0)
-    assert level.Eval(context)[0] == pytest.approx(level0 + 12.0)
-    # The rest of that cycle, after the target became 1.45 m: the 1.21 m stride answered
-    # 1.20 m (e = −0.01, Σe = 0.09), and the feed-forward is 1.45 m's.
-    simulator.AdvanceTo(3.2)
-    _fix_strike(system, context, 4.0, 1.01, 0.77)
-    simulator.AdvanceTo(3.5)
-    assert level.Eval(context)[0] == pytest.approx(stride.feedforward_level(1.45, params) - 0.2 + 9.0)
+    assert level.Eval(context)[0] == pytest.approx(level0 + 9.6)
+    # A scuff, 0.02 m in 0.15 s: a piece of a cycle, the level holds.
+    _fix_strike(system, context, 4.0, 0.02, 0.15)
+    simulator.AdvanceTo(2.5)
+    assert level.Eval(context)[0] == pytest.approx(level0 + 9.6)
+    # Another piece, 0.2 m more over 1.1 s: the walker slowed down, the level at least 165.
+    _fix_strike(system, context, 5.0, 0.2, 1.1)
+    simulator.AdvanceTo(3.0)
+    assert level.Eval(context)[0] == pytest.approx(165.0)
+    # The rest of that cycle, after the target became 1.45 m: 0.22 + 0.99 = 1.21 m, a split
+    # cycle, summed not at all (Σe stays 0.08); the feed-forward is 1.45 m's.
+    simulator.AdvanceTo(4.2)
+    _fix_strike(system, context, 6.0, 0.99, 0.77)
+    simulator.AdvanceTo(4.5)
+    assert level.Eval(context)[0] == pytest.approx(stride.feedforward_level(1.45, params) + 8.0)
+    # The next cycle 1.40 m: e = 0.05 against a last error counted 0 (split): nothing summed.
+    _fix_strike(system, context, 7.0, 1.40, PERIOD)
+    simulator.AdvanceTo(5.0)
+    assert level.Eval(context)[0] == pytest.approx(stride.feedforward_level(1.45, params) + 8.0)
+    # A step 0.55 m back: the top of the range.
+    _fix_strike(system, context, 8.0, -0.55, 1.2)
+    simulator.AdvanceTo(5.5)
+    assert level.Eval(context)[0] == pytest.approx(225.0)
 
 
 # Params.
@@ -265,6 +341,8 @@ def test_the_level_changes_at_a_right_strike_only(plant, scenario):
     ({"level_range": [-10.0, 200.0]}, r"controller.params.level_range must be \[lo, hi\] N·m with 0 <= lo < hi"),
     ({"level_range": [200.0, 100.0]}, "controller.params.level_range"),
     ({"level_range": [100.0]}, "controller.params.level_range"),
+    ({"recovery_level": -1.0}, "controller.params.recovery_level must be a finite number >= 0"),
+    ({"backward_stride": math.inf}, "controller.params.backward_stride must be a finite number >= 0"),
     ({"kq": 1.0}, "controller.params.kq: not a stride controller param; known: targets, kp, ki"),
 ])
 def test_bad_params_are_one_line_errors(params, needle):

@@ -12,44 +12,69 @@ sets one level for both legs' push blocks:
 
     level_ff(r) = level_0 + (r − stride_0) / slope        the sweep's line (feed-forward)
     e_k         = r_{k−1} − s_k                           m: s_k answers the level set for r_{k−1}
-    Σ_k         = Σ_{k−1} + e_k                           summed only up to a level limit
-    level_k     = clip(level_ff(r_k) + kp·e_k + ki·Σ_k, lo, hi)
+    ê_k         = minmod(e_k, e_{k−1}), 0 for a split cycle   `law_error`
+    Σ_k         = Σ_{k−1} + ê_k                           summed only up to a level limit
+    level_k     = clip(level_ff(r_k) + kp·ê_k + ki·Σ_k, lo, hi)
 
-`pi_update` is that step. The level acts on the right push at 33-50 % and the left push
-at 83-100 % of the cycle that the strike begins, and the stride that the next right strike
-ends is the first to show it. To the PI law the walker is then a one-cycle delay with the
-sweep's gain g = slope, s_{k+1} ≈ s_ol + g·(level_k − level_0) + d_k, and the loop's
-characteristic polynomial is z² + (a + b − 1)·z − a with a = g·kp, b = g·ki:
+`pi_update` is the last two lines; minmod(a, b) is the smaller of a and b if they have the
+same sign, else 0. The level acts on the right push at 33-50 % and the left push at
+83-100 % of the cycle that the strike begins, and the stride that the next right strike
+ends is the first to show it. To the law the walker is then a one-cycle delay with the
+sweep's gain g = slope, s_{k+1} ≈ s_ol + g·(level_k − level_0) + d_k, and with ê = e the
+loop's characteristic polynomial is z² + (a + b − 1)·z − a with a = g·kp, b = g·ki:
 
 - kp = 0 puts the roots at 0 and 1 − b: a model error (the feed-forward line's, or a
-  persistent disturbance's, such as a payload) shrinks by 1 − b per cycle, and b = 1 is
-  deadbeat. Any kp > 0 adds a root at negative z (an alternation from cycle to cycle) and
-  moves the other one toward 1, so on this plant it only slows the loop.
-- A push is a one-cycle d: the walker recovers from it by itself (measured open loop:
-  after pushes of 150 N forward, 150 N back and 250 N sideways on the pelvis, every stride
-  was within 1.3 % of those before the push), and the loop turns it into an error of b·d
-  in the next cycle, decaying by 1 − b. The largest push-cycle error
-  measured was 7 % of the stride, so b <= 0.4 keeps the cycle after a push within ±3 %.
+  persistent disturbance's, such as a payload or a slope) shrinks by 1 − b per cycle, and
+  b = 1 is deadbeat. Any kp > 0 adds a root at negative z (an alternation from cycle to
+  cycle) and moves the other one toward 1, so on this plant it only slows the loop.
+- minmod passes a persistent error from its second cycle on, and while it shrinks (e_k
+  smaller than e_{k−1}, same sign) it passes e_k in full: a model error waits one cycle,
+  then shrinks by 1 − b as above.
+- A push is not a model error. The walker recovers from one by itself, and whatever the
+  level: after 45 N·s backward at 50 % of a cycle the open-loop walk took pieces of 0.56
+  and 0.05 m, then 0.92 m, then its 1.35 m strides; with the level at 202 N·m instead of
+  165 the third was the same 0.94 m. The law without minmod summed those errors (0.68 m,
+  0.26 m: the level went to 225 N·m), the next strides overshot to 1.59 m, and 9 cycles
+  passed before one was back within ±3 % of 1.20 m. With minmod a single far cycle (a push
+  that splits no cycle: 0.65 m against 1.20 m after 60 N·s back at 10 %) is summed not at
+  all; a split cycle is summed not at all and counts as 0 for the next one's minmod.
 
-The defaults (`StrideParams`) are kp = 0 and ki = 100 N·m/m (b = 0.39): a model error of
-10 % is within 3 % after 3 cycles, and the stride's own cycle-to-cycle scatter passes
-through 2/(2 − b) = 1.24× in variance. The feed-forward line alone is within 1 % of
-every default target on the shipped scenario, so there the loop trims; with a 10 kg
-backpack the line misses by 2.5-7 %, and the loop closes that gap. The README gives the
-measured tracking. kp stays in the law for patterns whose stride carries over from cycle
-to cycle (a plant pole that a PI zero cancels).
+The defaults (`StrideParams`) are kp = 0 and ki = 150 N·m/m (b = 0.59): a model error of
+10 % is passed from its second cycle and within 3 % at its fourth. Without minmod the law
+had b <= 0.4, to keep the cycle after a push within ±3 % (b times the push cycle's error
+comes back); minmod sums no one-cycle error, and b stays below 1 (no alternation, which
+minmod would stop summing) for a local slope up to 1.7 times the line's (the sweep's
+ranged 0.0030-0.0047 m/(N·m)). The feed-forward line alone is within 1 % of every default
+target on the shipped scenario, so there the loop trims; with a 10 kg backpack the line
+misses by 2.5-7 %, and the loop closes that gap. The README gives the measured tracking.
+kp stays in the law for patterns whose stride carries over from cycle to cycle (a plant
+pole that a PI zero cancels).
 
 The output is the feed-forward activation (`feedforward_activation`, the schedule's) with
 the push block's level replaced by the controller's, in that block only: everything else
 passes through unchanged.
 
-Guards: a strike is counted from the GaitPhaseEstimator's `heel_strikes` rising, and the
-estimator counts strikes by force thresholds, so a toe scuff or a foot that lifts and
+Split cycles: a strike is counted from the GaitPhaseEstimator's `heel_strikes` rising, and
+the estimator counts strikes by force thresholds, so a toe scuff or a foot that lifts and
 touches again just after toe-off counts as one (a step of the level from 135 to 199 N·m
-did the latter twice). A measured stride shorter than `min_stride` (0.5 m) or a cycle
-shorter than `min_cycle_time` (1 s) is not a cycle: it is carried to the next strike and
-summed with it (`complete_cycle`); a strike that completes no cycle leaves the level as it
-is. The estimator's first strike has no stride before it and leaves the level as it is too.
+did the latter), and a large push makes the feet take short pieces of steps. A measured
+stride shorter than `min_stride` (0.5 m) or a cycle shorter than `min_cycle_time` (1 s) is
+not a cycle: it is carried to the next strike and summed with it (`complete_cycle`), and
+the strike that completes no cycle sets the level by `split_level`:
+
+- a piece that took a cycle's time for less than a stride (the walker slowed down) raises
+  the level to at least `recovery_level` (165 N·m, the open-loop level) until the cycle
+  completes. After 60 N·s backward at 50 % of a cycle, the level over those pieces decided
+  whether the walker walked on forward or took up a stable backward walk (−0.6 m strides,
+  at the schedule's period): at 110, 134 (the line's for 1.20 m) or 150 N·m it walked
+  backward, at 165, 199 or 225 N·m forward. A piece soon after a strike (a scuff) leaves
+  the level as it is.
+- a piece more than `backward_stride` (0.2 m) back is a step backward: the level goes to
+  the top of the range, and the carry starts again. Walking backward at 134 N·m after
+  that push, the walker took up forward walking again within 3 strikes at 225 N·m, and
+  not at 95 N·m.
+
+The estimator's first strike has no stride before it and leaves the level as it is.
 """
 
 import dataclasses
@@ -86,13 +111,15 @@ class StrideParams:
 
     targets: tuple = DEFAULT_TARGETS  # ((time s, stride m), ...): each target holds from its time on
     kp: float = 0.0  # N·m per m of the last cycle's error (0: see the module docstring)
-    ki: float = 100.0  # N·m per m of summed error (per cycle): slope·ki = 0.39
+    ki: float = 150.0  # N·m per m of summed error (per cycle): slope·ki = 0.59
     level_range: tuple = WALKABLE_LEVELS  # N·m, (lo, hi): the level is clipped to it
     open_loop_level: float = OPEN_LOOP_LEVEL  # N·m: level_0 of the feed-forward line
     open_loop_stride: float = OPEN_LOOP_STRIDE  # m: stride_0, the stride at level_0
     stride_per_level: float = STRIDE_PER_LEVEL  # m/(N·m): slope
     min_stride: float = 0.5  # m: a shorter one is a piece of a cycle split by a miscounted strike
     min_cycle_time: float = 1.0  # s: likewise
+    recovery_level: float = OPEN_LOOP_LEVEL  # N·m: the least level while a cycle is split (0: none)
+    backward_stride: float = 0.2  # m: a piece back by more is a step backward (`split_level`)
 
 
 def _number(value):
@@ -106,7 +133,7 @@ def stride_params(**params) -> StrideParams:
         if name not in known:
             raise ConfigError(f"controller.params.{name}: not a stride controller param; known: {', '.join(known)}")
     for name in ("kp", "ki", "open_loop_level", "stride_per_level", "open_loop_stride", "min_stride",
-                 "min_cycle_time"):
+                 "min_cycle_time", "recovery_level", "backward_stride"):
         if name in params and not (_number(params[name]) and params[name] >= 0):
             raise ConfigError(f"controller.params.{name} must be a finite number >= 0, got {params[name]!r}")
     for name in ("stride_per_level", "open_loop_stride"):
@@ -146,6 +173,23 @@ def feedforward_level(target, params: StrideParams):
     return params.open_loop_level + (target - params.open_loop_stride) / params.stride_per_level
 
 
+def law_error(error, last, *, split):
+    """The error (m) that the law takes from a cycle's `error` = target − stride (m), given
+    the cycle's before it, `last` (m; 0 if that one was split): none from a `split` cycle
+    (one summed from pieces, `complete_cycle`); else the smaller of `error` and `last` if
+    they have the same sign, and none if not.
+
+    A push, a stumble or a step of the level that makes a foot touch again splits a cycle,
+    and its stride answers that, not the level. A push that splits none still leaves a
+    cycle far off (0.65 m against 1.20 m after 60 N·s back at 10 % of the cycle) from which
+    the walker recovers by itself: with one cycle's error alone nothing is summed. An error
+    that persists is summed from its second cycle on, and while it shrinks, in full.
+    """
+    if split or error * last <= 0:
+        return 0.0
+    return error if abs(error) <= abs(last) else last
+
+
 def pi_update(*, level_ff, error, integral, kp, ki, level_range):
     """One cycle of the PI law: (level N·m, new Σe m) from the feed-forward level (N·m),
     this cycle's error e = target − stride (m) and the sum Σe before it (m).
@@ -174,11 +218,30 @@ def complete_cycle(*, carried_stride, carried_time, stride, cycle_time, params: 
     in two. The pieces are carried and summed (the estimator's strides telescope: each is
     the ankle's travel since the strike before) until they add up to at least `min_stride`
     and `min_cycle_time`; that sum is the cycle's stride, and the carry starts again at 0.
+    A stride more than `backward_stride` back (a step backward: the walker walks
+    backward) is no piece of a cycle forward: it completes none, and the carry starts again.
     """
+    if stride < -params.backward_stride:
+        return None, 0.0, 0.0
     carried_stride, carried_time = carried_stride + stride, carried_time + cycle_time
     if carried_stride >= params.min_stride and carried_time >= params.min_cycle_time:
         return carried_stride, 0.0, 0.0
     return None, carried_stride, carried_time
+
+
+def split_level(level, stride, cycle_time, params: StrideParams):
+    """The level (N·m) after a right strike that completes no cycle, from the level before
+    it (N·m) and the piece's stride (m) and time (s): the top of the level range after a
+    step backward (more than `backward_stride` back); at least `recovery_level` after a
+    piece that took a cycle's time (`min_cycle_time`) for less than a stride (`min_stride`),
+    a walker slowed down; else (a foot that touched again soon after its strike) the level
+    before. Within the level range."""
+    lo, hi = params.level_range
+    if stride < -params.backward_stride:
+        return hi
+    if cycle_time >= params.min_cycle_time:
+        level = max(level, params.recovery_level)
+    return min(max(level, lo), hi)
 
 
 def push_indices(joint_names):
@@ -334,7 +397,7 @@ class StrideController(LeafSystem):
     by the controller's, during that block only; ``push_level``, 1, N·m: the level.
 
     State (discrete): the level (N·m), the target it was set for (m), the sum of errors (m),
-    the right strikes seen, the
+    the last cycle's error (m, 0 if it was split; `law_error`), the right strikes seen, the
     stride (m) and time (s) carried from a split cycle (`complete_cycle`), and whether each
     leg's push block is on. The inputs are sampled every `update_period` s (the
     estimator's period); a right strike count above the one seen is a new strike, and the
@@ -369,6 +432,7 @@ class StrideController(LeafSystem):
         self._level = self.DeclareDiscreteState([level0])
         self._aim = self.DeclareDiscreteState([target0])  # m: the target the level was set for
         self._integral = self.DeclareDiscreteState([0.0])
+        self._last = self.DeclareDiscreteState([0.0])  # m: the last cycle's error, 0 if it was split
         self._seen = self.DeclareDiscreteState([0.0])
         self._carried = self.DeclareDiscreteState([0.0, 0.0])  # m, s: the pieces of a split cycle
         self._active = self.DeclareDiscreteState(rows[0].astype(float))
@@ -403,22 +467,27 @@ class StrideController(LeafSystem):
         if strikes < 2:  # the estimator's first strike has no stride before it
             return EventStatus.Succeeded()
         carried = context.get_discrete_state(self._carried).get_value()
+        piece, piece_time = self._stride.Eval(context)[0], self._cycle.Eval(context)[0]
         stride, *carry = complete_cycle(carried_stride=carried[0], carried_time=carried[1],
-                                        stride=self._stride.Eval(context)[0], cycle_time=self._cycle.Eval(context)[0],
-                                        params=p)
+                                        stride=piece, cycle_time=piece_time, params=p)
         discrete_state.set_value(self._carried, carry)
-        if stride is None:  # a piece of a cycle: the level holds
+        if stride is None:  # a piece of a cycle: the level at least the recovery level, or the top
+            level = context.get_discrete_state(self._level).get_value()[0]
+            discrete_state.set_value(self._level, [split_level(level, piece, piece_time, p)])
             return EventStatus.Succeeded()
         # The stride just ended answers the level set for the target of its start: a change
         # of target is not an error of that stride, only a new feed-forward.
         aim = context.get_discrete_state(self._aim).get_value()[0]
         target = target_at(context.get_time(), p.targets)
+        split, error = carried[1] > 0, aim - stride
         level, integral = pi_update(
-            level_ff=feedforward_level(target, p), error=aim - stride,
+            level_ff=feedforward_level(target, p),
+            error=law_error(error, context.get_discrete_state(self._last).get_value()[0], split=split),
             integral=context.get_discrete_state(self._integral).get_value()[0],
             kp=p.kp, ki=p.ki, level_range=p.level_range)
         discrete_state.set_value(self._level, [level])
         discrete_state.set_value(self._integral, [integral])
+        discrete_state.set_value(self._last, [0.0 if split else error])
         discrete_state.set_value(self._aim, [target])
         return EventStatus.Succeeded()
 
