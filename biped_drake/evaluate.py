@@ -70,11 +70,14 @@ def positive_work(log):
 
 
 RECOVERY_BAND = 0.03  # a stride within ±3 % of the walk's own before the push has recovered
+RECOVERY_REFERENCE_CYCLES = 2  # the walk's own stride: the mean of the last cycles before the push
 
 
 def recovery_cycles(log, gait, band=RECOVERY_BAND):
     """Complete cycles after a push's start until a stride within ±band of the mean stride
-    of the cycles that ended before it (None: no push, no stride before it, or none back)."""
+    of the last RECOVERY_REFERENCE_CYCLES cycles that ended before it (the last ones: a
+    controller may still be settling earlier). None: no push, no stride before it, or
+    none back."""
     if "push_force" not in log or not np.any(log["push_force"]):
         return None
     t = log["t"]
@@ -84,7 +87,7 @@ def recovery_cycles(log, gait, band=RECOVERY_BAND):
     before, after = strides[ends < start], strides[ends >= start]
     if not len(before):
         return None
-    back = np.flatnonzero(np.abs(after / before.mean() - 1.0) <= band)
+    back = np.flatnonzero(np.abs(after / before[-RECOVERY_REFERENCE_CYCLES:].mean() - 1.0) <= band)
     return int(back[0]) + 1 if len(back) else None
 
 

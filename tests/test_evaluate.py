@@ -66,7 +66,8 @@ def test_recovery_cycles_by_hand():
     push = np.zeros((len(t), 3))
     push[8] = [100.0, 0.0, 0.0]  # at 4 s
     ends = [2, 4, 6, 8, 10, 12, 14]  # cycle ends at 1, 2, 3 (before) and 4, 5, 6, 7 s (from the push on)
-    gait = {"cycles": [[e - 2, e] for e in ends], "stride_length_m": [1.0, 1.02, 0.98, 0.8, 0.9, 1.01, 1.0]}
+    # The first cycle (1.3 m) is still settling: the reference is the last two, 1.0 m.
+    gait = {"cycles": [[e - 2, e] for e in ends], "stride_length_m": [1.3, 1.02, 0.98, 0.8, 0.9, 1.01, 1.0]}
     assert evaluate.recovery_cycles({"t": t, "push_force": push}, gait) == 3  # 1.01 is within 3 % of 1.0
     assert evaluate.recovery_cycles({"t": t, "push_force": np.zeros((len(t), 3))}, gait) is None
     never = dict(gait, stride_length_m=[1.0, 1.0, 1.0, 0.5, 0.5, 0.5, 0.5])
