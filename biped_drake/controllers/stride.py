@@ -33,7 +33,7 @@ loop's characteristic polynomial is z² + (a + b − 1)·z − a with a = g·kp,
 - A push is not a model error. The walker recovers from one by itself, and whatever the
   level: after 45 N·s backward at 50 % of a cycle the open-loop walk took pieces of 0.56
   and 0.05 m, then 0.92 m, then its 1.35 m strides; with the level at 202 N·m instead of
-  165 the third was the same 0.94 m. The law without minmod summed those errors (0.68 m,
+  165 the third was about the same, 0.94 m. The law without minmod summed those errors (0.68 m,
   0.26 m: the level went to 225 N·m), the next strides overshot to 1.59 m, and 9 cycles
   passed before one was back within ±3 % of 1.20 m. With minmod a single far cycle (a push
   that splits no cycle: 0.65 m against 1.20 m after 60 N·s back at 10 %) is summed not at
@@ -71,7 +71,7 @@ the strike that completes no cycle sets the level by `split_level`:
   the level as it is.
 - a piece more than `backward_stride` (0.2 m) back is a step backward: the level goes to
   the top of the range, and the carry starts again. Walking backward at 134 N·m after
-  that push, the walker took up forward walking again within 3 strikes at 225 N·m, and
+  that push, the walker took up forward walking again within four strikes at 225 N·m, and
   not at 95 N·m.
 
 The estimator's first strike has no stride before it and leaves the level as it is.
@@ -110,7 +110,7 @@ class StrideParams:
     """The controller's parameters: `controller.params` in a scenario."""
 
     targets: tuple = DEFAULT_TARGETS  # ((time s, stride m), ...): each target holds from its time on
-    kp: float = 0.0  # N·m per m of the last cycle's error (0: see the module docstring)
+    kp: float = 0.0  # N·m per m of the error the law takes, ê (0: see the module docstring)
     ki: float = 150.0  # N·m per m of summed error (per cycle): slope·ki = 0.59
     level_range: tuple = WALKABLE_LEVELS  # N·m, (lo, hi): the level is clipped to it
     open_loop_level: float = OPEN_LOOP_LEVEL  # N·m: level_0 of the feed-forward line
@@ -118,7 +118,7 @@ class StrideParams:
     stride_per_level: float = STRIDE_PER_LEVEL  # m/(N·m): slope
     min_stride: float = 0.5  # m: a shorter one is a piece of a cycle split by a miscounted strike
     min_cycle_time: float = 1.0  # s: likewise
-    recovery_level: float = OPEN_LOOP_LEVEL  # N·m: the least level while a cycle is split (0: none)
+    recovery_level: float = OPEN_LOOP_LEVEL  # N·m: the least level over a slowed split cycle (0: none)
     backward_stride: float = 0.2  # m: a piece back by more is a step backward (`split_level`)
 
 
