@@ -30,7 +30,7 @@ from biped_drake.activation import ActivationSchedule, block_table
 from biped_drake.actuators import ActuatorParams, StiffnessFromMomentActuator
 from biped_drake.config import LOG_OUTPUTS, ConfigError, Scenario
 from biped_drake.contact import FootContactForces, add_ground_and_contact
-from biped_drake.disturbances import add_disturbances, add_payloads, ground_pose, scenario_ground
+from biped_drake.disturbances import add_disturbances, add_payloads, ground_axes, scenario_ground
 from biped_drake.gait_phase import GaitPhaseEstimator
 from biped_drake.hat_control import HatPdController
 from biped_drake.passive import MeanPassiveInverse, PassiveJointMoments, PassiveParams
@@ -95,7 +95,7 @@ def initial_state(plant, scenario: Scenario):
         plant.GetJointByName(name).set_angle(context, angle)
     pelvis = plant.GetBodyByName("pelvis")
     plant.SetFreeBodyPose(context, pelvis, RigidTransform())
-    R_WG = ground_pose(scenario_ground(scenario)).rotation().matrix()  # the plane passes through the origin
+    R_WG = ground_axes(scenario)  # the plane passes through the origin
     up = R_WG[:, 2]
     lowest = min(
         up @ model.ellipsoid_lowest_point(plant.GetBodyByName(foot).EvalPoseInWorld(context) @ X_FG, axes, up)

@@ -81,6 +81,12 @@ def ground_pose(ground: Ground) -> RigidTransform:
     return RigidTransform(RollPitchYaw(np.radians([-ground.roll_deg, -ground.pitch_deg, 0.0])).ToRotationMatrix())
 
 
+def ground_axes(scenario) -> np.ndarray:
+    """R_WG of the scenario's ground: its columns are the slope's forward direction, its
+    cross direction and the ground normal, in world."""
+    return ground_pose(scenario_ground(scenario)).rotation().matrix()
+
+
 # ---------------------------------------------------------------- pushes
 
 

@@ -16,7 +16,7 @@ from pydrake.systems.framework import EventStatus
 from biped_drake import gait_metrics
 from biped_drake.diagram import build_diagram
 from biped_drake.config import Push, Scenario
-from biped_drake.disturbances import draw_push_arrows, ground_pose, push_arrows, scenario_ground
+from biped_drake.disturbances import draw_push_arrows, ground_axes, push_arrows
 from biped_drake.replay import follow_walker
 
 
@@ -32,7 +32,7 @@ def _fall_monitor(w, scenario, fall):
     """A Simulator monitor that ends the run when the body falls, recording when."""
     plant = w.plant
     pelvis, hat = plant.GetBodyByName("pelvis"), plant.GetBodyByName("hat")
-    up = ground_pose(scenario_ground(scenario)).rotation().matrix()[:, 2]  # heights above the ground plane
+    up = ground_axes(scenario)[:, 2]  # heights above the ground plane
     start = pelvis.floating_positions_start() + 4  # after the quaternion
     min_height = scenario.fall.pelvis_height_fraction * (up @ w.initial_state[start:start + 3])
     cos_max_tilt = np.cos(np.radians(scenario.fall.max_hat_tilt))

@@ -25,7 +25,7 @@ from pydrake.math import RollPitchYaw
 from pydrake.systems.framework import LeafSystem
 
 from biped_drake import model
-from biped_drake.disturbances import ground_pose, scenario_ground
+from biped_drake.disturbances import ground_axes
 
 _BODY_NAMES = ("pelvis_height", "pelvis_roll", "pelvis_pitch", "pelvis_yaw", "pelvis_wx", "pelvis_wy", "pelvis_wz",
                "com_vx", "com_vy", "com_vz")
@@ -135,7 +135,7 @@ class WalkerObservation(LeafSystem):
         # A scratch plant context, overwritten from the input at every evaluation.
         self._plant_context = plant.CreateDefaultContext()
         self._pelvis = plant.GetBodyByName("pelvis")
-        self._up = ground_pose(scenario_ground(scenario)).rotation().matrix()[:, 2]
+        self._up = ground_axes(scenario)[:, 2]
         self._period = scenario.actuation.period
         names = observation_names(plant)
         # Where each joint entry and the pelvis's angular velocity sit in [q; v], by name.
