@@ -9,7 +9,8 @@
   cases     the plant with passive joints alone, and the full diagram, at the default step;
   memory    the peak resident memory of a 600 s walk's process, with the full log and
             with log.outputs cut to what the gait metrics read;
-  sweep     a sweep's process pool against serial runs;
+  sweep     a sweep on a pool of one forked worker per core against the same sweep run
+            serially, both through batch.open_executor;
   gym       the Gymnasium environment's steps per second (zero action) against the simulator;
   profile   where the Python time of the full diagram goes.
 
@@ -241,24 +242,29 @@ def walk_peak_memory(duration, text=""):
     return int(run.stdout.split()[-1]) / 1024  # kB
 
 
-def sweep_speedup(duration):
-    """Wall time of a sweep of one level per core, serial against a process pool."""
-    from concurrent.futures import ProcessPoolExecutor
-
-    from biped_drake import sweep
+def sweep_speedup(duration, repeats):
+    """Wall time of a sweep of two levels per core, serial against a pool of one worker per
+    core, both through `batch.open_executor` (forked workers, as `sweep` uses them). The
+    rounds alternate serial and pool, so a drift of the machine falls on both alike."""
+    from biped_drake import batch, sweep
 
     workers = os.cpu_count() or 1
-    levels = [150.0 + 10.0 * i for i in range(workers)]
+    levels = [150.0 + 5.0 * i for i in range(2 * workers)]
     scenario = load_scenario()
     scenario.duration = duration
-    walls = {}
-    for n in (1, workers):
-        start = time.perf_counter()
-        with ProcessPoolExecutor(n) as pool:
-            sweep.sweep(scenario, pool, levels=levels)
-        walls[n] = time.perf_counter() - start
-    return (f"sweep of {workers} levels x {duration:g} s: serial {walls[1]:.1f} s, pool of {workers} "
-            f"{walls[workers]:.1f} s, speed-up {walls[1] / walls[workers]:.2f}x")
+    walls = {1: [], workers: []}
+    for _ in range(repeats):
+        for n in walls:
+            start = time.perf_counter()
+            with batch.open_executor(workers=n) as executor:
+                results = sweep.sweep(scenario, executor, levels=levels)
+            walls[n].append(time.perf_counter() - start)
+            if not all(r["ok"] for r in results):
+                raise RuntimeError(f"a sweep job failed: {next(r for r in results if not r['ok'])['error']}")
+    ratios = [s / p for s, p in zip(walls[1], walls[workers])]
+    rounds = ", ".join(f"{s:.1f}/{p:.1f} s" for s, p in zip(walls[1], walls[workers]))
+    return (f"sweep of {len(levels)} levels x {duration:g} s, serial against a pool of {workers}: "
+            f"speed-up {np.median(ratios):.2f}x (median; rounds serial/pool {rounds})")
 
 
 # Where the instructions of a step go: (label, a Drake function whose inclusive count it is).
@@ -337,7 +343,7 @@ def main():
                   f"{walk_peak_memory(args.memory_duration, text):.0f} MB", flush=True)
         print()
     if "sweep" in args.only:
-        print(sweep_speedup(args.sweep_duration), "\n", flush=True)
+        print(sweep_speedup(args.sweep_duration, args.repeats), "\n", flush=True)
     if "gym" in args.only:
         # The Gym layer's cost: its own script times the environment against the simulator.
         script = Path(__file__).with_name("random_policy.py")
