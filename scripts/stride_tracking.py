@@ -13,6 +13,14 @@ per push the cycles to recover, and the cycles themselves. Prints them against t
 2 %; recovery within 5 cycles of each push; no fall) and exits 1 if one is missed.
 Pushes come from the scenario (`disturbances: [!Push {...}]`, README "Disturbances"); a
 scenario that names the stride controller keeps its params unless an option overrides one.
+
+    python scripts/stride_tracking.py --suite [FILE] [--duration 30] [--workers 2] [--out out/stride_pushes]
+
+runs instead every trial of an evaluation suite (default: the shipped one) that pushes,
+each for --duration s (30 by default: the suite's 15 s leave too few cycles after a push
+to count five), on a process pool, and checks the recovery bar for each push it survives:
+back within ±3 % of its target within 5 cycles, and staying there. Writes `recovery.json`
+and exits 1 if a survived push misses the bar.
 """
 
 import argparse
@@ -23,10 +31,10 @@ import sys
 import numpy as np
 import yaml
 
-from biped_drake import figures, load_scenario, run
-from biped_drake.config import ConfigError, validate
+from biped_drake import batch, evaluate, figures, load_scenario, run
+from biped_drake.config import ConfigError, dump_scenario, load_scenario_text, validate
 from biped_drake.controllers import stride
-from biped_drake.outputs import OutputFolder, write_walk
+from biped_drake.outputs import OutputError, OutputFolder, write_walk
 
 SETTLE_CYCLES = 5
 TOLERANCE = 0.03
@@ -71,11 +79,60 @@ def bars(report):
     return out
 
 
+def push_trial(job):
+    """Worker: (trial name, scenario YAML) -> the trial's fall and its push's recovery."""
+    name, scenario_yaml = job
+    scenario = load_scenario_text(scenario_yaml)
+    result = run.simulate(scenario)
+    typed = stride.stride_params(**scenario.controller.params)
+    cycles = stride.logged_cycles(result.log, scenario, typed)
+    starts = stride.push_starts(result.log)  # none if the walk ended before the push's gait event
+    recovery = (stride.push_recovery(cycles, starts[0], tolerance=TOLERANCE) if starts else
+                {"push_start_s": None, "push_cycle_error": None, "errors_after": [], "recovered_cycles": None})
+    return {"trial": name, "fell": result.metrics["fell"], "fall_time_s": result.metrics["fall_time_s"], **recovery}
+
+
+def suite_recovery(scenario, suite_path, workers, out):
+    """--suite: the recovery bar over every push trial of the suite; the exit status."""
+    suite = evaluate.load_suite(suite_path)
+    trials = [t for t in suite.trials if evaluate.push_impulses(t)]
+    if not trials:
+        raise ConfigError(f"{suite_path or evaluate.DEFAULT_SUITE}: the suite has no push trial")
+    jobs = [(t.name, dump_scenario(evaluate.trial_scenario(scenario, t, scenario.duration))) for t in trials]
+
+    def progress(i, result):
+        print(f"  {trials[i].name}: {'fell' if result.get('fell') else 'walked' if result['ok'] else 'error'}",
+              flush=True)
+
+    with OutputFolder(out) as folder:
+        with batch.open_executor(workers=workers) as executor:
+            results = batch.run_jobs(executor, push_trial, jobs, progress=progress)
+        failed = [(t.name, r["error"]) for t, r in zip(trials, results) if not r["ok"]]
+        if failed:
+            raise ConfigError(f"trial {failed[0][0]!r} crashed: {failed[0][1]}")
+        report = {"duration_s": scenario.duration, "tolerance": TOLERANCE,
+                  "trials": [{k: v for k, v in r.items() if k != "ok"} for r in results]}
+        out = folder.commit(lambda staging: (staging / "recovery.json").write_text(json.dumps(report, indent=2)))
+    survived = [r for r in results if not r["fell"]]
+    missed = [r for r in survived if r["recovered_cycles"] is None or r["recovered_cycles"] > SETTLE_CYCLES]
+    for r in results:
+        n, err = r["recovered_cycles"], r["push_cycle_error"]
+        print(f"{r['trial']:32s} " + (f"fell at {r['fall_time_s']:.2f} s" if r["fell"] else
+              f"push cycle {'?' if err is None else f'{100 * err:4.1f}'} % off, recovered at cycle {n}"))
+    print(f"{'PASS' if not missed else 'FAIL'}  {len(survived)} of {len(results)} pushes survived, "
+          f"{len(survived) - len(missed)} back within ±{100 * TOLERANCE:g} % of the target in <= {SETTLE_CYCLES} "
+          f"cycles; recovery.json in {out}")
+    return 0 if not missed else 1
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--config", help="scenario YAML (default: the shipped scenario)")
-    parser.add_argument("--duration", type=float, default=100.0, help="s (default 100)")
-    parser.add_argument("--out", default="out/stride_tracking", help="output folder")
+    parser.add_argument("--duration", type=float, help="s (default 100; 30 with --suite)")
+    parser.add_argument("--out", help="output folder (default out/stride_tracking; out/stride_pushes with --suite)")
+    parser.add_argument("--suite", nargs="?", const="", help="the push trials of this evaluation suite "
+                        "(default: the shipped one) instead of one walk")
+    parser.add_argument("--workers", type=int, default=2, help="processes for --suite (default 2)")
     parser.add_argument("--targets", help="YAML [[time s, stride m], ...] (default: the controller's)")
     parser.add_argument("--kp", type=float, help="N·m per m (default: the controller's)")
     parser.add_argument("--ki", type=float, help="N·m per m and cycle (default: the controller's)")
@@ -90,15 +147,22 @@ def main():
             if getattr(args, name) is not None:
                 params[name] = getattr(args, name)
         typed = stride.stride_params(**params)
-        scenario = dataclasses.replace(scenario, duration=args.duration,
+        duration = args.duration if args.duration is not None else 30.0 if args.suite is not None else 100.0
+        scenario = dataclasses.replace(scenario, duration=duration,
                                        controller=dataclasses.replace(scenario.controller, factory="stride",
                                                                       params=params))
         validate(scenario)
     except (ConfigError, yaml.YAMLError) as e:
         print(f"stride_tracking: error: {e}", file=sys.stderr)
         return 2
+    if args.suite is not None:
+        try:
+            return suite_recovery(scenario, args.suite or None, args.workers, args.out or "out/stride_pushes")
+        except (ConfigError, batch.BatchError, OutputError) as e:
+            print(f"stride_tracking: error: {e}", file=sys.stderr)
+            return 2
 
-    with OutputFolder(args.out) as folder:
+    with OutputFolder(args.out or "out/stride_tracking") as folder:
         result = run.simulate(scenario, replay=args.replay)
         cycles = stride.logged_cycles(result.log, scenario, typed)
         report = tracking_report(result, typed, cycles)
