@@ -34,7 +34,10 @@ def pelvic_tilt_deg(q, position_names):
 def analyze(log, body_weight_N, skip_cycles=2):
     """Per-stride lists and a summary, as saved in metrics.json["gait"]."""
     t, q = log["t"], log["q"]
-    low, origins = model.replay_points(q)
+    # Heights are along the ground's normal, above its plane through the origin (a log
+    # from before the ground could slope has none: flat).
+    up = np.asarray(log.get("ground_normal", (0.0, 0.0, 1.0)), float)
+    low, origins = model.replay_points(q, up=up)
     right, left = low["right_foot"], low["left_foot"]
     # Strides and steps between the ankles (foot frame origins): a foot's lowest point rolls
     # from heel to toe during stance, so it is no fixed landmark.
@@ -46,9 +49,9 @@ def analyze(log, body_weight_N, skip_cycles=2):
     left_strides = gait_cycles.strides(t, ls, left_ankle, skip=skip_cycles)
     cycles = [(a, b) for a, b, _, _ in strides]
     others = [name for name in model.SEGMENT_NAMES if name not in model.FOOT_NAMES]
-    lowest_other = min(low[name][:, 2].min() for name in others)
+    lowest_other = min((low[name] @ up).min() for name in others)
     settled = t > 3.0
-    feet_low = np.minimum(right[:, 2], left[:, 2])
+    feet_low = np.minimum(right @ up, left @ up)
     flight = float(np.mean(feet_low[settled] > FLIGHT_ABOVE_M)) if settled.any() else 0.0
     # Steps after the transient: those at the strikes that start a counted cycle or later.
     right_steps = gait_cycles.step_lengths(rs[skip_cycles:], right_ankle, left_ankle)

@@ -162,10 +162,10 @@ def foot_ellipsoids(sdf_path=None):
     return {foot: collision_ellipsoids(sdf_path)[foot] for foot in FOOT_NAMES}
 
 
-def replay_points(q, sdf_path=None):
+def replay_points(q, sdf_path=None, up=(0.0, 0.0, 1.0)):
     """Replays positions q (N x nq, the plant's order) through the SDF's geometry:
-    ({segment: (N, 3) the lowest point of its collision ellipsoid}, {segment: (N, 3) its
-    frame's origin, i.e. its proximal joint}), in world (m)."""
+    ({segment: (N, 3) the lowest point of its collision ellipsoid along `up`, the ground's
+    normal}, {segment: (N, 3) its frame's origin, i.e. its proximal joint}), in world (m)."""
     builder = DiagramBuilder()
     plant, _ = AddMultibodyPlantSceneGraph(builder, 0.0)
     add_biped(plant, sdf_path)
@@ -180,7 +180,7 @@ def replay_points(q, sdf_path=None):
         for name, body in bodies.items():
             X_BG, axes = shapes[name]
             X_WB = body.EvalPoseInWorld(context)
-            lowest[name][i] = ellipsoid_lowest_point(X_WB @ X_BG, axes)
+            lowest[name][i] = ellipsoid_lowest_point(X_WB @ X_BG, axes, up)
             origins[name][i] = X_WB.translation()
     return lowest, origins
 

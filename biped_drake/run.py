@@ -82,6 +82,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     log = collect_log(w, root)
+    log["ground_normal"] = ground_axes(scenario)[:, 2]  # what heights in the log are measured along
     html = None
     if meshcat is not None:
         pushes = [d for d in scenario.disturbances if isinstance(d, Push)]

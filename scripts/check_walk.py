@@ -2,8 +2,9 @@
 
     python scripts/check_walk.py out/walk/log.npz [--min-strides 53]
 
-Replays q through models/biped.sdf's collision geometry: no fall, only the feet below
-z = -5 mm, a foot within 5 mm of the ground at every instant after 3 s, the stride
+Replays q through models/biped.sdf's collision geometry: no fall, only the feet more
+than 5 mm into the ground, a foot within 5 mm of it at every instant after 3 s (heights
+along the logged ground normal, so a sloped walk is judged on its slope), the stride
 count, cycle time, stride length and its variation, forward progress, lateral drift,
 and a HAT that never propels on average. Exits 1 if any check fails.
 """
@@ -20,11 +21,13 @@ def checks(log, min_strides, duration):
     g = gait_metrics.analyze(log, anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
     s = g["summary"]
     t = log["t"]
-    z = log["q"][:, list(log["position_names"]).index("pelvis_z")]
+    names = list(log["position_names"])
+    pelvis = log["q"][:, [names.index(f"pelvis_{axis}") for axis in "xyz"]]
+    z = pelvis @ np.asarray(log.get("ground_normal", (0.0, 0.0, 1.0)))  # above the ground plane
     return [
         (f"logged {duration:g} s", t[-1] >= duration - 1e-9, f"{t[-1]:.2f} s logged"),
         ("no fall: pelvis above 60 % of its start", z.min() >= 0.6 * z[0], f"lowest {100 * z.min() / z[0]:.0f} %"),
-        ("only the feet below -5 mm", s["lowest_non_foot_point_m"] > -0.005,
+        ("only the feet more than 5 mm into the ground", s["lowest_non_foot_point_m"] > -0.005,
          f"lowest other segment point {1000 * s['lowest_non_foot_point_m']:.1f} mm"),
         ("no flight phase after 3 s", s["flight_fraction_after_3s"] == 0.0,
          f"{100 * s['flight_fraction_after_3s']:.2f} % of samples with both feet above 5 mm"),

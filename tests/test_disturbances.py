@@ -10,7 +10,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
 from biped_drake import disturbances as dist
-from biped_drake import run
+from biped_drake import model, run
 from biped_drake.config import Ground, Payload, Push, dump_scenario, load_scenario_text
 from biped_drake.diagram import build_diagram, initial_state, make_plant
 
@@ -316,6 +316,21 @@ def test_walks_two_seconds(scenario, item):
         np.testing.assert_allclose(log["push_force"][acting], [[0, 150, 0]] * 20)
     else:
         assert "push_force" not in log
+
+
+def test_gait_metrics_measure_heights_above_the_slope(scenario):
+    """5 s up a 4° slope the feet are 0.2 m above z = 0: measured along world z the walk
+    would fly, measured along the logged ground normal it walks on its feet."""
+    ground = Ground(pitch_deg=4.0)
+    result = run.simulate(with_disturbances(scenario, ground, duration=5.0))
+    log, s = result.log, result.metrics["gait"]["summary"]
+    normal = dist.ground_pose(ground).rotation().matrix()[:, 2]
+    np.testing.assert_allclose(log["ground_normal"], normal)
+    low, _ = model.replay_points(log["q"], up=normal)
+    assert np.min(np.minimum(low["right_foot"][:, 2], low["left_foot"][:, 2])[log["t"] > 4.0]) > 0.05
+    assert not result.metrics["fell"]
+    assert s["flight_fraction_after_3s"] == 0.0
+    assert -0.005 < s["lowest_non_foot_point_m"] < 0.3
 
 
 def test_disturbances_round_trip_through_yaml(scenario):
