@@ -213,8 +213,8 @@ def _evaluate(args):
         for row in card["trials"]:
             if not row["ok"]:
                 print(f"{row['trial']}: crashed ({row['error']})")
-        headline = ", ".join(f"{d} {v:g} N·s" for d, v in card["largest_impulse_survived_N_s"].items())
-        print(f"{card['survived']}/{len(card['trials'])} trials survived; largest push survived: {headline}; "
+        print(f"{card['survived']}/{len(card['trials'])} trials survived; largest push survived: "
+              f"{evaluate.headline_text(card)}; "
               f"scorecard in {out}")
     return 0
 

@@ -169,6 +169,24 @@ def headline(suite: Suite, results):
     return out
 
 
+def impulses_tried(suite: Suite):
+    """{direction: the largest push impulse (N·s) the suite tries}: a headline equal to it
+    is a lower bound, the suite's reach."""
+    out = {}
+    for trial in suite.trials:
+        push = push_impulses(trial)
+        if push is not None:
+            out[push[0]] = max(out.get(push[0], 0.0), push[1])
+    return out
+
+
+def headline_text(card, separator=", "):
+    """The headline in words: "forward 30 N·s", and "(all tried)" where the suite goes no higher."""
+    tried = card["largest_impulse_tried_N_s"]
+    return separator.join(f"{d} {v:g} N·s" + (" (all tried)" if v > 0 and v >= tried[d] else "")
+                          for d, v in card["largest_impulse_survived_N_s"].items())
+
+
 CSV_FIELDS = ("trial", "ok", "survived", "time_to_fall_s", "distance_m", "speed_m_per_s", "stride_mean_m", "stride_cv",
               "step_asymmetry_m", "push_recovery_cycles", "hat_moment_x_rms", "hat_moment_y_rms", "hat_moment_z_rms",
               "hat_force_x_rms", "hat_force_y_rms", "hat_force_x_percent_bw", "hat_force_y_percent_bw",
@@ -181,6 +199,7 @@ def scorecard(suite: Suite, results, controller):
     rows = [{"trial": r["trial"], "ok": r["ok"], **(r["row"] if r["ok"] else {"error": r["error"]})} for r in results]
     return {"controller": controller or "open-loop schedule", "duration_s": suite.duration,
             "largest_impulse_survived_N_s": headline(suite, results),
+            "largest_impulse_tried_N_s": impulses_tried(suite),
             "survived": sum(bool(row.get("survived")) for row in rows), "trials": rows}
 
 
@@ -197,7 +216,7 @@ def index_html(card, suite: Suite, replays):
     """A self-contained page: the headline, the push-recovery figure, the table, replays."""
     import html
 
-    head = "".join(f"<li>{html.escape(d)}: {v:g} N·s</li>" for d, v in card["largest_impulse_survived_N_s"].items())
+    head = "<li>" + html.escape(headline_text(card, "\n")).replace("\n", "</li><li>") + "</li>"
     cols = ("trial", "survived", "time_to_fall_s", "distance_m", "stride_mean_m", "stride_cv", "hat_moment_y_rms",
             "hat_force_y_percent_bw", "cost_of_transport")
 

@@ -33,7 +33,8 @@ def test_scorecard_outputs(two_trials):
     assert card["largest_impulse_survived_N_s"] == {"left": 25.0}
     csv_text = (two_trials / "pool" / "scorecard.csv").read_text()
     assert csv_text.splitlines()[0].split(",") == list(evaluate.CSV_FIELDS) and len(csv_text.splitlines()) == 3
-    assert "push_recovery.png" in (two_trials / "pool" / "index.html").read_text()
+    page = (two_trials / "pool" / "index.html").read_text()
+    assert "push_recovery.png" in page and "<li>left 25 N·s (all tried)</li>" in page
     assert (two_trials / "pool" / "push_recovery.png").read_bytes()[:4] == b"\x89PNG"
 
 
@@ -56,7 +57,11 @@ def test_headline_is_the_largest_impulse_survived_at_every_phase():
              push("d", [-300, 0, 0], True), push("e", [0, -150, 0], False), push("f", [400, 0, 0], True)]
     suite = evaluate.Suite(5.0, [t for t, _ in pairs])
     # Forward: 20 N·s fell at one phase, so 10 N·s is the largest survived at every phase (40 N·s is past a fall).
-    assert evaluate.headline(suite, [r for _, r in pairs]) == {"forward": 10.0, "backward": 30.0, "right": 0.0}
+    results = [r for _, r in pairs]
+    assert evaluate.headline(suite, results) == {"forward": 10.0, "backward": 30.0, "right": 0.0}
+    assert evaluate.impulses_tried(suite) == {"forward": 40.0, "backward": 30.0, "right": 15.0}
+    card = evaluate.scorecard(suite, [{"trial": t.name, **r} for t, r in pairs], None)
+    assert evaluate.headline_text(card) == "forward 10 N·s, backward 30 N·s (all tried), right 0 N·s"
 
 
 def test_recovery_cycles_by_hand():
