@@ -136,7 +136,7 @@ class InitialState:
     joint_angles: Dict[str, float] = _default("initial_state.joint_angles")  # rad, by joint name
     joint_velocities: Dict[str, float] = _default("initial_state.joint_velocities")  # rad/s
     forward_speed: float = _default("initial_state.forward_speed")  # m/s, every segment, along x
-    # The pelvis height is chosen so that the lowest foot point is this far below z = 0.
+    # The pelvis height is chosen so that the lowest foot point is this far into the ground.
     foot_penetration: float = _default("initial_state.foot_penetration")  # m
 
 

@@ -61,6 +61,7 @@ class WalkingDiagram:
     state_logger: VectorLogSink  # None when built with log=False
     loggers: dict  # log name -> VectorLogSink
     initial_state: np.ndarray  # the plant's [q; v] at t = 0
+    ground_normal: np.ndarray  # (3,) world: the ground plane's normal; the plane passes through the origin
 
 
 def make_plant(scenario: Scenario, builder, joint_damping=None):
@@ -245,5 +246,5 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
         )
     diagram = builder.Build()
     return WalkingDiagram(diagram, plant, scene_graph, schedule, driver, actuator, passive, hat, feet, gait_phase,
-                          state_logger, loggers, x0)
+                          state_logger, loggers, x0, ground_axes(scenario)[:, 2])
 

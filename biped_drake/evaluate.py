@@ -152,7 +152,8 @@ def push_impulses(trial: Trial):
 
 def headline(suite: Suite, results):
     """{direction: largest impulse (N·s) survived at every phase tried, or 0}: every push
-    trial of that direction and impulse survived, and every smaller one too."""
+    trial of that direction and impulse survived, and every smaller one too (pushes on
+    any body: a suite that pushes two bodies pools them)."""
     survived = {}
     for trial, r in zip(suite.trials, results):
         push = push_impulses(trial)
@@ -216,7 +217,7 @@ def index_html(card, suite: Suite, replays):
     """A self-contained page: the headline, the push-recovery figure, the table, replays."""
     import html
 
-    head = "<li>" + html.escape(headline_text(card, "\n")).replace("\n", "</li><li>") + "</li>"
+    head = "".join(f"<li>{html.escape(line)}</li>" for line in headline_text(card, "\n").splitlines())
     cols = ("trial", "survived", "time_to_fall_s", "distance_m", "stride_mean_m", "stride_cv", "hat_moment_y_rms",
             "hat_force_y_percent_bw", "cost_of_transport")
 

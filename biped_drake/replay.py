@@ -21,18 +21,17 @@ def camera_poses(log, *, frames_per_second, smoothing_s=SMOOTHING_S):
     """(p_WC, p_WT), each (frames, 3) m: the camera's position and its target at frame k,
     time k / frames_per_second, for every frame up to the log's last time.
 
-    The target is the pelvis's smoothed x and y at its median height; the camera sits at
-    P_TC_W from it."""
+    The target is the pelvis's smoothed position (its height too, which climbs on a
+    slope); the camera sits at P_TC_W from it."""
     names = list(log["position_names"])
     t = log["t"]
     pelvis = log["q"][:, [names.index(f"pelvis_{axis}") for axis in "xyz"]]
     frame_times = np.arange(int(np.floor(t[-1] * frames_per_second)) + 1) / frames_per_second
-    xy = np.column_stack([np.interp(frame_times, t, pelvis[:, i]) for i in (0, 1)])
+    xyz = np.column_stack([np.interp(frame_times, t, pelvis[:, i]) for i in range(3)])
     half = round(smoothing_s * frames_per_second / 2)
-    padded = np.pad(xy, ((half, half), (0, 0)), mode="edge")  # holds the ends still
+    padded = np.pad(xyz, ((half, half), (0, 0)), mode="edge")  # holds the ends still
     kernel = np.full(2 * half + 1, 1.0 / (2 * half + 1))
-    smooth = np.column_stack([np.convolve(padded[:, i], kernel, mode="valid") for i in (0, 1)])
-    p_WT = np.column_stack([smooth, np.full(len(smooth), np.median(pelvis[:, 2]))])
+    p_WT = np.column_stack([np.convolve(padded[:, i], kernel, mode="valid") for i in range(3)])
     return p_WT + P_TC_W, p_WT
 
 
@@ -45,7 +44,8 @@ def follow_walker(meshcat, log):
     # moving camera would look back at where the walk began. The world moves instead,
     # under a still camera whose target stays on the body (a user orbits the body, too)
     # and lights that stay on it however far it walks. V is the world as drawn.
-    X_VW = [RigidTransform([-x, -y, 0.0]) for x, y, _ in p_WT]
+    height = np.median(p_WT[:, 2])  # where the target stays in V, however the ground climbs
+    X_VW = [RigidTransform([-x, -y, height - z]) for x, y, z in p_WT]
     for frame, X in enumerate(X_VW):
         for path in _WORLD_PATHS:
             recording.SetTransform(frame, path, X)

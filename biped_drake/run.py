@@ -82,7 +82,6 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     log = collect_log(w, root)
-    log["ground_normal"] = ground_axes(scenario)[:, 2]  # what heights in the log are measured along
     html = None
     if meshcat is not None:
         pushes = [d for d in scenario.disturbances if isinstance(d, Push)]
@@ -155,4 +154,5 @@ def collect_log(w, root_context):
         log[name] = np.array(logger.FindLog(root_context).data().T)
     forces = log.pop("foot_forces")
     log["right_foot_force"], log["left_foot_force"] = forces[:, :3], forces[:, 3:]
+    log["ground_normal"] = w.ground_normal  # what heights above the ground are measured along
     return log

@@ -243,12 +243,15 @@ def walk_peak_memory(duration, text=""):
 
 
 def sweep_speedup(duration, repeats):
-    """Wall time of a sweep of two levels per core, serial against a pool of one worker per
-    core, both through `batch.open_executor` (forked workers, as `sweep` uses them). The
-    rounds alternate serial and pool, so a drift of the machine falls on both alike."""
+    """Wall time of a sweep of two levels per core, serial (a pool of one worker) against a
+    pool of one worker per core, both through `batch.open_executor` (forked workers, as
+    `sweep` uses them). The rounds alternate serial and pool, so a drift of the machine
+    falls on both alike."""
     from biped_drake import batch, sweep
 
     workers = os.cpu_count() or 1
+    if workers < 2:
+        return "sweep: one core, no pool to compare"
     levels = [150.0 + 5.0 * i for i in range(2 * workers)]
     scenario = load_scenario()
     scenario.duration = duration

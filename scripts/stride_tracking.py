@@ -16,11 +16,13 @@ scenario that names the stride controller keeps its params unless an option over
 
     python scripts/stride_tracking.py --suite [FILE] [--duration 30] [--workers 2] [--out out/stride_pushes]
 
-runs instead every trial of an evaluation suite (default: the shipped one) that pushes,
+runs instead every trial of an evaluation suite (default: the shipped one) with one push,
 each for --duration s (30 by default: the suite's 15 s leave too few cycles after a push
 to count five), on a process pool, and checks the recovery bar for each push it survives:
-back within ±3 % of its target within 5 cycles, and staying there. Writes `recovery.json`
-and exits 1 if a survived push misses the bar.
+back within ±3 % of its target within 5 cycles, and staying there until the target
+changes. Writes `recovery.json` and exits 1 if a survived push misses the bar or a trial
+crashes; a trial that ends before its push (a gait event never reached) is reported and
+left out of the bar.
 """
 
 import argparse
@@ -32,7 +34,7 @@ import numpy as np
 import yaml
 
 from biped_drake import batch, evaluate, figures, load_scenario, run
-from biped_drake.config import ConfigError, dump_scenario, load_scenario_text, validate
+from biped_drake.config import ConfigError, Push, dump_scenario, load_scenario_text, validate
 from biped_drake.controllers import stride
 from biped_drake.outputs import OutputError, OutputFolder, write_walk
 
@@ -86,18 +88,22 @@ def push_trial(job):
     result = run.simulate(scenario)
     typed = stride.stride_params(**scenario.controller.params)
     cycles = stride.logged_cycles(result.log, scenario, typed)
+    out = {"trial": name, "fell": result.metrics["fell"], "fall_time_s": result.metrics["fall_time_s"]}
     starts = stride.push_starts(result.log)  # none if the walk ended before the push's gait event
-    recovery = (stride.push_recovery(cycles, starts[0], tolerance=TOLERANCE) if starts else
-                {"push_start_s": None, "push_cycle_error": None, "errors_after": [], "recovered_cycles": None})
-    return {"trial": name, "fell": result.metrics["fell"], "fall_time_s": result.metrics["fall_time_s"], **recovery}
+    if not starts:
+        return {**out, "pushed": False}
+    until = min([t for t, _ in typed.targets if t > starts[0]], default=np.inf)  # a new target is no push's
+    return {**out, "pushed": True, **stride.push_recovery(cycles, starts[0], until=until, tolerance=TOLERANCE)}
 
 
 def suite_recovery(scenario, suite_path, workers, out):
     """--suite: the recovery bar over every push trial of the suite; the exit status."""
+    if any(isinstance(d, Push) for d in scenario.disturbances):
+        raise ConfigError("--suite: the scenario pushes already; the suite's trials bring the pushes")
     suite = evaluate.load_suite(suite_path)
     trials = [t for t in suite.trials if evaluate.push_impulses(t)]
     if not trials:
-        raise ConfigError(f"{suite_path or evaluate.DEFAULT_SUITE}: the suite has no push trial")
+        raise ConfigError(f"{suite_path or evaluate.DEFAULT_SUITE}: the suite has no trial with one push")
     jobs = [(t.name, dump_scenario(evaluate.trial_scenario(scenario, t, scenario.duration))) for t in trials]
 
     def progress(i, result):
@@ -107,22 +113,31 @@ def suite_recovery(scenario, suite_path, workers, out):
     with OutputFolder(out) as folder:
         with batch.open_executor(workers=workers) as executor:
             results = batch.run_jobs(executor, push_trial, jobs, progress=progress)
-        failed = [(t.name, r["error"]) for t, r in zip(trials, results) if not r["ok"]]
-        if failed:
-            raise ConfigError(f"trial {failed[0][0]!r} crashed: {failed[0][1]}")
+        results = [{"trial": t.name, **r} for t, r in zip(trials, results)]
         report = {"duration_s": scenario.duration, "tolerance": TOLERANCE,
-                  "trials": [{k: v for k, v in r.items() if k != "ok"} for r in results]}
+                  "trials": [{k: v for k, v in r.items() if k not in ("ok", "traceback")} for r in results]}
         out = folder.commit(lambda staging: (staging / "recovery.json").write_text(json.dumps(report, indent=2)))
-    survived = [r for r in results if not r["fell"]]
+    pushed = [r for r in results if r["ok"] and r["pushed"]]
+    survived = [r for r in pushed if not r["fell"]]
     missed = [r for r in survived if r["recovered_cycles"] is None or r["recovered_cycles"] > SETTLE_CYCLES]
+    crashed = [r for r in results if not r["ok"]]
     for r in results:
-        n, err = r["recovered_cycles"], r["push_cycle_error"]
-        print(f"{r['trial']:32s} " + (f"fell at {r['fall_time_s']:.2f} s" if r["fell"] else
-              f"push cycle {'?' if err is None else f'{100 * err:4.1f}'} % off, recovered at cycle {n}"))
-    print(f"{'PASS' if not missed else 'FAIL'}  {len(survived)} of {len(results)} pushes survived, "
+        if not r["ok"]:
+            detail = f"crashed: {r['error']}"
+        elif not r["pushed"]:
+            detail = f"ended at {r['fall_time_s'] or scenario.duration:.2f} s before its push"
+        elif r["fell"]:
+            detail = f"fell at {r['fall_time_s']:.2f} s"
+        else:
+            err = r["push_cycle_error"]
+            detail = (f"push cycle {'?' if err is None else f'{100 * err:4.1f}'} % off, "
+                      f"recovered at cycle {r['recovered_cycles']}")
+        print(f"{r['trial']:32s} {detail}")
+    ok = not missed and not crashed
+    print(f"{'PASS' if ok else 'FAIL'}  {len(survived)} of {len(pushed)} pushes survived, "
           f"{len(survived) - len(missed)} back within ±{100 * TOLERANCE:g} % of the target in <= {SETTLE_CYCLES} "
-          f"cycles; recovery.json in {out}")
-    return 0 if not missed else 1
+          f"cycles{f'; {len(crashed)} crashed' if crashed else ''}; recovery.json in {out}")
+    return 0 if ok else 1
 
 
 def main():
@@ -156,6 +171,9 @@ def main():
         print(f"stride_tracking: error: {e}", file=sys.stderr)
         return 2
     if args.suite is not None:
+        if args.replay:
+            print("stride_tracking: error: --replay records one walk, not a --suite", file=sys.stderr)
+            return 2
         try:
             return suite_recovery(scenario, args.suite or None, args.workers, args.out or "out/stride_pushes")
         except (ConfigError, batch.BatchError, OutputError) as e:

@@ -117,6 +117,12 @@ def test_swing_hip_adduction_points_each_leg_at_the_target():
     np.testing.assert_allclose(a, [-0.05, 0.05])
     a = balance.swing_hip_adduction(y_target=[1.0, -1.0], p_hip=p_hip, pelvis_roll=0.0, max_adduction=0.3)
     np.testing.assert_allclose(a, [0.3, 0.3])  # clipped
+    # 2 m up a 4° slope the hips stand 0.9 m above the ground, 1.04 m above z = 0.
+    up = [-math.sin(math.radians(4.0)), 0.0, math.cos(math.radians(4.0))]
+    climbed = [[2.0, -0.085, 0.9 / up[2] + 2.0 * math.tan(math.radians(4.0))],
+               [2.0, 0.085, 0.9 / up[2] + 2.0 * math.tan(math.radians(4.0))]]
+    a = balance.swing_hip_adduction(y_target=[0.0, 0.0], p_hip=climbed, pelvis_roll=0.0, max_adduction=0.3, up=up)
+    np.testing.assert_allclose(a, [math.atan2(0.085, 0.9)] * 2)
 
 
 def test_push_off_only_in_terminal_stance_and_less_when_fast():

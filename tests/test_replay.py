@@ -49,7 +49,17 @@ def test_target_follows_the_pelvis(log, poses):
 
 def test_target_at_body_height(poses):
     _, p_WT = poses
-    np.testing.assert_allclose(p_WT[:, 2], 0.9, atol=0.005)  # the pelvis's median height
+    np.testing.assert_allclose(p_WT[:, 2], 0.9, atol=0.01)  # the 2 cm bob averaged out (but at the held ends)
+
+
+def test_target_climbs_a_slope_with_the_pelvis():
+    log = walk_log()
+    log["q"][:, 6] += np.tan(np.radians(4.0)) * log["q"][:, 4]  # 0.5 m up over the walk
+    _, p_WT = replay.camera_poses(log, frames_per_second=FPS)
+    frame_times = np.arange(len(p_WT)) / FPS
+    middle = slice(30, -30)
+    climb = 0.9 + np.tan(np.radians(4.0)) * SPEED * frame_times  # the bob averaged out
+    np.testing.assert_allclose(p_WT[middle, 2], climb[middle], atol=0.01)
 
 
 def test_camera_on_the_walkers_right_looking_across_the_walk(poses):

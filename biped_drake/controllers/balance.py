@@ -55,6 +55,7 @@ from biped_drake import control, design, model
 from biped_drake.activation import block_table
 from biped_drake.actuators import actuator_gains
 from biped_drake.config import ConfigError, overlay_yaml
+from biped_drake.disturbances import ground_axes
 from biped_drake.passive import MeanPassiveInverse, PassiveParams
 
 GRAVITY = 9.81  # m/s²
@@ -266,13 +267,14 @@ def lateral_foot_target(*, y_com, vy_com, y_ref, omega0, offset, gain):
     return y_ref + gain * (xi - y_ref) + SIDE_Y * offset
 
 
-def swing_hip_adduction(*, y_target, p_hip, pelvis_roll, max_adduction):
+def swing_hip_adduction(*, y_target, p_hip, pelvis_roll, max_adduction, up=(0.0, 0.0, 1.0)):
     """(2,) hip adduction (rad, right, left) that points each leg from its hip joint
     (p_hip: (2, 3) world, m) at the ground point of world y `y_target`: a leg at world
-    roll φ = atan2(Δy, z_hip) is at adduction ±(φ - pelvis roll) (a right leg adducts
-    about +x, a left one about -x)."""
+    roll φ = atan2(Δy, h) is at adduction ±(φ - pelvis roll) (a right leg adducts
+    about +x, a left one about -x), h being the hip's height above the ground plane
+    through the origin with normal `up`."""
     p_hip = np.asarray(p_hip, float)
-    phi = np.arctan2(np.asarray(y_target) - p_hip[:, 1], np.maximum(p_hip[:, 2], 0.1))
+    phi = np.arctan2(np.asarray(y_target) - p_hip[:, 1], np.maximum(p_hip @ np.asarray(up), 0.1))
     return np.clip(MIRROR * (phi - pelvis_roll), -max_adduction, max_adduction)
 
 
@@ -464,6 +466,7 @@ class BalanceController(LeafSystem):
         x0, context0 = initial_state(plant, scenario)
         self._y_ref = float(plant.CalcCenterOfMassPositionInWorld(context0)[1])
         self._omega0 = math.sqrt(GRAVITY / params.leg_length)
+        self._up = ground_axes(scenario)[:, 2]
 
         nx = plant.num_positions() + plant.num_velocities()
         self._state_port = self.DeclareVectorInputPort("state", nx)
@@ -523,7 +526,7 @@ class BalanceController(LeafSystem):
             p_hip = np.array([f.CalcPoseInWorld(ctx).translation() for f in self._hip_frames])
             roll = RollPitchYaw(self._pelvis.EvalPoseInWorld(ctx).rotation()).roll_angle()
             swing_adduction = swing_hip_adduction(y_target=target, p_hip=p_hip, pelvis_roll=roll,
-                                                  max_adduction=p.max_adduction)
+                                                  max_adduction=p.max_adduction, up=self._up)
         speed_integral = context.get_discrete_state(self._speed_integral).get_value()[0]
         if p.speed_from_com:
             speed = v_com[0]
