@@ -145,7 +145,7 @@ HIPS = balance.HipIndices(flexion=np.array([0, 3]), adduction=np.array([1, 4]), 
 
 def test_swing_setpoints_place_only_the_swing_foot():
     base = np.array([0.1, 0.0, 0.0, 0.2, 0.0, 0.0])
-    p = params(sagittal_kv=0.3, lateral_weight=1.0, step_kv=1.5, step_deadband=0.12)
+    p = params(sagittal_kv=0.3, lateral_weight=1.0, step_kv=1.5, step_deadband=0.12, max_shift=0.35)
     out = balance.swing_setpoints(theta_base=base, contact=(1, 0), swing_adduction=[0.05, 0.07], speed_error=0.1,
                                   hips=HIPS, p=p)
     # The left (swing) hip flexes 0.3·0.1 less and adducts to its target; the stance

@@ -1,8 +1,12 @@
 # Defaults of the balance controller (controllers/balance.py; README, "The balance
 # controller"). A scenario's `controller: {factory: balance, params: {...}}` overrides
-# any of them. Every value was chosen by the scans the README records (20 s walks on
-# the default scenario with the HAT controller at its shipped gains); "0: off" marks
-# the SIMBICON terms that measured worse here and are kept for experiments.
+# any of them. The structure (which terms are on) and the first values came from the
+# scans the README records (20 s walks on the default scenario with the HAT controller
+# at its shipped gains); "0: off" marks the SIMBICON terms that measured worse here and
+# are kept for experiments. The values with four digits are where a (1+1) search over
+# 15 of them stopped (README, "The balance controller": 16 trials of the shipped suite
+# scored, the 100 s walking bars as constraints); survival of a single trial changes
+# with a change of 1 % in a gain, so they are a point that scored, not an optimum.
 
 # The base pattern: design.py's equilibrium-point design over design.yaml with these
 # overrides ("design"), or the scenario's own schedule ("feedforward").
@@ -16,59 +20,60 @@ hip_amplitude: 1.0  # 1, the base hip flexion set-points' excursion about their 
 update_period: 0.005  # s, the controller's sample time (the log's rate)
 
 # Torso servo: the HAT's world orientation error through the stance hips.
-# N·m/rad: small, since the stance hip that holds the trunk also drives the walk (at
-# 1000-2000 with the push-off it slowed the walk until it walked backward).
-pitch_kp: 800.0
-pitch_kd: 450.0  # N·m·s/rad
+# N·m/rad: kept small (with pitch_p_limit), since the stance hip that holds the trunk
+# also drives the walk (at 1000-2000 without the limit it slowed the walk until it
+# walked backward).
+pitch_kp: 1052.6916
+pitch_kd: 376.8763  # N·m·s/rad
 # N·m, the largest moment of the pitch servo's kp·e: the stance hip that holds the
 # trunk also drives the walk, and a trunk leaning back for long (a payload behind it,
 # uphill) must not brake the walk to a stop (without the limit both trials walked
 # backward and fell; at 25 N·m uphill still did).
-pitch_p_limit: 15.0
+pitch_p_limit: 18.8829
 pitch_ki: 0.0  # N·m/(rad·s); 0: off (the mean back-lean is the stance hip's push; taking it away stalls the walk)
 roll_kp: 0.0  # N·m/rad; 0: off (the stance leg pivots on one contact point and tips instead)
-roll_kd: 120.0  # N·m·s/rad; at the 5 ms step, 30 s walks: HAT frontal moment 10.5, 10.0, 9.6, 9.0 N·m RMS at 50, 80, 120, 200
+roll_kd: 161.8617  # N·m·s/rad; 30 s walks: HAT frontal moment 10.5, 10.0, 9.6, 9.0 N·m RMS at 50, 80, 120, 200
 roll_ki: 0.0  # N·m/(rad·s)
 yaw_kp: 0.0  # N·m/rad
 yaw_kd: 0.0  # N·m·s/rad
 integral_limit: 100.0  # N·m
-max_shift: 0.35  # rad, the largest set-point shift of the servo and the placement
+max_shift: 0.1467  # rad, the largest set-point shift of the servo and the placement (0.35 before the search)
 swing_compensation: 0.0  # 0..1, SIMBICON's -τ_swing in the stance hip; 0: off
 gravity_roll: 0.0  # 0..1, of the gravity moment about the stance hip; 0: off
 gravity_pitch: 0.0  # 0..1; 0: off
 follow_flexion: 0.0  # 0..1; 0: off (1: SIMBICON's torque-only stance hip; it fell backward in 2 s)
 follow_adduction: 0.0  # 0..1; 0: off
 follow_rotation: 0.0  # 0..1; 0: off
-ramp_in_percent: 10.0  # % of the gait phase after heel strike over which a leg takes the servo
+ramp_in_percent: 10.3697  # % of the gait phase after heel strike over which a leg takes the servo
 stance_end_percent: 62.0  # %, by which it has handed it on (design.yaml's stance end)
 ramp_out_percent: 12.0  # %
 
 # Ankle push-off: propulsion the stance hip then need not give (its push pitches the
 # trunk back: the HAT's mean pitch moment was 37 N·m without it, 14 with it); more push
 # cuts that further but walks faster than speed_target (0.3 rad: 7 N·m, 0.42 m/s).
-push_off: 0.2  # rad of plantarflexion in the stance ankle's set-point
-push_kv: 1.0  # rad per m/s above speed_target taken off the push
-push_max: 0.5  # rad
+push_off: 0.1942  # rad of plantarflexion in the stance ankle's set-point
+push_kv: 0.6452  # rad per m/s above speed_target taken off the push
+push_max: 0.2324  # rad
 push_start_percent: 35.0  # % of the leg's gait phase
 push_end_percent: 62.0  # %
 
 # Speed and foot placement.
-speed_target: 0.35  # m/s, the HAT controller's forward_v_ref
+speed_target: 0.3544  # m/s, near the HAT controller's forward_v_ref (0.35)
 speed_from_com: true  # the centre of mass's forward speed (false: the last strides')
 speed_ki: 0.0  # 1/s
 speed_integral_limit: 0.3  # m/s
 # rad per m/s: the cadence is the schedule's, so a walk faster than speed_target takes
 # a shorter step (the swing hip flexes less), the opposite of SIMBICON's c_v.
-sagittal_kv: 0.3
+sagittal_kv: 0.3368
 # rad per m/s of the centre of mass's speed error beyond step_deadband: SIMBICON's c_v,
 # a longer step when fast, which catches a push (without it every forward push of
 # 20 N·s fell); the deadband keeps it out of the steady walk, which sagittal_kv holds.
 step_kv: 1.5
-step_deadband: 0.12  # m/s
+step_deadband: 0.1549  # m/s
 lateral_weight: 1.0  # 0..1, the swing hip adduction's share of the lateral placement
 # Laterally the feet land near one line under the centre of mass: every metre of step
 # width is a lateral sway that the HAT's 1000 N/m spring pays for.
 lateral_offset: 0.0  # m, outside the target on each foot's side (Hof's b)
-lateral_gain: 0.15  # 1, of ξ - y_ref (Hof: 1)
+lateral_gain: 0.162  # 1, of ξ - y_ref (Hof: 1)
 leg_length: 0.9  # m, ω0 = √(g/l) of the extrapolated centre of mass
-max_adduction: 0.3  # rad, the swing hip adduction's limit either way
+max_adduction: 0.2759  # rad, the swing hip adduction's limit either way
