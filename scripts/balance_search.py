@@ -1,0 +1,155 @@
+"""A (1+1) random search over the balance controller's gains for robustness.
+
+    python scripts/balance_search.py [--seed 1] [--start PARAMS.json] [--iterations 100]
+                                     [--robust-weight 2] [--workers 2] [--out out/balance_search.jsonl]
+
+Each candidate is scored on trials of the shipped evaluation suite (`TRIALS`, 15 s each)
+with the walking bars of issue 11 as constraints, measured on a 30 s nominal walk:
+
+    score = Σ over survived trials of its weight (payloads and slopes `--robust-weight`,
+            pushes 1) − 5 · Σ over bars of how far the nominal walk misses it (in units of
+            the bar)
+
+A candidate moves one to three of `KEYS` from the best so far by a factor exp(N(0, 0.35));
+one that scores at least as well becomes the best. Every candidate is a line of the output
+(JSON: params, score, survived trials, the bars as fractions of their limits), so a search
+can be read, resumed from its best (`--start`), or plotted. Runs are deterministic, so a
+seed and a start give the same search.
+
+The shipped defaults in `controllers/balance.yaml` came from two runs of this search's
+first version (the same trials, steps and score): seed 1 from the earlier defaults with
+every trial weighted 1 (26 candidates), then seed 2 from its best with a robust weight of
+2 (82 candidates; README, "The balance controller"). A trial's survival changes with a
+change of 1 % in a gain, so a score is a point's, not its neighbourhood's: check a result
+on the whole suite and on trials the search did not see.
+"""
+
+import argparse
+import dataclasses
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from biped_drake import batch, evaluate, load_scenario, run
+from biped_drake.config import ConfigError, dump_scenario, load_scenario_text
+from biped_drake.controllers import balance
+
+TRIALS = ("payload_10kg", "payload_20kg", "slope_up_2deg", "slope_down_2deg", "slope_up_4deg", "slope_down_4deg",
+          "push_forward_30Ns_at_10pct", "push_forward_30Ns_at_50pct", "push_forward_45Ns_at_10pct",
+          "push_forward_45Ns_at_50pct", "push_backward_60Ns_at_10pct", "push_backward_60Ns_at_50pct",
+          "push_backward_80Ns_at_10pct", "push_backward_80Ns_at_50pct", "push_left_60Ns_at_10pct",
+          "push_left_60Ns_at_50pct")
+KEYS = ("pitch_kp", "pitch_kd", "pitch_p_limit", "roll_kd", "push_off", "push_kv", "push_max", "sagittal_kv",
+        "step_kv", "step_deadband", "lateral_gain", "max_shift", "speed_target", "ramp_in_percent", "max_adduction")
+TRIAL_S, NOMINAL_S = 15.0, 30.0
+STEP_SD = 0.35  # of the log of a gain
+CONSTRAINT_WEIGHT = 5.0
+NOMINAL_FALL_SCORE = -100.0  # below any candidate that walks
+
+
+def bar_fractions(summary):
+    """Issue 11's walking bars as value / limit (<= 1 meets the bar); the pelvic tilt's
+    8-12° band as 1 + its miss in units of 2°."""
+    tilt = summary["pelvic_tilt_mean_deg"]["mean"]
+    effort, force = summary["hat_effort_rms"], summary["hat_force_rms_percent_body_weight"]
+    return [effort["moment_y"]["mean"] / 20, effort["moment_x"]["mean"] / 10, force["x"] / 2, force["y"] / 2,
+            abs(summary["hat_force_x_mean_N"]) / 5, summary["pelvic_tilt_excursion_deg"]["mean"] / 7,
+            summary["rms_to_normal_deg"]["hip"] / 6, summary["rms_to_normal_deg"]["knee"] / 8,
+            summary["rms_to_normal_deg"]["ankle"] / 5, 1 + max(8 - tilt, tilt - 12, 0) / 2]
+
+
+def trial_job(job):
+    """Worker: (trial name, scenario YAML) -> the fall, and the bars for the nominal walk."""
+    name, text = job
+    metrics = run.simulate(load_scenario_text(text)).metrics
+    out = {"fell": metrics["fell"]}
+    if name == "nominal" and not metrics["fell"]:
+        out["bars"] = bar_fractions(metrics["gait"]["summary"])
+    return out
+
+
+def score(survived, bars, robust_weight):
+    """The search's score from the survived trial names and the nominal walk's bars."""
+    gained = sum(robust_weight if n.startswith(("payload", "slope")) else 1.0 for n in survived)
+    return gained - CONSTRAINT_WEIGHT * sum(max(b - 1.0, 0.0) for b in bars)
+
+
+def evaluate_params(params, executor, scenario, suite, trials, robust_weight):
+    """{"params", "score", "survived", "bars"} of one candidate; a nominal fall scores
+    NOMINAL_FALL_SCORE."""
+    candidate = dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller, factory="balance",
+                                                                             params=params))
+    by_name = {t.name: t for t in suite.trials}
+    jobs = [("nominal", dump_scenario(evaluate.trial_scenario(candidate, by_name["nominal"], NOMINAL_S)))]
+    jobs += [(n, dump_scenario(evaluate.trial_scenario(candidate, by_name[n], TRIAL_S))) for n in trials]
+    results = batch.run_jobs(executor, trial_job, jobs)
+    crashed = [(n, r["error"]) for (n, _), r in zip(jobs, results) if not r["ok"]]
+    if crashed:
+        raise RuntimeError(f"trial {crashed[0][0]!r} crashed: {crashed[0][1]}")
+    if results[0]["fell"]:
+        return {"params": params, "score": NOMINAL_FALL_SCORE, "survived": [], "bars": None}
+    survived = [n for n, r in zip(trials, results[1:]) if not r["fell"]]
+    bars = results[0]["bars"]
+    return {"params": params, "score": score(survived, bars, robust_weight), "survived": survived,
+            "bars": [round(b, 3) for b in bars]}
+
+
+def mutate(params, rng, defaults):
+    """A copy of `params` with one to three KEYS scaled by exp(N(0, STEP_SD)); a key at 0
+    starts from a small value."""
+    out = dict(params)
+    for key in map(str, rng.choice(KEYS, size=rng.integers(1, 4), replace=False)):
+        current = out.get(key, defaults[key]) or {"pitch_p_limit": 5.0}.get(key, 0.05)
+        out[key] = float(round(current * np.exp(rng.normal(0.0, STEP_SD)), 4))
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--start", help="JSON file of controller.params to start from (default: the shipped)")
+    parser.add_argument("--iterations", type=int, default=100, help="candidates after the start (default 100)")
+    parser.add_argument("--robust-weight", type=float, default=2.0, help="weight of a payload or slope trial")
+    parser.add_argument("--trials", help="comma-separated suite trial names (default: TRIALS)")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", type=Path, default=Path("out/balance_search.jsonl"))
+    args = parser.parse_args()
+    try:
+        start = json.loads(Path(args.start).read_text()) if args.start else {}
+        balance.load_params(start)
+        suite = evaluate.load_suite()
+        names = {t.name for t in suite.trials}
+        trials = tuple(args.trials.split(",")) if args.trials else TRIALS
+        unknown = [n for n in trials if n not in names]
+        if unknown:
+            raise ConfigError(f"--trials: no trial {unknown[0]!r} in the shipped suite")
+        if args.iterations < 0:
+            raise ConfigError(f"--iterations must be >= 0, got {args.iterations}")
+    except (OSError, json.JSONDecodeError, ConfigError) as e:
+        print(f"balance_search: error: {e}", file=sys.stderr)
+        return 2
+    rng = np.random.default_rng(args.seed)
+    defaults = dataclasses.asdict(balance.BalanceParams())
+    scenario = load_scenario()
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    with batch.open_executor(workers=args.workers) as executor, open(args.out, "a") as log:
+        best = evaluate_params(start, executor, scenario, suite, trials, args.robust_weight)
+        log.write(json.dumps(best) + "\n")
+        print(f"start: score {best['score']:.2f}, {len(best['survived'])} of {len(trials)} survived", flush=True)
+        for i in range(args.iterations):
+            candidate = evaluate_params(mutate(best["params"], rng, defaults), executor, scenario, suite, trials,
+                                        args.robust_weight)
+            log.write(json.dumps(candidate) + "\n")
+            log.flush()
+            if candidate["score"] >= best["score"]:
+                best = candidate
+                print(f"{i + 1}: score {best['score']:.2f}, {len(best['survived'])} survived: "
+                      f"{json.dumps(best['params'])}", flush=True)
+    print(f"best: score {best['score']:.2f}; {json.dumps(best['params'])}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
