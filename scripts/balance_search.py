@@ -11,17 +11,21 @@ with the walking bars of issue 11 as constraints, measured on a 30 s nominal wal
             the bar)
 
 A candidate moves one to three of `KEYS` from the best so far by a factor exp(N(0, 0.35));
-one that scores at least as well becomes the best. Every candidate is a line of the output
-(JSON: params, score, survived trials, the bars as fractions of their limits), so a search
-can be read, resumed from its best (`--start`), or plotted. Runs are deterministic, so a
-seed and a start give the same search.
+one that scores at least as well becomes the best. A candidate whose nominal walk falls
+has no score and never becomes the best; a trial that crashes counts as a fall and is
+named in its line. Every candidate is a line appended to the output (JSON: params,
+score, survived and crashed trials, the bars as fractions of their limits), so a search
+can be read or plotted, and continued from a line's params (`--start`, with another
+seed). Runs are deterministic, so a seed and a start give the same search.
 
 The shipped defaults in `controllers/balance.yaml` came from two runs of this search's
-first version (the same trials, steps and score): seed 1 from the earlier defaults with
-every trial weighted 1 (26 candidates), then seed 2 from its best with a robust weight of
-2 (82 candidates; README, "The balance controller"). A trial's survival changes with a
-change of 1 % in a gain, so a score is a point's, not its neighbourhood's: check a result
-on the whole suite and on trials the search did not see.
+first version (the same trials, steps and score, before the lateral placement measured
+the hip's height above a slope): seed 1 from the earlier defaults with every trial
+weighted 1 (26 candidates), then seed 2 from its best with a robust weight of 2 (82
+candidates; README, "The balance controller"). Those runs cannot be replayed from the
+shipped defaults, which are now their result. A trial's survival changes with a change
+of 1 % in a gain, so a score is a point's, not its neighbourhood's: check a result on
+the whole suite and on trials the search did not see.
 """
 
 import argparse
@@ -46,12 +50,11 @@ KEYS = ("pitch_kp", "pitch_kd", "pitch_p_limit", "roll_kd", "push_off", "push_kv
 TRIAL_S, NOMINAL_S = 15.0, 30.0
 STEP_SD = 0.35  # of the log of a gain
 CONSTRAINT_WEIGHT = 5.0
-NOMINAL_FALL_SCORE = -100.0  # below any candidate that walks
 
 
 def bar_fractions(summary):
-    """Issue 11's walking bars as value / limit (<= 1 meets the bar); the pelvic tilt's
-    8-12° band as 1 + its miss in units of 2°."""
+    """Issue 11's walking bars (scripts/balance_report.py's BARS) as value / limit (<= 1
+    meets the bar); the pelvic tilt's 8-12° band as 1 + its miss in units of 2°."""
     tilt = summary["pelvic_tilt_mean_deg"]["mean"]
     effort, force = summary["hat_effort_rms"], summary["hat_force_rms_percent_body_weight"]
     return [effort["moment_y"]["mean"] / 20, effort["moment_x"]["mean"] / 10, force["x"] / 2, force["y"] / 2,
@@ -61,7 +64,8 @@ def bar_fractions(summary):
 
 
 def trial_job(job):
-    """Worker: (trial name, scenario YAML) -> the fall, and the bars for the nominal walk."""
+    """Worker: (trial name, scenario YAML) -> the fall, and the bars for the nominal walk;
+    run by `batch.run_jobs`, which returns a crash as an error."""
     name, text = job
     metrics = run.simulate(load_scenario_text(text)).metrics
     out = {"fell": metrics["fell"]}
@@ -77,23 +81,27 @@ def score(survived, bars, robust_weight):
 
 
 def evaluate_params(params, executor, scenario, suite, trials, robust_weight):
-    """{"params", "score", "survived", "bars"} of one candidate; a nominal fall scores
-    NOMINAL_FALL_SCORE."""
+    """{"params", "score", "survived", "crashed", "bars"} of one candidate; its score is
+    None if the nominal walk falls (or crashes)."""
     candidate = dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller, factory="balance",
                                                                              params=params))
     by_name = {t.name: t for t in suite.trials}
     jobs = [("nominal", dump_scenario(evaluate.trial_scenario(candidate, by_name["nominal"], NOMINAL_S)))]
     jobs += [(n, dump_scenario(evaluate.trial_scenario(candidate, by_name[n], TRIAL_S))) for n in trials]
     results = batch.run_jobs(executor, trial_job, jobs)
-    crashed = [(n, r["error"]) for (n, _), r in zip(jobs, results) if not r["ok"]]
-    if crashed:
-        raise RuntimeError(f"trial {crashed[0][0]!r} crashed: {crashed[0][1]}")
-    if results[0]["fell"]:
-        return {"params": params, "score": NOMINAL_FALL_SCORE, "survived": [], "bars": None}
-    survived = [n for n, r in zip(trials, results[1:]) if not r["fell"]]
+    crashed = [n for (n, _), r in zip(jobs, results) if not r["ok"]]
+    walked = [n for (n, _), r in zip(jobs, results) if r["ok"] and not r["fell"]]
+    if "nominal" not in walked:
+        return {"params": params, "score": None, "survived": [], "crashed": crashed, "bars": None}
     bars = results[0]["bars"]
+    survived = walked[1:]
     return {"params": params, "score": score(survived, bars, robust_weight), "survived": survived,
-            "bars": [round(b, 3) for b in bars]}
+            "crashed": crashed, "bars": [round(b, 3) for b in bars]}
+
+
+def better_or_equal(candidate, best):
+    """Whether `candidate` replaces `best`: it walks, and scores at least as well."""
+    return candidate["score"] is not None and (best["score"] is None or candidate["score"] >= best["score"])
 
 
 def mutate(params, rng, defaults):
@@ -114,20 +122,30 @@ def main():
     parser.add_argument("--robust-weight", type=float, default=2.0, help="weight of a payload or slope trial")
     parser.add_argument("--trials", help="comma-separated suite trial names (default: TRIALS)")
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--out", type=Path, default=Path("out/balance_search.jsonl"))
+    parser.add_argument("--out", type=Path, default=Path("out/balance_search.jsonl"),
+                        help="JSON lines, appended to (default out/balance_search.jsonl)")
     args = parser.parse_args()
     try:
-        start = json.loads(Path(args.start).read_text()) if args.start else {}
+        try:
+            start = json.loads(Path(args.start).read_text()) if args.start else {}
+        except json.JSONDecodeError as e:
+            raise ConfigError(f"--start {args.start}: not JSON ({e})") from None
         balance.load_params(start)
         suite = evaluate.load_suite()
         names = {t.name for t in suite.trials}
-        trials = tuple(args.trials.split(",")) if args.trials else TRIALS
-        unknown = [n for n in trials if n not in names]
+        trials = tuple(args.trials.split(",")) if args.trials is not None else TRIALS
+        unknown = [n for n in trials if n not in names or n == "nominal"]
         if unknown:
-            raise ConfigError(f"--trials: no trial {unknown[0]!r} in the shipped suite")
+            raise ConfigError(f"--trials: no trial {unknown[0]!r} of the shipped suite to score (nominal always runs)")
+        if len(set(trials)) != len(trials):
+            raise ConfigError("--trials: a trial named twice")
         if args.iterations < 0:
             raise ConfigError(f"--iterations must be >= 0, got {args.iterations}")
-    except (OSError, json.JSONDecodeError, ConfigError) as e:
+        if not args.robust_weight >= 0:
+            raise ConfigError(f"--robust-weight must be >= 0, got {args.robust_weight}")
+        if args.workers < 1:
+            raise ConfigError(f"--workers must be >= 1, got {args.workers}")
+    except (OSError, ConfigError) as e:
         print(f"balance_search: error: {e}", file=sys.stderr)
         return 2
     rng = np.random.default_rng(args.seed)
@@ -137,17 +155,17 @@ def main():
     with batch.open_executor(workers=args.workers) as executor, open(args.out, "a") as log:
         best = evaluate_params(start, executor, scenario, suite, trials, args.robust_weight)
         log.write(json.dumps(best) + "\n")
-        print(f"start: score {best['score']:.2f}, {len(best['survived'])} of {len(trials)} survived", flush=True)
+        print(f"start: score {best['score']}, {len(best['survived'])} of {len(trials)} survived", flush=True)
         for i in range(args.iterations):
             candidate = evaluate_params(mutate(best["params"], rng, defaults), executor, scenario, suite, trials,
                                         args.robust_weight)
             log.write(json.dumps(candidate) + "\n")
             log.flush()
-            if candidate["score"] >= best["score"]:
+            if better_or_equal(candidate, best):
                 best = candidate
                 print(f"{i + 1}: score {best['score']:.2f}, {len(best['survived'])} survived: "
                       f"{json.dumps(best['params'])}", flush=True)
-    print(f"best: score {best['score']:.2f}; {json.dumps(best['params'])}")
+    print(f"best: score {best['score']}; {json.dumps(best['params'])}")
     return 0
 
 

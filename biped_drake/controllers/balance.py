@@ -311,7 +311,7 @@ def speed_integral_update(integral, speed_error, *, dt, p: BalanceParams):
 def push_off_shift(*, contact, phase, speed_error, p: BalanceParams):
     """(2,) the ankle set-point shifts (rad, <= 0: plantarflexion) of the push-off: a leg
     in contact between push_start_percent and push_end_percent of its phase (%) gets
-    -(push_off - push_kv·speed_error) within [0, max_shift] (speed_error = v_x -
+    -(push_off - push_kv·speed_error) within [0, push_max] (speed_error = v_x -
     speed_target, m/s: a slow walk pushes harder)."""
     phase = np.asarray(phase, float)
     active = np.asarray(contact, float) * ((phase >= p.push_start_percent) & (phase < p.push_end_percent))

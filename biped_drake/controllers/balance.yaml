@@ -20,9 +20,9 @@ hip_amplitude: 1.0  # 1, the base hip flexion set-points' excursion about their 
 update_period: 0.005  # s, the controller's sample time (the log's rate)
 
 # Torso servo: the HAT's world orientation error through the stance hips.
-# N·m/rad: kept small (with pitch_p_limit), since the stance hip that holds the trunk
-# also drives the walk (at 1000-2000 without the limit it slowed the walk until it
-# walked backward).
+# N·m/rad: the stance hip that holds the trunk also drives the walk; at 1000-2000
+# without pitch_p_limit it slowed the walk until it walked backward, and the limit is
+# what lets the search's 1053 walk.
 pitch_kp: 1052.6916
 pitch_kd: 376.8763  # N·m·s/rad
 # N·m, the largest moment of the pitch servo's kp·e: the stance hip that holds the
@@ -32,7 +32,7 @@ pitch_kd: 376.8763  # N·m·s/rad
 pitch_p_limit: 18.8829
 pitch_ki: 0.0  # N·m/(rad·s); 0: off (the mean back-lean is the stance hip's push; taking it away stalls the walk)
 roll_kp: 0.0  # N·m/rad; 0: off (the stance leg pivots on one contact point and tips instead)
-roll_kd: 161.8617  # N·m·s/rad; 30 s walks: HAT frontal moment 10.5, 10.0, 9.6, 9.0 N·m RMS at 50, 80, 120, 200
+roll_kd: 161.8617  # N·m·s/rad; 120 by hand (30 s walks: HAT frontal moment 10.5, 10.0, 9.6, 9.0 N·m RMS at 50, 80, 120, 200), 162 from the search
 roll_ki: 0.0  # N·m/(rad·s)
 yaw_kp: 0.0  # N·m/rad
 yaw_kd: 0.0  # N·m·s/rad
@@ -50,7 +50,8 @@ ramp_out_percent: 12.0  # %
 
 # Ankle push-off: propulsion the stance hip then need not give (its push pitches the
 # trunk back: the HAT's mean pitch moment was 37 N·m without it, 14 with it); more push
-# cuts that further but walks faster than speed_target (0.3 rad: 7 N·m, 0.42 m/s).
+# cuts that further but walks faster than speed_target (0.3 rad, by hand with push_max
+# 0.5: 7 N·m, 0.42 m/s); the search capped it lower.
 push_off: 0.1942  # rad of plantarflexion in the stance ankle's set-point
 push_kv: 0.6452  # rad per m/s above speed_target taken off the push
 push_max: 0.2324  # rad
@@ -66,14 +67,16 @@ speed_integral_limit: 0.3  # m/s
 # a shorter step (the swing hip flexes less), the opposite of SIMBICON's c_v.
 sagittal_kv: 0.3368
 # rad per m/s of the centre of mass's speed error beyond step_deadband: SIMBICON's c_v,
-# a longer step when fast, which catches a push (without it every forward push of
-# 20 N·s fell); the deadband keeps it out of the steady walk, which sagittal_kv holds.
+# a longer step when fast, which catches a push (by hand, without it every forward push
+# of 20 N·s fell; with the search's max_shift of 0.15 rad the step saturates 0.1 m/s past
+# the deadband, and forward 20 N·s falls again); the deadband keeps it out of the steady
+# walk, which sagittal_kv holds.
 step_kv: 1.5
 step_deadband: 0.1549  # m/s
 lateral_weight: 1.0  # 0..1, the swing hip adduction's share of the lateral placement
 # Laterally the feet land near one line under the centre of mass: every metre of step
 # width is a lateral sway that the HAT's 1000 N/m spring pays for.
 lateral_offset: 0.0  # m, outside the target on each foot's side (Hof's b)
-lateral_gain: 0.162  # 1, of ξ - y_ref (Hof: 1)
+lateral_gain: 0.1620  # 1, of ξ - y_ref (Hof: 1)
 leg_length: 0.9  # m, ω0 = √(g/l) of the extrapolated centre of mass
 max_adduction: 0.2759  # rad, the swing hip adduction's limit either way
