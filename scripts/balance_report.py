@@ -16,21 +16,7 @@ import sys
 from pathlib import Path
 
 from biped_drake import figures, load_scenario, outputs, run
-
-# (label, metric path in gait summary, test): issue 11's bars for the 100 s walk.
-BARS = (
-    ("HAT sagittal moment RMS <= 20 N·m", lambda s: s["hat_effort_rms"]["moment_y"]["mean"], lambda v: v <= 20),
-    ("HAT frontal moment RMS <= 10 N·m", lambda s: s["hat_effort_rms"]["moment_x"]["mean"], lambda v: v <= 10),
-    ("HAT forward force RMS <= 2 % BW", lambda s: s["hat_force_rms_percent_body_weight"]["x"], lambda v: v <= 2),
-    ("HAT lateral force RMS <= 2 % BW", lambda s: s["hat_force_rms_percent_body_weight"]["y"], lambda v: v <= 2),
-    ("|mean HAT Fx| <= 5 N", lambda s: s["hat_force_x_mean_N"], lambda v: abs(v) <= 5),
-    ("pelvic tilt mean 8-12 deg", lambda s: s["pelvic_tilt_mean_deg"]["mean"], lambda v: 8 <= v <= 12),
-    ("pelvic tilt excursion <= 7 deg", lambda s: s["pelvic_tilt_excursion_deg"]["mean"], lambda v: v <= 7),
-    ("RMS to normal hip <= 6 deg", lambda s: s["rms_to_normal_deg"]["hip"], lambda v: v <= 6),
-    ("RMS to normal knee <= 8 deg", lambda s: s["rms_to_normal_deg"]["knee"], lambda v: v <= 8),
-    ("RMS to normal ankle <= 5 deg", lambda s: s["rms_to_normal_deg"]["ankle"], lambda v: v <= 5),
-)
-
+from biped_drake.controllers.balance import WALKING_BARS, bar_fraction
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -47,9 +33,9 @@ def main():
     with open(args.out / "hat_control_comparison.png", "wb") as f:
         figures.hat_control_comparison_figure(runs, f)
     rows = []
-    for label, value, ok in BARS:
+    for label, value, low, high in WALKING_BARS:
         values = {name: value(r.metrics["gait"]["summary"]) for name, r in results.items()}
-        rows.append({"bar": label, **values, "pass": bool(ok(values["balance"]))})
+        rows.append({"bar": label, **values, "pass": bool(bar_fraction(values["balance"], low, high) <= 1.0)})
         print(f"{'PASS' if rows[-1]['pass'] else 'FAIL'}  {label}: balance {values['balance']:.2f}, "
               f"open loop {values['open loop']:.2f}")
     fell = {name: r.metrics["fell"] for name, r in results.items()}

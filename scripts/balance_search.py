@@ -53,14 +53,9 @@ CONSTRAINT_WEIGHT = 5.0
 
 
 def bar_fractions(summary):
-    """Issue 11's walking bars (scripts/balance_report.py's BARS) as value / limit (<= 1
-    meets the bar); the pelvic tilt's 8-12° band as 1 + its miss in units of 2°."""
-    tilt = summary["pelvic_tilt_mean_deg"]["mean"]
-    effort, force = summary["hat_effort_rms"], summary["hat_force_rms_percent_body_weight"]
-    return [effort["moment_y"]["mean"] / 20, effort["moment_x"]["mean"] / 10, force["x"] / 2, force["y"] / 2,
-            abs(summary["hat_force_x_mean_N"]) / 5, summary["pelvic_tilt_excursion_deg"]["mean"] / 7,
-            summary["rms_to_normal_deg"]["hip"] / 6, summary["rms_to_normal_deg"]["knee"] / 8,
-            summary["rms_to_normal_deg"]["ankle"] / 5, 1 + max(8 - tilt, tilt - 12, 0) / 2]
+    """Issue 11's walking bars (`balance.WALKING_BARS`) as fractions of their edges (<= 1
+    meets the bar, `balance.bar_fraction`), from a walk's gait summary."""
+    return [balance.bar_fraction(value(summary), low, high) for _, value, low, high in balance.WALKING_BARS]
 
 
 def trial_job(job):

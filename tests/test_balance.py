@@ -59,6 +59,18 @@ def test_trunk_moment_is_a_pd_per_axis_minus_the_integral():
     np.testing.assert_allclose(m, [-3.0, -(-10.0 + 90.0) - 2.0, -3.0])
 
 
+def test_bar_fraction_is_one_at_a_bars_edge():
+    assert balance.bar_fraction(15.0, None, 20.0) == pytest.approx(0.75)
+    assert balance.bar_fraction(20.0, None, 20.0) == pytest.approx(1.0)
+    # Bands: |mean HAT Fx| <= 5 N as [-5, 5], the pelvic tilt's 8-12°.
+    assert balance.bar_fraction(-4.4, -5.0, 5.0) == pytest.approx(0.88)
+    assert balance.bar_fraction(-5.5, -5.0, 5.0) == pytest.approx(1.1)
+    assert balance.bar_fraction(12.0, 8.0, 12.0) == pytest.approx(1.0)
+    assert balance.bar_fraction(7.0, 8.0, 12.0) == pytest.approx(1.5)
+    labels = [label for label, *_ in balance.WALKING_BARS]
+    assert len(labels) == 10 and "pelvic tilt mean 8-12 deg" in labels
+
+
 def test_hip_moments_put_the_moment_on_the_pelvis_and_mirror():
     m = np.array([10.0, 20.0, 30.0])
     tau = balance.hip_moments_for(np.array([m, m]), UPRIGHT_AXES)

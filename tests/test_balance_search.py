@@ -25,9 +25,10 @@ def summary(**changes):
 
 
 def test_bar_fractions_by_hand():
-    assert search.bar_fractions(summary()) == pytest.approx([0.5] * 9 + [1.0])
-    # A tilt of 5°, 3° below the band, is 1.5 bars' worth.
-    assert search.bar_fractions(summary(pelvic_tilt_mean_deg={"mean": 5.0}))[-1] == pytest.approx(2.5)
+    # Each value half way to its bar's edge; the tilt in the middle of its 8-12° band.
+    assert search.bar_fractions(summary()) == pytest.approx([0.5] * 5 + [0.0] + [0.5] * 4)
+    # A tilt of 5°, 3° below the band, is 1.5 bars' worth past its edge.
+    assert search.bar_fractions(summary(pelvic_tilt_mean_deg={"mean": 5.0}))[5] == pytest.approx(2.5)
 
 
 def test_score_weights_robust_trials_and_charges_missed_bars():
