@@ -134,9 +134,10 @@ def connect_joint_moments(builder, plant, sources, damping):
     builder.Connect(adder.get_output_port(), plant.get_applied_generalized_force_input_port())
 
 
-def _actuator_params(scenario: Scenario, joints):
-    """The actuators' constants, with J0 from the body alone: the walking plant cannot be
-    finalized yet, since its joint damping depends on these."""
+def actuator_params(scenario: Scenario, joints):
+    """The actuators' constants (c_f, c_e, J0, ζ) of `joints`, with J0 from the body alone:
+    the walking plant cannot be finalized yet, since its joint damping depends on these.
+    Public for controllers that must know what the actuator will make of a moment."""
     body = MultibodyPlant(0.0)
     model.add_biped(body)
     body.Finalize()
@@ -169,9 +170,9 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
     builder = DiagramBuilder()
     joints = actuated_joints(scenario)
     table = block_table(scenario.actuation, joints)
-    actuator_params = _actuator_params(scenario, joints)
+    actuators = actuator_params(scenario, joints)
     damping = implicit_damping.plant_damping(
-        scenario.numerics, PassiveParams.from_config(scenario.passive), actuator_params, table.levels
+        scenario.numerics, PassiveParams.from_config(scenario.passive), actuators, table.levels
     )
     plant, scene_graph, passive_params = make_plant(scenario, builder, damping)
     x0, context0 = initial_state(plant, scenario)
@@ -209,7 +210,7 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
                 builder.ExportOutput(user.GetOutputPort(name), name)
 
     inverse = MeanPassiveInverse(PassiveParams.from_config(scenario.passive, joint_names=joints))
-    actuator = builder.AddSystem(StiffnessFromMomentActuator(plant, actuator_params, inverse))
+    actuator = builder.AddSystem(StiffnessFromMomentActuator(plant, actuators, inverse))
     passive = builder.AddSystem(PassiveJointMoments(plant, passive_params))
     y_ref = plant.CalcCenterOfMassPositionInWorld(context0)[1]
     hat = builder.AddSystem(HatPdController(plant, scenario.hat_controller, y_ref))

@@ -28,8 +28,10 @@ class RunResult:
     replay_html: str = None
 
 
-def _fall_monitor(w, scenario, fall):
-    """A Simulator monitor that ends the run when the body falls, recording when."""
+def fall_monitor(w, scenario, fall):
+    """A Simulator monitor that ends the run of WalkingDiagram `w` when the body falls by
+    `scenario.fall`'s rule, recording when and why in the dict `fall`; for any loop that
+    drives the diagram's Simulator itself (the Gym env does)."""
     plant = w.plant
     pelvis, hat = plant.GetBodyByName("pelvis"), plant.GetBodyByName("hat")
     up = ground_axes(scenario)[:, 2]  # heights above the ground plane
@@ -67,7 +69,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
     root = simulator.get_mutable_context()
     w.plant.SetPositionsAndVelocities(w.plant.GetMyMutableContextFromRoot(root), w.initial_state)
     fall = {}
-    simulator.set_monitor(_fall_monitor(w, scenario, fall))
+    simulator.set_monitor(fall_monitor(w, scenario, fall))
     if meshcat is not None:
         # Drawing every frame live costs time; only a caller's own Meshcat is watched.
         meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=live)

@@ -282,11 +282,11 @@ def test_fall_rule_measures_height_above_the_slope(scenario):
     assert x[start + 2] < 0.6 * w.initial_state[start + 2]
     w.plant.SetPositionsAndVelocities(context, x)
     fall = {}
-    run._fall_monitor(w, s, fall)(root)
+    run.fall_monitor(w, s, fall)(root)
     assert not fall
     x[start + 2] -= 0.5  # now 0.5 m into the slope
     w.plant.SetPositionsAndVelocities(context, x)
-    run._fall_monitor(w, s, fall)(root)
+    run.fall_monitor(w, s, fall)(root)
     assert "pelvis" in fall["reason"]
 
 

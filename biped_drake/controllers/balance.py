@@ -436,7 +436,7 @@ class BalanceController(LeafSystem):
 
     def __init__(self, plant, scenario, params: BalanceParams):
         super().__init__()
-        from biped_drake.diagram import _actuator_params, actuated_joints, initial_state
+        from biped_drake.diagram import actuated_joints, actuator_params, initial_state
 
         self._p = params
         self._plant = plant
@@ -453,7 +453,7 @@ class BalanceController(LeafSystem):
         self._inverse = MeanPassiveInverse(self._passive)
         self._q_index = model.joint_position_indices(plant, joints)
         self._rate_index = plant.num_positions() + model.joint_velocity_indices(plant, joints)
-        self._actuator = _actuator_params(scenario, joints)
+        self._actuator = actuator_params(scenario, joints)
         self._period = scenario.actuation.period
         if params.base_pattern == "design":
             cfg = design.load_design_config()

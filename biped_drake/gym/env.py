@@ -4,7 +4,7 @@ The diagram is the one `build_diagram` gives every walk, with `gym_controller` i
 controller's place: it turns the `action` into the actuators' activation
 (`action.ActionToActivation`, on the schedule's `feedforward_activation`) and assembles the
 `observation` (`observation.WalkerObservation`), both exported as the diagram's own ports.
-The HAT controller, the disturbances, the fall rule (`run._fall_monitor`) and the
+The HAT controller, the disturbances, the fall rule (`run.fall_monitor`) and the
 scenario's duration are the walk's own.
 """
 
@@ -23,7 +23,7 @@ from biped_drake.diagram import build_diagram, initial_state
 from biped_drake.gym.action import ActionToActivation, action_bounds, action_names
 from biped_drake.gym.observation import WalkerObservation, observation_bounds, observation_names
 from biped_drake.gym.reward import WalkingReward
-from biped_drake.run import _fall_monitor, collect_log  # the walk's own fall rule and log
+from biped_drake.run import collect_log, fall_monitor  # the walk's own fall rule and log
 
 ENV_ID = "BipedDrake-v0"
 EXPORTED_PORTS = ("action", "observation")
@@ -101,7 +101,7 @@ class BipedWalkingEnv(DrakeGymEnv):
         w = build_diagram(scenario, controller=gym_controller, meshcat=meshcat, export_ports=EXPORTED_PORTS, log=log)
         simulator = Simulator(w.diagram)
         self._fall = {}
-        simulator.set_monitor(_fall_monitor(w, scenario, self._fall))
+        simulator.set_monitor(fall_monitor(w, scenario, self._fall))
         params = w.controller.GetSubsystemByName("action_to_activation").params
         self._reward = WalkingReward(w, scenario)
         super().__init__(
