@@ -138,12 +138,25 @@ def test_swing_hip_adduction_points_each_leg_at_the_target():
 
 
 def test_push_off_only_in_terminal_stance_and_less_when_fast():
-    p = params(push_off=0.2, push_kv=1.0, push_max=0.5, push_start_percent=35.0, push_end_percent=62.0)
+    p = params(push_off=0.2, push_kv=1.0, push_max=0.5, push_start_percent=35.0, push_end_percent=62.0, brake_kv=0.0)
     shift = balance.push_off_shift(contact=(1, 0), phase=(40.0, 40.0), speed_error=0.1, p=p)
     np.testing.assert_allclose(shift, [-0.1, 0.0])  # the left is off the ground
     shift = balance.push_off_shift(contact=(1, 1), phase=(30.0, 61.0), speed_error=-1.0, p=p)
     np.testing.assert_allclose(shift, [0.0, -0.5])  # before the window; at push_max
     assert np.all(balance.push_off_shift(contact=(1, 1), phase=(50, 50), speed_error=1.0, p=p) == 0.0)
+
+
+def test_ankle_brake_only_in_stance_before_the_push_off_and_only_when_fast():
+    p = params(push_off=0.0, push_kv=0.0, push_start_percent=35.0, brake_kv=4.0, brake_deadband=0.05, brake_max=0.3)
+    # 0.1 m/s beyond the deadband: 4·0.1 = 0.4 rad, held at brake_max 0.3; 0.02 m/s: 0.08 rad.
+    np.testing.assert_allclose(balance.push_off_shift(contact=(1, 1), phase=(10.0, 60.0), speed_error=0.15, p=p),
+                               [-0.3, 0.0])  # the left is in its push-off window, which is off
+    np.testing.assert_allclose(balance.push_off_shift(contact=(1, 0), phase=(34.0, 10.0), speed_error=0.07, p=p),
+                               [-0.08, 0.0])  # the left foot is off the ground
+    # Within the deadband, slow, or before the walk has settled: no brake.
+    for error, braking in ((0.05, True), (-0.3, True), (0.15, False)):
+        shift = balance.push_off_shift(contact=(1, 1), phase=(10.0, 10.0), speed_error=error, p=p, braking=braking)
+        assert np.all(shift == 0.0), (error, braking)
 
 
 def test_stride_speed():
@@ -200,6 +213,8 @@ def test_stance_setpoints_shift_by_moment_over_stiffness():
     ({"pich_kp": 1.0}, "unknown field 'pich_kp'"),
     ({"pitch_kp": "stiff"}, "controller.params"),
     ({"base_pattern": "mine"}, "controller.params.base_pattern"),
+    ({"brake_kv": -1.0}, "controller.params.brake_kv must be >= 0"),
+    ({"brake_after_strikes": -2}, "controller.params.brake_after_strikes must be >= 0"),
 ])
 def test_bad_params_are_one_line_errors(changes, needle):
     with pytest.raises(ConfigError, match=None) as e:
@@ -241,13 +256,14 @@ def test_ports(system, scenario):
     assert system.GetOutputPort("activation").size() == n
     sizes = {system.get_input_port(i).get_name(): system.get_input_port(i).size()
              for i in range(system.num_input_ports())}
-    assert sizes == {"state": 39, "contact": 2, "phase": 2, "stride_length": 2, "cycle_time": 2}
+    assert sizes == {"state": 39, "contact": 2, "phase": 2, "stride_length": 2, "cycle_time": 2, "heel_strikes": 2}
     feedforward = balance.make(system._plant, scenario, base_pattern="feedforward")
     assert feedforward.GetInputPort("feedforward_activation").size() == n
 
 
-def update(system, x, *, contact, phase):
+def update(system, x, *, contact, phase, heel_strikes=(0, 0)):
     context = system.CreateDefaultContext()
+    system.GetInputPort("heel_strikes").FixValue(context, np.asarray(heel_strikes, float))
     system.GetInputPort("state").FixValue(context, x)
     system.GetInputPort("contact").FixValue(context, np.asarray(contact, float))
     system.GetInputPort("phase").FixValue(context, np.asarray(phase, float))
@@ -289,6 +305,20 @@ def test_a_hat_leaning_forward_extends_the_stance_hip(system, plant, scenario):
     # τ_flex = m_y, a shift of m_y/K.
     expected = -min(system._p.pitch_kp * 0.1, system._p.pitch_p_limit) / system._k_rows[0][right]
     assert leaning[right] - base[right] == pytest.approx(expected, rel=1e-3)
+
+
+def test_a_fast_walk_brakes_on_the_stance_ankle_once_the_walk_has_settled(system, plant, scenario):
+    x0, _ = initial_state(plant, scenario)
+    x0[plant.num_positions():] = 0.0
+    names = plant.GetVelocityNames(add_model_instance_prefix=False)
+    # The whole body at speed_target + 0.15 m/s: the brake's 4·0.1 rad, held at brake_max.
+    x0[plant.num_positions() + names.index("pelvis_vx")] = system._p.speed_target + 0.15
+    joints = list(actuated_joints(scenario))
+    right, left = joints.index("right_ankle"), joints.index("left_ankle")
+    settled, starting = (set_points(update(system, x0, contact=(1, 0), phase=(10.0, 70.0), heel_strikes=strikes),
+                                    scenario) for strikes in ((2, 2), (2, 1)))
+    assert settled[right] - starting[right] == pytest.approx(-system._p.brake_max, abs=1e-6)
+    assert settled[left] == pytest.approx(starting[left], abs=1e-9)  # the swing ankle
 
 
 # ---------------------------------------------------------------- closed loop

@@ -8,7 +8,8 @@ the target is Hof's extrapolated centre of mass ξ = y + v/ω0 (Hof, Gazendam & 
 2005, J Biomech 38:1-8; Hof 2008, Hum Mov Sci 27:112-125), the capture point of the
 linear inverted pendulum. Why this recipe: the model's timing belongs to the schedule
 (a 1.85 s cycle the gait entrains to), so what is left to feedback is posture and
-where the feet land, which is what SIMBICON's two rules do, each through one joint; a
+where the feet land, which is what SIMBICON's two rules do, each through one joint (and,
+sagittally, the stance ankle's push and brake); a
 capture-point stepper (Pratt et al. 2006) would also choose the step time, which the
 schedule fixes, and Hof's law is SIMBICON's lateral rule with its velocity gain taken
 from the pendulum (1/ω0) instead of tuned.
@@ -32,6 +33,12 @@ M_f - M_e + K(θ_ref - θ) - Bω with B = 2ζ√(K·J0), as from any other activ
 - **Push-off** (stance ankle): the set-point moved toward plantarflexion in terminal
   stance, less when the walk is faster than `speed_target`. It is what lets the stance
   hip push less, and the hip's push is what pitches the trunk back.
+- **Ankle brake** (stance ankle): before the push-off, a walk faster than `speed_target`
+  moves the set-point toward plantarflexion too, which moves the centre of pressure
+  toward the toes and slows the body vaulting over the foot: the ankle strategy (Horak
+  & Nashner 1986, J Neurophysiol 55:1369-1381) that people use, with foot placement,
+  against pushes on the pelvis while walking (Vlutters, van Asseldonk & van der Kooij
+  2016, J Exp Biol 219:1514-1523). It acts once the walk has settled (`brake_after_strikes`).
 - **Foot placement** (swing hip): sagittally the swing hip flexes less when the walk is
   fast (the cadence is the schedule's, so a shorter step is a slower walk); laterally
   the swing hip adduction points the leg at `lateral_foot_target`.
@@ -127,6 +134,10 @@ class BalanceParams:
     lateral_gain: float = _default("lateral_gain")  # 1
     leg_length: float = _default("leg_length")  # m
     max_adduction: float = _default("max_adduction")  # rad
+    brake_kv: float = _default("brake_kv")  # rad per m/s
+    brake_deadband: float = _default("brake_deadband")  # m/s
+    brake_max: float = _default("brake_max")  # rad
+    brake_after_strikes: int = _default("brake_after_strikes")  # heel strikes, both legs
 
 
 NON_NEGATIVE = ("update_period", "pitch_kp", "pitch_kd", "pitch_ki", "roll_kp", "roll_kd", "roll_ki", "yaw_kp",
@@ -134,7 +145,7 @@ NON_NEGATIVE = ("update_period", "pitch_kp", "pitch_kd", "pitch_ki", "roll_kp", 
                 "ramp_out_percent", "push_off", "push_kv", "push_max", "push_start_percent", "push_end_percent",
                 "speed_target", "speed_ki", "speed_integral_limit", "sagittal_kv", "step_kv", "step_deadband",
                 "lateral_offset",
-                "lateral_gain", "max_adduction")
+                "lateral_gain", "max_adduction", "brake_kv", "brake_deadband", "brake_max", "brake_after_strikes")
 FRACTIONS = ("swing_compensation", "gravity_roll", "gravity_pitch", "follow_flexion",
              "follow_adduction", "follow_rotation", "lateral_weight")
 POSITIVE = ("update_period", "hip_amplitude", "leg_length", "stance_end_percent")
@@ -335,14 +346,18 @@ def speed_integral_update(integral, speed_error, *, dt, p: BalanceParams):
     return float(np.clip(integral + dt * p.speed_ki * speed_error, -p.speed_integral_limit, p.speed_integral_limit))
 
 
-def push_off_shift(*, contact, phase, speed_error, p: BalanceParams):
-    """(2,) the ankle set-point shifts (rad, <= 0: plantarflexion) of the push-off: a leg
-    in contact between push_start_percent and push_end_percent of its phase (%) gets
-    -(push_off - push_kv·speed_error) within [0, push_max] (speed_error = v_x -
-    speed_target, m/s: a slow walk pushes harder)."""
-    phase = np.asarray(phase, float)
-    active = np.asarray(contact, float) * ((phase >= p.push_start_percent) & (phase < p.push_end_percent))
-    return -active * float(np.clip(p.push_off - p.push_kv * speed_error, 0.0, p.push_max))
+def push_off_shift(*, contact, phase, speed_error, p: BalanceParams, braking=True):
+    """(2,) the stance ankles' set-point shifts (rad, <= 0: plantarflexion), from
+    speed_error = v_x - speed_target (m/s). A leg in contact between push_start_percent
+    and push_end_percent of its phase (%) pushes off: -(push_off - push_kv·speed_error)
+    within [0, push_max] (a slow walk pushes harder). A leg in contact before
+    push_start_percent brakes, if `braking`: -brake_kv·(speed_error - brake_deadband)
+    within [0, brake_max] (only a fast walk)."""
+    phase, contact = np.asarray(phase, float), np.asarray(contact, float)
+    pushing = contact * ((phase >= p.push_start_percent) & (phase < p.push_end_percent))
+    early = contact * (phase < p.push_start_percent) * braking
+    brake = float(np.clip(p.brake_kv * (speed_error - p.brake_deadband), 0.0, p.brake_max))
+    return -pushing * float(np.clip(p.push_off - p.push_kv * speed_error, 0.0, p.push_max)) - early * brake
 
 
 def swing_setpoints(*, theta_base, contact, swing_adduction, speed_error, hips: HipIndices, p: BalanceParams,
@@ -423,12 +438,14 @@ class BalanceController(LeafSystem):
         - phase
         - stride_length
         - cycle_time
+        - heel_strikes
         - feedforward_activation (with base_pattern: feedforward only)
         output_ports:
         - activation
 
     ``state``: the plant's [q; v]. ``contact``, ``phase``: the GaitPhaseEstimator's, (2,)
     right then left (1/0; %). ``stride_length``, ``cycle_time``: the estimator's (m, s).
+    ``heel_strikes``: the estimator's count per leg.
     ``feedforward_activation``: the schedule's 2n moments (N·m).
     ``activation``: 2n moments (N·m, >= 0), the n flexors then the n extensors of
     `diagram.actuated_joints(scenario)`, held between updates every `update_period` s.
@@ -501,6 +518,7 @@ class BalanceController(LeafSystem):
         self._phase_port = self.DeclareVectorInputPort("phase", 2)
         self._stride_port = self.DeclareVectorInputPort("stride_length", 2)
         self._cycle_port = self.DeclareVectorInputPort("cycle_time", 2)
+        self._strikes_port = self.DeclareVectorInputPort("heel_strikes", 2)
         self._activation = self.DeclareDiscreteState(self._initial_activation())
         self._integral = self.DeclareDiscreteState(3)
         self._speed_integral = self.DeclareDiscreteState(1)
@@ -561,7 +579,8 @@ class BalanceController(LeafSystem):
             speed = stride_speed(stride_length=self._stride_port.Eval(context),
                                  cycle_time=self._cycle_port.Eval(context), default=p.speed_target)
         speed_error = speed - p.speed_target + speed_integral
-        push = push_off_shift(contact=contact, phase=phase, speed_error=speed_error, p=p)
+        braking = self._strikes_port.Eval(context).sum() >= p.brake_after_strikes
+        push = push_off_shift(contact=contact, phase=phase, speed_error=speed_error, p=p, braking=braking)
         theta_ref = swing_setpoints(theta_base=theta_base, contact=contact, swing_adduction=swing_adduction,
                                     speed_error=speed_error, hips=self._hips, p=p, ankles=self._ankles, push=push,
                                     com_speed_error=v_com[0] - p.speed_target)
