@@ -138,7 +138,8 @@ def test_swing_hip_adduction_points_each_leg_at_the_target():
 
 
 def test_push_off_only_in_terminal_stance_and_less_when_fast():
-    p = params(push_off=0.2, push_kv=1.0, push_max=0.5, push_start_percent=35.0, push_end_percent=62.0, brake_kv=0.0)
+    p = params(push_off=0.2, push_kv=1.0, push_max=0.5, push_start_percent=35.0, push_end_percent=62.0, brake_kv=0.0,
+               brake_slow_kv=0.0)
     shift = balance.push_off_shift(contact=(1, 0), phase=(40.0, 40.0), speed_error=0.1, p=p)
     np.testing.assert_allclose(shift, [-0.1, 0.0])  # the left is off the ground
     shift = balance.push_off_shift(contact=(1, 1), phase=(30.0, 61.0), speed_error=-1.0, p=p)
@@ -146,15 +147,21 @@ def test_push_off_only_in_terminal_stance_and_less_when_fast():
     assert np.all(balance.push_off_shift(contact=(1, 1), phase=(50, 50), speed_error=1.0, p=p) == 0.0)
 
 
-def test_ankle_brake_only_in_stance_before_the_push_off_and_only_when_fast():
-    p = params(push_off=0.0, push_kv=0.0, push_start_percent=35.0, brake_kv=4.0, brake_deadband=0.05, brake_max=0.3)
+def test_ankle_brake_only_in_stance_before_the_push_off_and_only_off_the_target_speed():
+    p = params(push_off=0.0, push_kv=0.0, push_start_percent=35.0, brake_kv=4.0, brake_slow_kv=1.0,
+               brake_deadband=0.05, brake_max=0.3)
     # 0.1 m/s beyond the deadband: 4·0.1 = 0.4 rad, held at brake_max 0.3; 0.02 m/s: 0.08 rad.
     np.testing.assert_allclose(balance.push_off_shift(contact=(1, 1), phase=(10.0, 60.0), speed_error=0.15, p=p),
                                [-0.3, 0.0])  # the left is in its push-off window, which is off
     np.testing.assert_allclose(balance.push_off_shift(contact=(1, 0), phase=(34.0, 10.0), speed_error=0.07, p=p),
                                [-0.08, 0.0])  # the left foot is off the ground
-    # Within the deadband, slow, or before the walk has settled: no brake.
-    for error, braking in ((0.05, True), (-0.3, True), (0.15, False)):
+    # 0.15 m/s slow: 1·0.1 rad of dorsiflexion; 0.5 m/s slow: held at brake_max.
+    np.testing.assert_allclose(balance.push_off_shift(contact=(1, 1), phase=(10.0, 20.0), speed_error=-0.15, p=p),
+                               [0.1, 0.1])
+    np.testing.assert_allclose(balance.push_off_shift(contact=(0, 1), phase=(10.0, 20.0), speed_error=-0.5, p=p),
+                               [0.0, 0.3])
+    # Within the deadband either side, or before the walk has settled: no brake.
+    for error, braking in ((0.05, True), (-0.05, True), (0.15, False), (-0.3, False)):
         shift = balance.push_off_shift(contact=(1, 1), phase=(10.0, 10.0), speed_error=error, p=p, braking=braking)
         assert np.all(shift == 0.0), (error, braking)
 

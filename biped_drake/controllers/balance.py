@@ -35,7 +35,8 @@ M_f - M_e + K(θ_ref - θ) - Bω with B = 2ζ√(K·J0), as from any other activ
   hip push less, and the hip's push is what pitches the trunk back.
 - **Ankle brake** (stance ankle): before the push-off, a walk faster than `speed_target`
   moves the set-point toward plantarflexion too, which moves the centre of pressure
-  toward the toes and slows the body vaulting over the foot: the ankle strategy (Horak
+  toward the toes and slows the body vaulting over the foot, and a slower one toward
+  dorsiflexion, the centre of pressure toward the heel: the ankle strategy (Horak
   & Nashner 1986, J Neurophysiol 55:1369-1381) that people use, with foot placement,
   against pushes on the pelvis while walking (Vlutters, van Asseldonk & van der Kooij
   2016, J Exp Biol 219:1514-1523). It acts once the walk has settled (`brake_after_strikes`).
@@ -138,6 +139,7 @@ class BalanceParams:
     brake_deadband: float = _default("brake_deadband")  # m/s
     brake_max: float = _default("brake_max")  # rad
     brake_after_strikes: int = _default("brake_after_strikes")  # heel strikes, both legs
+    brake_slow_kv: float = _default("brake_slow_kv")  # rad per m/s
 
 
 NON_NEGATIVE = ("update_period", "pitch_kp", "pitch_kd", "pitch_ki", "roll_kp", "roll_kd", "roll_ki", "yaw_kp",
@@ -145,7 +147,7 @@ NON_NEGATIVE = ("update_period", "pitch_kp", "pitch_kd", "pitch_ki", "roll_kp", 
                 "ramp_out_percent", "push_off", "push_kv", "push_max", "push_start_percent", "push_end_percent",
                 "speed_target", "speed_ki", "speed_integral_limit", "sagittal_kv", "step_kv", "step_deadband",
                 "lateral_offset",
-                "lateral_gain", "max_adduction", "brake_kv", "brake_deadband", "brake_max", "brake_after_strikes")
+                "lateral_gain", "max_adduction", "brake_kv", "brake_slow_kv", "brake_deadband", "brake_max", "brake_after_strikes")
 FRACTIONS = ("swing_compensation", "gravity_roll", "gravity_pitch", "follow_flexion",
              "follow_adduction", "follow_rotation", "lateral_weight")
 POSITIVE = ("update_period", "hip_amplitude", "leg_length", "stance_end_percent")
@@ -351,12 +353,14 @@ def push_off_shift(*, contact, phase, speed_error, p: BalanceParams, braking=Tru
     speed_error = v_x - speed_target (m/s). A leg in contact between push_start_percent
     and push_end_percent of its phase (%) pushes off: -(push_off - push_kv·speed_error)
     within [0, push_max] (a slow walk pushes harder). A leg in contact before
-    push_start_percent brakes, if `braking`: -brake_kv·(speed_error - brake_deadband)
-    within [0, brake_max] (only a fast walk)."""
+    push_start_percent brakes, if `braking`: a fast walk by -brake_kv·(speed_error -
+    brake_deadband), a slow one by +brake_slow_kv·(-speed_error - brake_deadband)
+    (dorsiflexion), each within [0, brake_max] and 0 inside the deadband."""
     phase, contact = np.asarray(phase, float), np.asarray(contact, float)
     pushing = contact * ((phase >= p.push_start_percent) & (phase < p.push_end_percent))
     early = contact * (phase < p.push_start_percent) * braking
     brake = float(np.clip(p.brake_kv * (speed_error - p.brake_deadband), 0.0, p.brake_max))
+    brake -= float(np.clip(p.brake_slow_kv * (-speed_error - p.brake_deadband), 0.0, p.brake_max))
     return -pushing * float(np.clip(p.push_off - p.push_kv * speed_error, 0.0, p.push_max)) - early * brake
 
 

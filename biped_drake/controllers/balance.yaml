@@ -82,15 +82,22 @@ leg_length: 0.9  # m, ω0 = √(g/l) of the extrapolated centre of mass
 max_adduction: 0.2759  # rad, the swing hip adduction's limit either way
 
 # Ankle brake: in stance before the push-off, a walk faster than speed_target plantarflexes
-# the stance ankle's set-point (the ankle strategy). On forward pushes of 20, 30 and 45 N·s
-# at ten phases of the cycle (15 s trials) it survived 21 of 30 without the brake; 22 and
+# the stance ankle's set-point (the ankle strategy), a slower one dorsiflexes it. On forward
+# pushes of 20, 30 and 45 N·s at ten phases of the cycle (15 s trials, before brake_slow_kv)
+# it survived 21 of 30 without the brake; 22 and
 # 27 at brake_kv 1 and 2 acting from the start, 28 and 29 at brake_kv 3 and 4 acting after
 # brake_after_strikes (the open-loop pattern: 26); brake_kv 3 with a deadband of 0.1 m/s,
 # from the start, 23. 3.5 is the middle of the three settings measured after
 # brake_after_strikes (3, 3.5, 4: 44 of 45 each on the shipped suite, 41, 41, 42 of 43 on
 # the held-out one, 28, 29, 29 of 30 forward).
 brake_kv: 3.5  # rad per m/s of v_x - speed_target beyond the deadband
-brake_deadband: 0.05  # m/s
+# rad per m/s of speed_target - v_x beyond the deadband: a slow walk's stance ankle
+# dorsiflexes, the centre of pressure toward the heel, which speeds the body over the foot.
+# On reach_suite.yaml it survives 200 N·s backward at both phases with 1, 1.5 and 2, 120
+# with 3.5 and without it; on the shipped suite it kept 44 of 45 at 1, 42 and 43 at 1.5
+# and 2 (a forward push at 50 % or 10 % fell) and 43 at 3.5 (the 20 kg backpack fell).
+brake_slow_kv: 1.0
+brake_deadband: 0.05  # m/s, either side of speed_target
 brake_max: 0.3  # rad
 # Heel strikes (both legs counted) before the brake acts: the walk starts at 0.5 m/s, and
 # braking that start made the stance foot bounce (extra heel strikes at 0.4 s; at
