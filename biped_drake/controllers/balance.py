@@ -146,8 +146,8 @@ NON_NEGATIVE = ("update_period", "pitch_kp", "pitch_kd", "pitch_ki", "roll_kp", 
                 "yaw_kd", "pitch_p_limit", "integral_limit", "max_shift", "ramp_in_percent", "stance_end_percent",
                 "ramp_out_percent", "push_off", "push_kv", "push_max", "push_start_percent", "push_end_percent",
                 "speed_target", "speed_ki", "speed_integral_limit", "sagittal_kv", "step_kv", "step_deadband",
-                "lateral_offset",
-                "lateral_gain", "max_adduction", "brake_kv", "brake_slow_kv", "brake_deadband", "brake_max", "brake_after_strikes")
+                "lateral_offset", "lateral_gain", "max_adduction", "brake_kv", "brake_slow_kv", "brake_deadband",
+                "brake_max", "brake_after_strikes")
 FRACTIONS = ("swing_compensation", "gravity_roll", "gravity_pitch", "follow_flexion",
              "follow_adduction", "follow_rotation", "lateral_weight")
 POSITIVE = ("update_period", "hip_amplitude", "leg_length", "stance_end_percent")
