@@ -94,7 +94,7 @@ brake_kv: 3.5  # rad per m/s of v_x - speed_target beyond the deadband
 # rad per m/s of speed_target - v_x beyond the deadband: a slow walk's stance ankle
 # dorsiflexes, the centre of pressure toward the heel, which speeds the body over the foot.
 # On reach_suite.yaml it survives 200 N·s backward at both phases with 1, 1.5 and 2, 120
-# with 3.5 and without it; on the shipped suite it kept 44 of 45 at 1, 42 and 43 at 1.5
+# with 3.5 and 100 without it; on the shipped suite it kept 44 of 45 at 1, 42 and 43 at 1.5
 # and 2 (a forward push at 50 % or 10 % fell) and 43 at 3.5 (the 20 kg backpack fell).
 brake_slow_kv: 1.0
 brake_deadband: 0.05  # m/s, either side of speed_target
