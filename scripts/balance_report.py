@@ -18,6 +18,7 @@ from pathlib import Path
 from biped_drake import figures, load_scenario, outputs, run
 from biped_drake.controllers.balance import WALKING_BARS, bar_fraction
 
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--duration", type=float, default=100.0, help="s of each walk")

@@ -318,7 +318,8 @@ def test_a_fast_walk_brakes_on_the_stance_ankle_once_the_walk_has_settled(system
     x0, _ = initial_state(plant, scenario)
     x0[plant.num_positions():] = 0.0
     names = plant.GetVelocityNames(add_model_instance_prefix=False)
-    # The whole body at speed_target + 0.15 m/s: the brake's 4·0.1 rad, held at brake_max.
+    # The whole body at speed_target + 0.15 m/s: brake_kv·0.1 rad, held at brake_max.
+    assert system._p.brake_kv * (0.15 - system._p.brake_deadband) >= system._p.brake_max
     x0[plant.num_positions() + names.index("pelvis_vx")] = system._p.speed_target + 0.15
     joints = list(actuated_joints(scenario))
     right, left = joints.index("right_ankle"), joints.index("left_ankle")

@@ -9,10 +9,10 @@ the target is Hof's extrapolated centre of mass ξ = y + v/ω0 (Hof, Gazendam & 
 linear inverted pendulum. Why this recipe: the model's timing belongs to the schedule
 (a 1.85 s cycle the gait entrains to), so what is left to feedback is posture and
 where the feet land, which is what SIMBICON's two rules do, each through one joint (and,
-sagittally, the stance ankle's push and brake); a
-capture-point stepper (Pratt et al. 2006) would also choose the step time, which the
-schedule fixes, and Hof's law is SIMBICON's lateral rule with its velocity gain taken
-from the pendulum (1/ω0) instead of tuned.
+sagittally, the stance ankle's push and brake); a capture-point stepper (Pratt et al.
+2006) would also choose the step time, which the schedule fixes, and Hof's law is
+SIMBICON's lateral rule with its velocity gain taken from the pendulum (1/ω0) instead
+of tuned.
 
 Nothing but the actuators of section 2.1 acts: every rule is a shift of a joint's
 set-point θ_ref at the base pattern's stiffness K, and `control.equilibrium_point_moments`

@@ -84,8 +84,7 @@ max_adduction: 0.2759  # rad, the swing hip adduction's limit either way
 # Ankle brake: in stance before the push-off, a walk faster than speed_target plantarflexes
 # the stance ankle's set-point (the ankle strategy), a slower one dorsiflexes it. On forward
 # pushes of 20, 30 and 45 N·s at ten phases of the cycle (15 s trials, before brake_slow_kv)
-# it survived 21 of 30 without the brake; 22 and
-# 27 at brake_kv 1 and 2 acting from the start, 28 and 29 at brake_kv 3 and 4 acting after
+# it survived 21 of 30 without the brake; 22 and 27 at brake_kv 1 and 2 acting from the start, 28 and 29 at brake_kv 3 and 4 acting after
 # brake_after_strikes (the open-loop pattern: 26); brake_kv 3 with a deadband of 0.1 m/s,
 # from the start, 23. 3.5 is the middle of the three settings measured after
 # brake_after_strikes (3, 3.5, 4: 44 of 45 each on the shipped suite, 41, 41, 42 of 43 on
@@ -95,7 +94,7 @@ brake_kv: 3.5  # rad per m/s of v_x - speed_target beyond the deadband
 # dorsiflexes, the centre of pressure toward the heel, which speeds the body over the foot.
 # On reach_suite.yaml it survives 200 N·s backward at both phases with 1, 1.5 and 2, 120
 # with 3.5 and 100 without it; on the shipped suite it kept 44 of 45 at 1, 42 and 43 at 1.5
-# and 2 (a forward push at 50 % or 10 % fell) and 43 at 3.5 (the 20 kg backpack fell).
+# and 2 (two forward pushes at 50 % fell, one at 10 %) and 43 at 3.5 (the 20 kg backpack fell).
 brake_slow_kv: 1.0
 brake_deadband: 0.05  # m/s, either side of speed_target
 brake_max: 0.3  # rad
