@@ -67,6 +67,18 @@ def actuator_moment(*, flexor_moment, extensor_moment, theta, omega, theta_ref, 
     return offset - stiffness * theta - damping * omega
 
 
+def check_activation(activation, joint_names, t):
+    """Raises ValueError naming the first activation entry (the flexors, then the
+    extensors, of `joint_names`) that is not a finite moment >= 0 N·m."""
+    bad = np.flatnonzero(~(np.isfinite(activation) & (activation >= 0)))
+    if len(bad):
+        n = len(joint_names)
+        i = bad[0]
+        name = f"{joint_names[i % n]}_{'flexor' if i < n else 'extensor'}"
+        raise ValueError(f"activation {name} is {activation[i]:g} N·m at t = {t:.3f} s: every actuator moment must "
+                         "be finite and >= 0 (clip a controller's output at 0)")
+
+
 class StiffnessFromMomentActuator(LeafSystem):
     """Flexor-extensor actuators on the actuated joints.
 
@@ -118,6 +130,7 @@ class StiffnessFromMomentActuator(LeafSystem):
     def _calc_activation_terms(self, context, value):
         """`activation_terms` of the current activation, with θ_ref(M_net) solved."""
         activation = self._activation_port.Eval(context)
+        check_activation(activation, self._params.joint_names, context.get_time())
         flexor, extensor = activation[: self._n], activation[self._n :]
         # θ_ref balances the net moment with the passive one: P(θ_ref) = -(M_f - M_e).
         theta_ref = self._inverse(extensor - flexor)

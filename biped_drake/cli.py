@@ -9,6 +9,7 @@ import argparse
 import dataclasses
 import math
 import os
+import re
 import signal
 import sys
 from pathlib import Path
@@ -16,6 +17,7 @@ from pathlib import Path
 from biped_drake.batch import BatchError
 from biped_drake.config import ConfigError, load_scenario, validate
 from biped_drake.outputs import OutputError, OutputFolder
+from biped_drake.run import SimulationError
 
 
 class UsageError(Exception):
@@ -105,12 +107,13 @@ def _tune(args):
     from biped_drake.config import dump_scenario
 
     _at_least(args, "generations", 1)
-    _at_least(args, "workers", 1)
+    batch.check_workers(args.workers)
     _at_least(args, "popsize", 2)  # CMA-ES recombines at least two candidates
     _positive(args, "duration")
     base = load_scenario(args.config)
     cfg = design.load_design_config(args.design)
     with OutputFolder(args.out) as folder, batch.open_executor(workers=args.workers, scheduler=args.scheduler) as ex:
+        batch.check_batch(ex, base)
         start = time.perf_counter()
         scenario, history = tune.tune(base, cfg, executor=ex, generations=args.generations, seed=args.seed,
                                       duration=args.duration, popsize=args.popsize, extras=args.extras,
@@ -142,7 +145,7 @@ def _parse_levels(text):
 def _sweep(args):
     from biped_drake import batch, outputs, sweep
 
-    _at_least(args, "workers", 1)
+    batch.check_workers(args.workers)
     _positive(args, "duration")
     levels = _parse_levels(args.levels)
     scenario = dataclasses.replace(_with_controller(load_scenario(args.config), args.controller),
@@ -160,11 +163,13 @@ def _sweep(args):
     with OutputFolder(args.out) as folder:
         try:
             with batch.open_executor(workers=args.workers, scheduler=args.scheduler) as executor:
+                batch.check_batch(executor, scenario)
                 results = sweep.sweep(scenario, executor, parameter=args.parameter, levels=levels,
                                       replays=args.replays, progress=progress if bar else None)
         finally:
             if bar is not None:
                 bar.close()
+        batch.every_job_crashed(results)
         summary = sweep.summarize(results, args.parameter, args.duration)
         out = folder.commit(lambda staging: outputs.write_sweep(results, summary, sweep.sweep_csv(results), staging,
                                                                 parameter_label=args.parameter))
@@ -178,13 +183,13 @@ def _sweep(args):
             mean = f"{s['mean']:.3f}" if s["mean"] is not None else "-"
             print(f"level {e['level']:g}: stride {mean} m over {s['count']} strides{fell}")
         print(f"slope {summary['stride_slope_m_per_unit']} m per unit; outputs in {out}")
-    return 0
+    return _crashed(results, "levels", out)
 
 
 def _evaluate(args):
     from biped_drake import batch, evaluate
 
-    _at_least(args, "workers", 1)
+    batch.check_workers(args.workers)
     _positive(args, "duration")
     scenario = _with_controller(load_scenario(args.config), args.controller)
     suite = evaluate.load_suite(args.suite)
@@ -202,11 +207,13 @@ def _evaluate(args):
     with OutputFolder(args.out) as folder:
         try:
             with batch.open_executor(workers=args.workers, scheduler=args.scheduler) as executor:
+                batch.check_batch(executor, scenario)
                 results = evaluate.evaluate(scenario, suite, executor, replays=args.replays,
                                             progress=progress if bar else None)
         finally:
             if bar is not None:
                 bar.close()
+        batch.every_job_crashed(results)
         card = evaluate.scorecard(suite, results, scenario.controller.factory)
         out = folder.commit(lambda staging: evaluate.write_scorecard(card, suite, results, staging))
     if not args.quiet:
@@ -216,7 +223,36 @@ def _evaluate(args):
         print(f"{card['survived']}/{len(card['trials'])} trials survived; largest push survived: "
               f"{evaluate.headline_text(card)}; "
               f"scorecard in {out}")
-    return 0
+        if card["pushes_not_applied"]:
+            print(f"pushes not applied (the trial ended or the walk fell before they acted): "
+                  f"{', '.join(card['pushes_not_applied'])}")
+    return _crashed(results, "trials", out)
+
+
+def _crashed(results, what, out):
+    """Exit status 1, and one line naming the first, when some runs of a batch crashed."""
+    crashed = [r for r in results if not r["ok"]]
+    if not crashed:
+        return 0
+    print(f"biped-drake: error: {len(crashed)} of {len(results)} {what} crashed (the first: {crashed[0]['error']}); "
+          f"the others are in {out}", file=sys.stderr)
+    return 1
+
+
+def _numbers_as_values(argv):
+    """`--levels -5,150` as `--levels=-5,150`: argparse reads a value that starts with '-'
+    and is not one plain number as an option."""
+    out = []
+    for arg in argv:
+        if out and out[-1] in VALUE_OPTIONS and arg.startswith("-") and _NUMBER_LIST.match(arg):
+            out[-1] = f"{out[-1]}={arg}"
+        else:
+            out.append(arg)
+    return out
+
+
+VALUE_OPTIONS = ("--levels", "--duration")
+_NUMBER_LIST = re.compile(r"^-[\d.]")
 
 
 def parser():
@@ -287,12 +323,12 @@ def _interrupt(signum, frame):
 
 
 def main(argv=None):
-    args = parser().parse_args(argv)
+    args = parser().parse_args(_numbers_as_values(sys.argv[1:] if argv is None else argv))
     # SIGTERM ends a run as Ctrl-C does: staging folders removed, workers stopped.
     previous = signal.signal(signal.SIGTERM, _interrupt)
     try:
         return args.func(args)
-    except (ConfigError, UsageError, OutputError, BatchError) as e:
+    except (ConfigError, UsageError, OutputError, BatchError, SimulationError) as e:
         print(f"biped-drake: error: {e}", file=sys.stderr)
         return 2
     except BrokenPipeError:

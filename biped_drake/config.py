@@ -292,13 +292,34 @@ def _scalar_error(node, schema):
         return "a number" if schema is float else "an integer"
 
 
-def check_yaml(node, schema, where, path=""):
+_CORE_TAGS = {f"tag:yaml.org,2002:{kind}" for kind in ("str", "int", "float", "bool", "null", "map", "seq")}
+
+
+def _check_plain(node, where, path):
+    """Free YAML (controller.params) holds plain data: no tag outside YAML's core schema
+    (`!!python/object`, say) anywhere in it."""
+    if node.tag not in _CORE_TAGS:
+        raise ConfigError(f"{where}:{node.start_mark.line + 1}: {path}: unsupported YAML tag {node.tag!r} "
+                          "(plain numbers, strings, lists and mappings only)")
+    if isinstance(node, yaml.MappingNode):
+        for key_node, value_node in node.value:
+            _check_plain(key_node, where, path)
+            _check_plain(value_node, where, f"{path}.{key_node.value}")
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            _check_plain(item, where, f"{path}[{i}]")
+
+
+def check_yaml(node, schema, where, path="", tag=None):
     """Raises ConfigError `FILE:LINE: field: what is wrong` at the first node of the
-    composed YAML `node` that `schema` cannot take."""
+    composed YAML `node` that `schema` cannot take. `tag`: the `!Type` tag that chose
+    `schema` among a list's item types; any other tag outside YAML's core schema fails."""
     def fail(message, at=node):
         raise ConfigError(f"{where}:{at.start_mark.line + 1}: {path or 'the file'}: {message}")
 
     origin, args = typing.get_origin(schema), typing.get_args(schema)
+    if node.tag not in _CORE_TAGS and node.tag != tag and origin is not Union:
+        fail(f"unsupported YAML tag {node.tag!r}")
     if origin is Union:
         options = [a for a in args if a is not type(None)]
         if type(None) in args and node.tag == "tag:yaml.org,2002:null":
@@ -307,13 +328,14 @@ def check_yaml(node, schema, where, path=""):
             return check_yaml(node, options[0], where, path)
         for option in options:
             if node.tag == f"!{option.__name__}":
-                return check_yaml(node, option, where, path)
-        if not node.tag.startswith("!"):  # Drake's rule: an untagged item is the first type
-            return check_yaml(node, options[0], where, path)
+                return check_yaml(node, option, where, path, tag=node.tag)
+        # Drake would read an untagged item as the first type: a typo'd tag or a
+        # forgotten one must not become a push.
         fail(f"needs a tag, one of {', '.join('!' + o.__name__ for o in options)}")
     if schema is dict:  # free YAML (controller.params)
         if not isinstance(node, yaml.MappingNode):
             fail("expected a mapping")
+        _check_plain(node, where, path)
         return
     if _is_schema(schema) or origin is dict:
         if not isinstance(node, yaml.MappingNode):
@@ -415,9 +437,22 @@ _DUMP_SCHEMA = dc.make_dataclass("Scenario", [
 ])
 
 
+def _tag_first_variant(text, section, tag):
+    """Drake dumps an item of a list of variants untagged when it is of the first type;
+    the loader asks every item for its tag, so the top-level `section` list's untagged
+    items get `tag`."""
+    lines, inside = text.split("\n"), False
+    for i, line in enumerate(lines):
+        if line and not line.startswith((" ", "-")):
+            inside = line == f"{section}:"
+        elif inside and line.startswith("- ") and not line.startswith("- !"):
+            lines[i] = f"- {tag}\n  {line[2:]}"
+    return "\n".join(lines)
+
+
 def dump_scenario(scenario: Scenario) -> str:
     """YAML that `load_scenario_text` turns back into `scenario`."""
-    text = yaml_dump_typed(scenario, schema=_DUMP_SCHEMA)
+    text = _tag_first_variant(yaml_dump_typed(scenario, schema=_DUMP_SCHEMA), "disturbances", "!Push")
     params = yaml.safe_dump(scenario.controller.params, default_flow_style=True, width=10**6).strip()
     head, sep, tail = text.partition("\ncontroller:\n")
     factory_line, _, rest = tail.partition("\n")

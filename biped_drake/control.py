@@ -7,14 +7,17 @@ extensor moments of every actuated DOF, N·m, >= 0) and any of the optional inpu
 indices up by name (`StateView`, `ActivationView`), never by counting. A factory is
 named in the scenario (`controller.factory`) as "package.module:function" or by the
 short name of a shipped controller (`SHIPPED`), so sweeps and Dask workers rebuild it
-from YAML.
+from YAML; a named factory must be marked `@controller_factory`.
 
 `equilibrium_point_moments` turns a set-point and a stiffness per joint into the two
 moments of the paper's actuator, so a controller can command joint terms.
 """
 
+import ast
 import dataclasses
 import importlib
+import importlib.util
+from pathlib import Path
 
 import numpy as np
 from pydrake.common.containers import namedview
@@ -87,21 +90,94 @@ def equilibrium_point_moments(*, theta_ref, stiffness, flexor_c, extensor_c, pas
     return EquilibriumPoint(np.maximum(m_f, 0.0), np.maximum(m_e, 0.0), clamped)
 
 
+FACTORY_MARK = "__biped_drake_controller_factory__"
+_UNMARKED = ("controller {name!r}: {where} is not a controller factory; mark it with "
+             "@biped_drake.control.controller_factory")
+
+
+def controller_factory(function):
+    """Marks `function` (or a class) as a controller factory, which `controller.factory`
+    may then name as "package.module:function". A name reaches code from a YAML file, so
+    only marked factories are called, never any other function of any module."""
+    setattr(function, FACTORY_MARK, True)
+    return function
+
+
+def _source_marks_factory(tree, function_name):
+    """How the module's syntax tree defines `function_name` at its top level: "marked"
+    (decorated with, or assigned from, `controller_factory`), "unmarked", "imported" (by
+    name from another module, whose marker is checked once imported) or None."""
+    def is_mark(node):
+        node = node.func if isinstance(node, ast.Call) else node
+        return (isinstance(node, ast.Name) and node.id == "controller_factory") or (
+            isinstance(node, ast.Attribute) and node.attr == "controller_factory")
+
+    found = None
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)) and node.name == function_name:
+            found = "marked" if any(is_mark(d) for d in node.decorator_list) else "unmarked"
+        elif isinstance(node, ast.Assign) and any(isinstance(t, ast.Name) and t.id == function_name
+                                                  for t in node.targets):
+            found = "marked" if isinstance(node.value, ast.Call) and is_mark(node.value) else "unmarked"
+        elif isinstance(node, ast.ImportFrom) and any((a.asname or a.name) == function_name for a in node.names):
+            found = "imported"
+    return found
+
+
+def _check_source(name, module_name, function_name):
+    """Reads the module's source before importing it, so that a module whose factory is
+    not marked never runs: its import side effects included. (A dotted module's parent
+    packages are imported to find it.)"""
+    try:
+        spec = importlib.util.find_spec(module_name)
+    except Exception as e:  # a parent package that fails to import
+        raise ConfigError(f"controller {name!r}: cannot import {module_name!r} ({type(e).__name__}: {e})") from None
+    if spec is None:
+        raise ConfigError(f"controller {name!r}: cannot import {module_name!r} (no module of that name on the "
+                          "Python path)")
+    source = None
+    try:
+        if spec.origin and spec.origin.endswith(".py"):
+            source = Path(spec.origin).read_text()
+        elif hasattr(spec.loader, "get_source"):
+            source = spec.loader.get_source(module_name)
+    except (ImportError, OSError, UnicodeDecodeError):
+        pass
+    if source is None:
+        raise ConfigError(f"controller {name!r}: {module_name} has no Python source to hold a controller factory")
+    try:
+        tree = ast.parse(source, filename=spec.origin or module_name)
+    except SyntaxError as e:
+        raise ConfigError(f"controller {name!r}: {e.filename}:{e.lineno}: {e.msg}") from None
+    found = _source_marks_factory(tree, function_name)
+    if found is None:
+        raise ConfigError(f"controller {name!r}: {module_name} defines no function {function_name!r} (a controller "
+                          "factory is a function marked @biped_drake.control.controller_factory)")
+    if found == "unmarked":
+        raise ConfigError(_UNMARKED.format(name=name, where=f"{module_name}.{function_name}"))
+
+
 def resolve_factory(name):
-    """The factory function named `name`: a shipped short name or "package.module:function"."""
+    """The factory named `name`: a shipped short name or "package.module:function", which
+    must be marked with `controller_factory`."""
     if name in SHIPPED:
         name = SHIPPED[name]
     module_name, sep, function_name = name.partition(":")
     if not sep or not module_name or not function_name:
         known = ", ".join(sorted(SHIPPED)) or "none"
         raise ConfigError(f"controller {name!r}: give package.module:function or a shipped name ({known})")
+    _check_source(name, module_name, function_name)
     try:
         module = importlib.import_module(module_name)
-    except ImportError as e:
-        raise ConfigError(f"controller {name!r}: cannot import {module_name!r} ({e})") from None
+    except Exception as e:  # a SyntaxError, or anything the module raises as it imports
+        first = str(e).strip().splitlines()
+        raise ConfigError(f"controller {name!r}: importing {module_name!r} failed: {type(e).__name__}"
+                          + (f": {first[0]}" if first else "")) from None
     function = getattr(module, function_name, None)
     if not callable(function):
         raise ConfigError(f"controller {name!r}: {module_name} has no function {function_name!r}")
+    if not getattr(function, FACTORY_MARK, False):
+        raise ConfigError(_UNMARKED.format(name=name, where=f"{module_name}.{function_name}"))
     return function
 
 
@@ -123,7 +199,9 @@ def build_controller(controller, plant, scenario):
     except (ConfigError, KeyboardInterrupt):
         raise
     except Exception as e:
-        raise ConfigError(f"controller factory {name} failed: {type(e).__name__}: {e}") from None
+        first = str(e).strip().splitlines()
+        raise ConfigError(f"controller factory {name} failed: {type(e).__name__}: {first[0] if first else ''}"
+                          ) from None
     if not isinstance(system, System):
         raise ConfigError(f"controller factory {name} returned {type(system).__name__}, not a Drake System")
     return system

@@ -62,6 +62,7 @@ class WalkingDiagram:
     loggers: dict  # log name -> VectorLogSink
     initial_state: np.ndarray  # the plant's [q; v] at t = 0
     ground_normal: np.ndarray  # (3,) world: the ground plane's normal; the plane passes through the origin
+    push: object = None  # the PushDisturbance, None without a !Push
 
 
 def make_plant(scenario: Scenario, builder, joint_damping=None):
@@ -247,5 +248,5 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
         )
     diagram = builder.Build()
     return WalkingDiagram(diagram, plant, scene_graph, schedule, driver, actuator, passive, hat, feet, gait_phase,
-                          state_logger, loggers, x0, ground_axes(scenario)[:, 2])
+                          state_logger, loggers, x0, ground_axes(scenario)[:, 2], push)
 

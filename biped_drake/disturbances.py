@@ -195,6 +195,10 @@ class PushDisturbance(LeafSystem):
         """Whether a push waits for a gait event (its inputs must then be connected)."""
         return bool(self._gait.any())
 
+    def start_times(self, context):
+        """Each push's start time (s) in this system's `context`; inf for one not started."""
+        return context.get_discrete_state(self._starts).get_value().copy()
+
     def _latch(self, context, discrete_state):
         starts = context.get_discrete_state(self._starts).get_value()
         if not np.isinf(starts[self._gait]).any():

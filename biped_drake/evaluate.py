@@ -14,12 +14,14 @@ import csv
 import dataclasses as dc
 import io
 import math
+import re
 from pathlib import Path
 from typing import List, Union
 
 import numpy as np
 
 from biped_drake.batch import run_jobs
+from biped_drake.outputs import MANIFEST
 from biped_drake.config import (ConfigError, Ground, Payload, Push, dump_scenario, load_scenario_text, overlay_yaml,
                                 read_text, validate)
 
@@ -46,11 +48,27 @@ def load_suite(path=None) -> Suite:
     if not suite.trials:
         raise ConfigError(f"{path}: the suite has no trials")
     names = [t.name for t in suite.trials]
-    if not all(names) or len(set(names)) != len(names):
+    if not all(names) or len({n.lower() for n in names}) != len(names):
         raise ConfigError(f"{path}: every trial needs a name of its own")
+    for name in names:
+        check_trial_name(name, path)
     if not (math.isfinite(suite.duration) and suite.duration > 0):
         raise ConfigError(f"{path}: duration must be a positive number, got {suite.duration}")
     return suite
+
+
+# A trial's name names the folder of its replay inside the output folder.
+TRIAL_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+-]{0,99}$")
+SCORECARD_FILES = ("scorecard.json", "scorecard.csv", "push_recovery.png", "index.html", MANIFEST)
+
+
+def check_trial_name(name, where):
+    """ConfigError unless `name` can name a folder beside the scorecard's files."""
+    if not TRIAL_NAME.match(name) or ".." in name:
+        raise ConfigError(f"{where}: trial name {name!r}: use 1-100 letters, digits, '.', '_', '+' or '-', starting "
+                          "with a letter or digit, no '..' (it names the folder of the trial's replay)")
+    if name.lower() in SCORECARD_FILES:
+        raise ConfigError(f"{where}: trial name {name!r} is the name of a scorecard file")
 
 
 def trial_scenario(scenario, trial: Trial, duration):
@@ -111,6 +129,9 @@ def trial_row(name, metrics, log, mass_kg):
         "stride_cv": s["stride_cv"],
         "step_asymmetry_m": right - left if right is not None and left is not None else None,
         "push_recovery_cycles": recovery_cycles(log, g),
+        # None without a push; False if a push never acted in full (it waited for a gait
+        # event the walk never reached, or the trial ended first): no push survived.
+        "push_applied": all(p["applied"] for p in metrics["pushes"]) if metrics["pushes"] else None,
         **{f"hat_{axis}_rms": effort[axis]["mean"] for axis in ("moment_x", "moment_y", "moment_z", "force_x",
                                                                  "force_y")},
         "hat_force_x_percent_bw": s["hat_force_rms_percent_body_weight"]["x"],
@@ -150,14 +171,24 @@ def push_impulses(trial: Trial):
     return direction, float(math.hypot(fx, fy) * pushes[0].duration)
 
 
+def _applied(result):
+    """A trial's push acted (a crashed trial counts: it is a failure, not a push skipped)."""
+    return not result["ok"] or result["row"]["push_applied"] is not False
+
+
+def not_applied(suite: Suite, results):
+    """Names of the push trials whose push never acted in full: left out of the headline."""
+    return [t.name for t, r in zip(suite.trials, results) if push_impulses(t) is not None and not _applied(r)]
+
+
 def headline(suite: Suite, results):
     """{direction: largest impulse (N·s) survived at every phase tried, or 0}: every push
     trial of that direction and impulse survived, and every smaller one too (pushes on
-    any body: a suite that pushes two bodies pools them)."""
+    any body: a suite that pushes two bodies pools them). Only pushes that acted count."""
     survived = {}
     for trial, r in zip(suite.trials, results):
         push = push_impulses(trial)
-        if push is not None:
+        if push is not None and _applied(r):
             survived.setdefault(push[0], {}).setdefault(push[1], []).append(bool(r["ok"] and r["row"]["survived"]))
     out = {}
     for direction, by_impulse in survived.items():
@@ -170,29 +201,33 @@ def headline(suite: Suite, results):
     return out
 
 
-def impulses_tried(suite: Suite):
-    """{direction: the largest push impulse (N·s) the suite tries}: a headline equal to it
-    is a lower bound, the suite's reach."""
+def impulses_tried(suite: Suite, results):
+    """{direction: the largest push impulse (N·s) the suite tried that acted}: a headline
+    equal to it is a lower bound, the suite's reach."""
     out = {}
-    for trial in suite.trials:
+    for trial, r in zip(suite.trials, results):
         push = push_impulses(trial)
-        if push is not None:
+        if push is not None and _applied(r):
             out[push[0]] = max(out.get(push[0], 0.0), push[1])
     return out
 
 
 def headline_text(card, separator=", "):
-    """The headline in words: "forward 30 N·s", and "(all tried)" where the suite goes no higher."""
+    """The headline in words: "forward 30 N·s", "(all tried)" where the suite goes no
+    higher, and how many pushes never acted."""
     tried = card["largest_impulse_tried_N_s"]
-    return separator.join(f"{d} {v:g} N·s" + (" (all tried)" if v > 0 and v >= tried[d] else "")
-                          for d, v in card["largest_impulse_survived_N_s"].items())
+    parts = [f"{d} {v:g} N·s" + (" (all tried)" if v > 0 and v >= tried[d] else "")
+             for d, v in card["largest_impulse_survived_N_s"].items()]
+    if card["pushes_not_applied"]:
+        parts.append(f"{len(card['pushes_not_applied'])} pushes not applied (left out)")
+    return separator.join(parts) or "no push applied"
 
 
 CSV_FIELDS = ("trial", "ok", "survived", "time_to_fall_s", "distance_m", "speed_m_per_s", "stride_mean_m", "stride_cv",
-              "step_asymmetry_m", "push_recovery_cycles", "hat_moment_x_rms", "hat_moment_y_rms", "hat_moment_z_rms",
-              "hat_force_x_rms", "hat_force_y_rms", "hat_force_x_percent_bw", "hat_force_y_percent_bw",
-              "positive_work_J_per_m", "cost_of_transport", "rms_to_normal_hip_deg", "rms_to_normal_knee_deg",
-              "rms_to_normal_ankle_deg", "error")
+              "step_asymmetry_m", "push_applied", "push_recovery_cycles", "hat_moment_x_rms", "hat_moment_y_rms",
+              "hat_moment_z_rms", "hat_force_x_rms", "hat_force_y_rms", "hat_force_x_percent_bw",
+              "hat_force_y_percent_bw", "positive_work_J_per_m", "cost_of_transport", "rms_to_normal_hip_deg",
+              "rms_to_normal_knee_deg", "rms_to_normal_ankle_deg", "error")
 
 
 def scorecard(suite: Suite, results, controller):
@@ -200,7 +235,8 @@ def scorecard(suite: Suite, results, controller):
     rows = [{"trial": r["trial"], "ok": r["ok"], **(r["row"] if r["ok"] else {"error": r["error"]})} for r in results]
     return {"controller": controller or "open-loop schedule", "duration_s": suite.duration,
             "largest_impulse_survived_N_s": headline(suite, results),
-            "largest_impulse_tried_N_s": impulses_tried(suite),
+            "largest_impulse_tried_N_s": impulses_tried(suite, results),
+            "pushes_not_applied": not_applied(suite, results),
             "survived": sum(bool(row.get("survived")) for row in rows), "trials": rows}
 
 
@@ -218,8 +254,8 @@ def index_html(card, suite: Suite, replays):
     import html
 
     head = "".join(f"<li>{html.escape(line)}</li>" for line in headline_text(card, "\n").splitlines())
-    cols = ("trial", "survived", "time_to_fall_s", "distance_m", "stride_mean_m", "stride_cv", "hat_moment_y_rms",
-            "hat_force_y_percent_bw", "cost_of_transport")
+    cols = ("trial", "survived", "push_applied", "time_to_fall_s", "distance_m", "stride_mean_m", "stride_cv",
+            "hat_moment_y_rms", "hat_force_y_percent_bw", "cost_of_transport")
 
     def cell(row, key):
         v = row.get(key)
@@ -248,7 +284,7 @@ def write_scorecard(card, suite, results, folder: Path):
     points = []
     for trial, r in zip(suite.trials, results):
         push = push_impulses(trial)
-        if push is not None:
+        if push is not None and _applied(r):
             (p,) = [d for d in trial.disturbances if isinstance(d, Push)]
             timing = f"{p.start_time:g} s" if p.start_time is not None else f"{p.leg} cycle {p.cycle}, {p.percent:g} %"
             points.append(((*push, timing), bool(r["ok"] and r["row"]["survived"])))

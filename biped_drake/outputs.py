@@ -5,6 +5,10 @@ file is written; the output folder is locked (an flock on `.NAME.lock` beside it
 before the simulation to after the swap, so a second run on the same folder is refused.
 If the output folder cannot be written, the outputs go to a temporary folder whose path
 the error names: a finished simulation is never thrown away.
+
+Every run leaves a manifest (`MANIFEST`) of the files it wrote, and a folder is replaced
+only if it is empty or holds nothing but an earlier run's manifested files: a folder with
+a user's own files in it is refused, so a run never deletes what a run did not write.
 """
 
 import contextlib
@@ -22,8 +26,39 @@ from biped_drake import figures, gait_metrics
 from biped_drake.config import dump_scenario
 
 
+MANIFEST = "manifest.json"  # in every output folder: the files its run wrote
+
+
 class OutputError(Exception):
     """An output that cannot be written; the message says where the results went."""
+
+
+def _written_files(folder: Path):
+    """Every file and symbolic link under `folder`, as sorted relative paths."""
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_symlink() or not p.is_dir())
+
+
+def foreign_files(folder: Path):
+    """The paths under an existing `folder` that no run wrote (its manifest does not list
+    them), sorted; every path when it has no manifest, none when it does not exist."""
+    if not folder.is_dir():
+        return []
+    try:
+        listed = set(json.loads((folder / MANIFEST).read_text())["files"])
+    except (OSError, ValueError, KeyError, TypeError):
+        listed = set()
+    listed.add(MANIFEST)
+    folders = {str(parent) for name in listed for parent in Path(name).parents}
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*")
+                  if str(p.relative_to(folder)) not in (folders if p.is_dir() and not p.is_symlink() else listed))
+
+
+def _refuse_foreign(folder: Path):
+    foreign = foreign_files(folder)
+    if foreign:
+        raise OutputError(f"output folder {folder} holds {len(foreign)} file(s) that no run wrote "
+                          f"(first: {foreign[0]}); a run replaces only an earlier run's folder: "
+                          "choose a new folder")
 
 
 @contextlib.contextmanager
@@ -73,13 +108,17 @@ class OutputFolder:
     def __init__(self, path):
         if not str(path).strip():
             raise OutputError("the output folder name is empty")
-        self.path = Path(path).absolute()
+        self.path = Path(os.path.abspath(path))  # `out/..` names the folder it means
         self._lock_fd = None
 
     def __enter__(self):
         parent = self.path.parent
         if self.path.exists() and not self.path.is_dir():
             raise OutputError(f"output folder {self.path} is a file")
+        cwd, real = Path.cwd(), self.path.resolve()
+        if real == cwd or real in cwd.parents:
+            raise OutputError(f"output folder {self.path} holds the current folder; name a folder inside it")
+        _refuse_foreign(self.path)
         try:
             parent.mkdir(parents=True, exist_ok=True)
         except OSError as e:
@@ -118,10 +157,15 @@ class OutputFolder:
         try:
             staging = Path(tempfile.mkdtemp(dir=self.path.parent, prefix=f".{self.path.name}.staging-"))
         except OSError as e:
-            return self._rescue(write, e)
+            return self._rescue(write, e.strerror or e)
         try:
             write(staging)
+            _write_manifest(staging)
             os.chmod(staging, 0o755)
+            foreign = foreign_files(self.path)  # a file added while the run went on is kept too
+            if foreign:
+                shutil.rmtree(staging, ignore_errors=True)
+                return self._rescue(write, f"it now holds {foreign[0]}, which no run wrote")
             with _signals_held():
                 old = None
                 if self.path.exists():
@@ -133,15 +177,20 @@ class OutputFolder:
             return self.path
         except OSError as e:
             shutil.rmtree(staging, ignore_errors=True)
-            return self._rescue(write, e)
+            return self._rescue(write, e.strerror or e)
         except BaseException:
             shutil.rmtree(staging, ignore_errors=True)
             raise
 
-    def _rescue(self, write, error):
+    def _rescue(self, write, reason):
         kept = Path(tempfile.mkdtemp(prefix=f"biped-drake-{self.path.name}-"))
         write(kept)
-        raise OutputError(f"cannot write {self.path} ({error.strerror or error}); the run's outputs are kept in {kept}")
+        _write_manifest(kept)
+        raise OutputError(f"cannot write {self.path} ({reason}); the run's outputs are kept in {kept}")
+
+
+def _write_manifest(folder: Path):
+    (folder / MANIFEST).write_text(json.dumps({"files": _written_files(folder)}, indent=1))
 
 
 # Files inside a staging folder are written directly: the swap makes them all appear at once.

@@ -2,7 +2,9 @@
 
 `simulate` returns a RunResult: the log (t, q, v, their names, and every LeafSystem's
 output, diagram.LOGGED_OUTPUTS), the metrics (simulated_s, wall_s, cpu_s, realtime_factor, fell,
-fall_time_s, gait) and, if recorded, the Meshcat replay. `outputs.write_walk` writes them.
+fall_time_s, pushes, gait) and, if recorded, the Meshcat replay. `outputs.write_walk` writes
+them. A fault that is not a fall (a controller that raises or outputs NaN) is a
+SimulationError naming it.
 """
 
 import dataclasses
@@ -18,6 +20,29 @@ from biped_drake.diagram import build_diagram
 from biped_drake.config import Push, Scenario
 from biped_drake.disturbances import draw_push_arrows, ground_axes, push_arrows
 from biped_drake.replay import follow_walker
+
+
+class SimulationError(Exception):
+    """A simulation that stopped on a fault, not a fall; the message says what and when."""
+
+
+def _failure(error, root_context):
+    lines = str(error).strip().splitlines()
+    return (f"the simulation stopped at t = {root_context.get_time():.3f} s: {type(error).__name__}"
+            + (f": {lines[0]}" if lines else ""))
+
+
+def push_record(w, scenario, root_context, fell):
+    """Per `!Push` of `scenario`: its body, start time (s, None if it never started) and
+    whether it was applied: started, and acted for its whole duration or until a fall."""
+    pushes = [d for d in scenario.disturbances if isinstance(d, Push)]
+    if not pushes:
+        return []
+    starts = w.push.start_times(w.push.GetMyContextFromRoot(root_context))
+    end = root_context.get_time()
+    return [{"body": p.body, "start_time_s": float(t) if np.isfinite(t) else None,
+             "applied": bool(t < end and (fell or end >= t + p.duration - 1e-9))}
+            for p, t in zip(pushes, starts)]
 
 
 @dataclasses.dataclass
@@ -73,15 +98,19 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
     if meshcat is not None:
         # Drawing every frame live costs time; only a caller's own Meshcat is watched.
         meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=live)
-    simulator.Initialize()
     start, cpu_start = time.perf_counter(), time.process_time()
     try:
+        simulator.Initialize()
         _advance(simulator, scenario.duration, progress)
     except RuntimeError as e:
         # A body that blows up (a violent fall the step cannot resolve) has fallen.
         if "failed to converge" not in str(e):
-            raise
+            raise SimulationError(_failure(e, root)) from None
         fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")
+    except (KeyboardInterrupt, SystemExit):
+        raise
+    except Exception as e:  # a controller's calc that raises, a NaN moment, ...
+        raise SimulationError(_failure(e, root)) from None
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     log = collect_log(w, root)
     html = None
@@ -114,6 +143,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         "fall_reason": fall.get("reason"),
         "samples": int(len(log["t"])),
         "total_mass_kg": mass,
+        "pushes": push_record(w, scenario, root, bool(fall)),
         "gait": gait,
     }
     return RunResult(log, metrics, scenario, html)

@@ -59,7 +59,10 @@ def sweep(scenario: Scenario, executor, *, parameter=DEFAULT_PARAMETER, levels=D
     check_levels(scenario, parameter, levels)
     levels = sorted(float(x) for x in levels)
     jobs = [(dump_scenario(with_parameter(scenario, parameter, level)), level, replays) for level in levels]
-    results = run_jobs(executor, run_level, jobs, progress=progress)
+    def report(i, result):  # each result as the sweep returns it, with its level
+        progress(i, {"level": levels[i], **result})
+
+    results = run_jobs(executor, run_level, jobs, progress=report if progress else None)
     return [{"level": level, **r} for level, r in zip(levels, results)]
 
 

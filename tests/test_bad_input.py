@@ -92,7 +92,7 @@ BAD_ARGUMENTS = {
                              "finite"),
     "sweep over duration": (["sweep", "--parameter", "duration", "--levels", "1,3", "--quiet"], "--duration"),
     "sweep unknown parameter": (["sweep", "--parameter", "hat_controller.gain", "--quiet"], "hat_controller.gain"),
-    "sweep zero workers": (["sweep", "--workers", "0", "--quiet"], "--workers must be >= 1"),
+    "sweep zero workers": (["sweep", "--workers", "0", "--quiet"], "--workers must be in [1, "),
     "tune population of one": (["tune", "--popsize", "1", "--quiet"], "--popsize must be >= 2"),
     "tune NaN duration": (["tune", "--duration", "nan", "--quiet"], "--duration must be a positive number"),
     "unknown controller module": (WALK + ["--controller", "no_such_module:make"], "cannot import 'no_such_module'"),

@@ -40,7 +40,9 @@ def test_walk_with_a_named_controller_records_it(tmp_path):
     recorded config reproduces the run."""
     (tmp_path / "myctl.py").write_text(
         "from pydrake.systems.framework import LeafSystem\n"
+        "from biped_drake.control import controller_factory\n"
         "from biped_drake.diagram import actuated_joints\n\n"
+        "@controller_factory\n"
         "class Doubled(LeafSystem):\n"
         "    def __init__(self, plant, scenario):\n"
         "        super().__init__()\n"

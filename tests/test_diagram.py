@@ -56,6 +56,7 @@ def test_same_scenario_same_log(result, short):
         np.testing.assert_array_equal(again.log[key], result.log[key])
 
 
+@control.controller_factory
 class KneeCoContraction(LeafSystem):
     """A tiny feedback controller built from the plant by names only: co-contraction that
     rises with the right knee's angle, on top of the schedule's activation."""

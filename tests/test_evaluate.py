@@ -47,9 +47,9 @@ def test_dask_cluster_gives_the_pool_scorecard(two_trials):
     assert (two_trials / "dask" / "scorecard.csv").read_text() == (two_trials / "pool" / "scorecard.csv").read_text()
 
 
-def push(name, force, ok):
+def push(name, force, ok, applied=True):
     trial = evaluate.Trial(name, [Push(force=force, duration=0.1, start_time=1.0)])
-    return trial, {"ok": True, "row": {"survived": ok}}
+    return trial, {"ok": True, "row": {"survived": ok, "push_applied": applied}}
 
 
 def test_headline_is_the_largest_impulse_survived_at_every_phase():
@@ -59,9 +59,22 @@ def test_headline_is_the_largest_impulse_survived_at_every_phase():
     # Forward: 20 N·s fell at one phase, so 10 N·s is the largest survived at every phase (40 N·s is past a fall).
     results = [r for _, r in pairs]
     assert evaluate.headline(suite, results) == {"forward": 10.0, "backward": 30.0, "right": 0.0}
-    assert evaluate.impulses_tried(suite) == {"forward": 40.0, "backward": 30.0, "right": 15.0}
+    assert evaluate.impulses_tried(suite, results) == {"forward": 40.0, "backward": 30.0, "right": 15.0}
     card = evaluate.scorecard(suite, [{"trial": t.name, **r} for t, r in pairs], None)
     assert evaluate.headline_text(card) == "forward 10 N·s, backward 30 N·s (all tried), right 0 N·s"
+
+
+def test_a_push_that_never_acted_is_left_out_of_the_headline():
+    """A trial too short for its push "survives" it: that is no push survived."""
+    pairs = [push("a", [100, 0, 0], True), push("b", [800, 0, 0], True, applied=False),
+             push("c", [0, 300, 0], True, applied=False)]
+    suite = evaluate.Suite(5.0, [t for t, _ in pairs])
+    results = [r for _, r in pairs]
+    assert evaluate.headline(suite, results) == {"forward": 10.0}
+    assert evaluate.impulses_tried(suite, results) == {"forward": 10.0}
+    card = evaluate.scorecard(suite, [{"trial": t.name, **r} for t, r in pairs], None)
+    assert card["pushes_not_applied"] == ["b", "c"]
+    assert evaluate.headline_text(card) == "forward 10 N·s (all tried), 2 pushes not applied (left out)"
 
 
 def test_recovery_cycles_by_hand():

@@ -617,6 +617,7 @@ class BalanceController(LeafSystem):
         return EventStatus.Succeeded()
 
 
+@control.controller_factory
 def make(plant, scenario, **params):
     """The factory (`controller: {factory: balance, params: {...}}`): a BalanceController
     for `plant` and `scenario`, its params checked (load_params)."""

@@ -501,6 +501,7 @@ class StrideController(LeafSystem):
         ))
 
 
+@control.controller_factory
 def make(plant, scenario, **params):
     """The shipped factory (`--controller stride`): params as `StrideParams`' fields."""
     return StrideController(plant, scenario, stride_params(**params))

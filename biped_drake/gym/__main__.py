@@ -1,3 +1,5 @@
+import sys
+
 from biped_drake.gym.layout import main
 
-main()
+sys.exit(main())

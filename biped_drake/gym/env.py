@@ -153,8 +153,9 @@ class BipedWalkingEnv(DrakeGymEnv):
         counts it. (DrakeGymEnv.step of Drake 1.51.1 never calls its info handler, whose
         test reads `info_handler is callable(info_handler)`, and reports a solver failure
         as a truncation.)"""
+        action = self._checked_action(action)
         root = self.simulator.get_mutable_context()
-        self.action_port.FixValue(root, np.asarray(action, dtype=float))
+        self.action_port.FixValue(root, action)
         start = root.get_time()
         # Whole periods from t = 0, so that the end times do not drift with round-off.
         end = (round(start / self.time_step) + 1) * self.time_step
@@ -171,6 +172,21 @@ class BipedWalkingEnv(DrakeGymEnv):
         info = self._info(root)
         info.update((name, value) for name, value in terms.items() if name != "reward")
         return self.observation_port.Eval(root).copy(), float(terms["reward"]), terminated, bool(truncated), info
+
+    def _checked_action(self, action):
+        """`action` as floats, or a ValueError saying what is wrong with it (the action port
+        would raise a TypeError naming none of it). Values beyond the action space's bounds
+        stay as they are: the actuators clip them."""
+        try:
+            array = np.asarray(action, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"action must be {self.action_space.shape[0]} numbers, got {action!r:.80}") from None
+        if array.shape != self.action_space.shape:
+            raise ValueError(f"action must have shape {self.action_space.shape}, got {array.shape}")
+        bad = np.flatnonzero(~np.isfinite(array))
+        if len(bad):
+            raise ValueError(f"action must be finite, got {array[bad[0]]} for {self.action_names[bad[0]]}")
+        return array
 
     def episode_log(self):
         """The episode so far as `run.collect_log` gives a walk's log (log.npz's arrays), for

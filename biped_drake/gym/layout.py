@@ -2,8 +2,10 @@
 layout (index, name, unit, and the action's bounds) for a scenario."""
 
 import argparse
+import os
+import sys
 
-from biped_drake.config import load_scenario
+from biped_drake.config import ConfigError, load_scenario
 from biped_drake.gym import action, observation
 
 
@@ -26,8 +28,18 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--config", help="a scenario YAML (its gym: section sets the action mode)")
     args = parser.parse_args(argv)
-    print(format_layout(load_scenario(args.config)))
+    try:
+        print(format_layout(load_scenario(args.config)))
+    except ConfigError as e:
+        print(f"biped-drake: error: {e}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        # The reader of stdout went away (`| head`); point stdout at /dev/null so that the flush at exit is quiet.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        print("biped-drake: error: standard output was closed before the layout was printed", file=sys.stderr)
+        return 2
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

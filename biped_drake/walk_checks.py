@@ -1,0 +1,175 @@
+"""Checks a walk's log against the walking criteria, from log.npz and the SDF alone.
+
+    python -m biped_drake.walk_checks out/walk/log.npz [--min-strides 53] [--duration 100]
+    python scripts/check_walk.py out/walk/log.npz        (the same)
+
+Replays q through models/biped.sdf's collision geometry: no fall, only the feet more
+than 5 mm into the ground, a foot within 5 mm of it at every instant after 3 s (heights
+along the logged ground normal, so a sloped walk is judged on its slope), the stride
+count, cycle time, stride length and its variation, forward progress, lateral drift,
+and a HAT that never propels on average. A check on the cycles of a log without a
+complete cycle fails. Exits 0 if every check passes, 1 if any fails, and 2, with one
+line on stderr, if the arguments or the log are unusable.
+"""
+
+import argparse
+import functools
+import math
+import os
+import sys
+import zipfile
+import zlib
+
+import numpy as np
+
+from biped_drake import anthropometry, gait_metrics, model
+
+# The time series that `gait_metrics.analyze` and the checks read, with the shape of one
+# sample; q's sample is the model's positions, named by position_names.
+SAMPLE_SHAPES = {"t": (), "right_foot_force": (3,), "left_foot_force": (3,), "hat_wrench": (6,)}
+REQUIRED_KEYS = (*SAMPLE_SHAPES, "q", "position_names")
+NO_CYCLE = "no complete cycle"
+
+
+class LogError(ValueError):
+    """A log that cannot be checked; the message says what is wrong with it."""
+
+
+@functools.cache
+def model_position_names():
+    """The SDF's position names in the plant's order: the columns of a log's q."""
+    from pydrake.multibody.plant import MultibodyPlant
+
+    plant = MultibodyPlant(0.0)
+    model.add_biped(plant)
+    plant.Finalize()
+    return plant.GetPositionNames(add_model_instance_prefix=False)
+
+
+def load_log(path):
+    """The arrays of the log.npz at `path`, read without unpickling anything."""
+    try:
+        with open(path, "rb") as f:
+            if not zipfile.is_zipfile(f):
+                raise LogError(f"{path} is not an .npz file")
+            f.seek(0)
+            with np.load(f, allow_pickle=False) as npz:
+                log = {}
+                for key in npz.files:
+                    try:
+                        log[key] = npz[key]
+                    except ValueError as e:  # an object array, or a member that is no .npy
+                        raise LogError(f"cannot read {key!r} of {path}: {e}") from None
+                return log
+    except OSError as e:
+        raise LogError(f"cannot read {path}: {e.strerror or e}") from None
+    except (zipfile.BadZipFile, zlib.error, EOFError) as e:
+        raise LogError(f"{path} is a damaged .npz file: {e}") from None
+
+
+def validate_log(log):
+    """Raises LogError naming the first key of `log` that the checks cannot use."""
+    missing = [key for key in REQUIRED_KEYS if key not in log]
+    if missing:
+        raise LogError(f"the log has no {', '.join(missing)} (needed by the checks)")
+    names = log["position_names"]
+    if names.ndim != 1 or [str(name) for name in names] != model_position_names():
+        raise LogError("the log's position_names are not the positions of models/biped.sdf")
+    t = log["t"]
+    if t.ndim != 1 or len(t) == 0:
+        raise LogError(f"the log's t must be a non-empty series of times, got shape {t.shape}")
+    shapes = {key: (len(t), *sample) for key, sample in SAMPLE_SHAPES.items()}
+    shapes["q"] = (len(t), len(names))
+    if "ground_normal" in log:
+        shapes["ground_normal"] = (3,)
+    for key, shape in shapes.items():
+        if log[key].dtype.kind not in "iuf":
+            raise LogError(f"the log's {key} is not numeric (dtype {log[key].dtype})")
+        if log[key].shape != shape:
+            raise LogError(f"the log's {key} has shape {log[key].shape}, expected {shape}")
+        if not np.isfinite(log[key]).all():  # the replay's SetPositions refuses them
+            raise LogError(f"the log's {key} holds NaN or inf")
+
+
+def _cycle_check(name, value, passes, detail):
+    """A check on a per-cycle value, which a log without a complete cycle lacks (None)."""
+    if value is None:
+        return name, False, NO_CYCLE
+    return name, bool(passes(value)), detail(value)
+
+
+def checks(log, min_strides, duration):
+    """[(check, passed, detail)] of a log that `validate_log` accepts."""
+    g = gait_metrics.analyze(log, anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
+    s = g["summary"]
+    t = log["t"]
+    names = list(log["position_names"])
+    pelvis = log["q"][:, [names.index(f"pelvis_{axis}") for axis in "xyz"]]
+    z = pelvis @ np.asarray(log.get("ground_normal", (0.0, 0.0, 1.0)))  # above the ground plane
+    return [
+        (f"logged {duration:g} s", t[-1] >= duration - 1e-9, f"{t[-1]:.2f} s logged"),
+        ("no fall: pelvis above 60 % of its start", z.min() >= 0.6 * z[0], f"lowest {100 * z.min() / z[0]:.0f} %"),
+        ("only the feet more than 5 mm into the ground", s["lowest_non_foot_point_m"] > -0.005,
+         f"lowest other segment point {1000 * s['lowest_non_foot_point_m']:.1f} mm"),
+        ("no flight phase after 3 s", s["flight_fraction_after_3s"] == 0.0,
+         f"{100 * s['flight_fraction_after_3s']:.2f} % of samples with both feet above 5 mm"),
+        (f"at least {min_strides} complete strides", g["strides"] >= min_strides, f"{g['strides']} strides"),
+        _cycle_check("mean cycle 1.85 ± 0.05 s", s["cycle_time_s"]["mean"], lambda v: abs(v - 1.85) <= 0.05,
+                     lambda v: f"{v:.4f} s"),
+        _cycle_check("mean stride >= 0.6 m", s["stride_length_m"]["mean"], lambda v: v >= 0.6,
+                     lambda v: f"{v:.3f} m"),
+        _cycle_check("stride CV <= 10 %", s["stride_cv"], lambda v: v <= 0.10, lambda v: f"{100 * v:.2f} %"),
+        ("forward progress >= 30 m", s["forward_progress_m"] >= 30.0, f"{s['forward_progress_m']:.1f} m"),
+        ("lateral drift <= 0.5 m", s["lateral_drift_m"] <= 0.5, f"{s['lateral_drift_m']:.3f} m"),
+        ("mean HAT x force <= 0", s["hat_force_x_mean_N"] <= 0.0, f"{s['hat_force_x_mean_N']:.2f} N"),
+    ]
+
+
+def add_arguments(parser):
+    """Declares the check's arguments on `parser` (its own, or `biped-drake check`'s)."""
+    parser.add_argument("log", help="log.npz of a walk")
+    parser.add_argument("--min-strides", type=int, default=53, help="complete strides the walk must take (>= 1)")
+    parser.add_argument("--duration", type=float, default=100.0, help="s the log must cover")
+
+
+def _validate_arguments(args):
+    if args.min_strides < 1:
+        raise LogError(f"--min-strides must be >= 1, got {args.min_strides}")
+    if not (math.isfinite(args.duration) and args.duration > 0):
+        raise LogError(f"--duration must be a positive number, got {args.duration}")
+
+
+def run(args) -> int:
+    """Prints each check of `args.log`; returns 0 if all pass, 1 if any fails, and 2 after
+    one line on stderr if the arguments or the log are unusable."""
+    try:
+        _validate_arguments(args)
+        log = load_log(args.log)
+        validate_log(log)
+    except LogError as e:
+        print(f"biped-drake: error: {e}", file=sys.stderr)
+        return 2
+    results = checks(log, args.min_strides, args.duration)
+    for name, ok, detail in results:
+        print(f"{'PASS' if ok else 'FAIL'}  {name}: {detail}")
+    return 0 if all(ok for _, ok, _ in results) else 1
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_arguments(parser)
+    args = parser.parse_args(argv)
+    try:
+        return run(args)
+    except BrokenPipeError:
+        # The reader of stdout went away (`| head`); point stdout at /dev/null so that the flush at exit is quiet.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        print("biped-drake: error: standard output was closed before every check was printed", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("biped-drake: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
