@@ -1,4 +1,4 @@
-"""Command line: `biped-drake walk | design | tune | sweep | evaluate` (see `biped-drake -h`).
+"""Command line: `biped-drake walk | design | tune | sweep | evaluate | check` (see `biped-drake -h`).
 
 Bad input, and any fault that stops a run, ends in one line on stderr naming what is
 wrong, and exit status 2; SIGINT and SIGTERM end a run cleanly with status 130, leaving
@@ -315,6 +315,12 @@ def parser():
     ev.add_argument("--out", default="out/evaluate")
     ev.add_argument("--quiet", action="store_true")
     ev.set_defaults(func=_evaluate)
+
+    from biped_drake import walk_checks
+
+    chk = sub.add_parser("check", help="check a walk's log.npz against the walking criteria (no fall, no flight, ...)")
+    walk_checks.add_arguments(chk)
+    chk.set_defaults(func=walk_checks.run)
     return p
 
 

@@ -302,12 +302,40 @@ def _check_plain(node, where, path):
         raise ConfigError(f"{where}:{node.start_mark.line + 1}: {path}: unsupported YAML tag {node.tag!r} "
                           "(plain numbers, strings, lists and mappings only)")
     if isinstance(node, yaml.MappingNode):
+        _check_unique_keys(node, where, path)
         for key_node, value_node in node.value:
             _check_plain(key_node, where, path)
             _check_plain(value_node, where, f"{path}.{key_node.value}")
     elif isinstance(node, yaml.SequenceNode):
         for i, item in enumerate(node.value):
             _check_plain(item, where, f"{path}[{i}]")
+
+
+def _check_unique_keys(node, where, path):
+    """YAML lets a later key silently replace an earlier one: a key given twice is a typo."""
+    seen = set()
+    for key_node, _ in node.value:
+        if key_node.value in seen:
+            name = f"{path}.{key_node.value}" if path else key_node.value
+            raise ConfigError(f"{where}:{key_node.start_mark.line + 1}: {name!r} is given twice")
+        seen.add(key_node.value)
+
+
+def _refuse_aliases(node, where, seen=None):
+    """A node reached twice is an alias (`*name`): refused, as a scenario has no need of
+    them and nested ones can expand to billions of items."""
+    seen = set() if seen is None else seen
+    if id(node) in seen:
+        raise ConfigError(f"{where}:{node.start_mark.line + 1}: YAML aliases (*name) are not supported; "
+                          "write the value out")
+    seen.add(id(node))
+    if isinstance(node, yaml.MappingNode):
+        for key_node, value_node in node.value:
+            _refuse_aliases(key_node, where, seen)
+            _refuse_aliases(value_node, where, seen)
+    elif isinstance(node, yaml.SequenceNode):
+        for item in node.value:
+            _refuse_aliases(item, where, seen)
 
 
 def check_yaml(node, schema, where, path="", tag=None):
@@ -341,6 +369,7 @@ def check_yaml(node, schema, where, path="", tag=None):
         if not isinstance(node, yaml.MappingNode):
             fail("expected a mapping of fields")
         fields = _fields(schema) if _is_schema(schema) else None
+        _check_unique_keys(node, where, path)
         for key_node, value_node in node.value:
             key = key_node.value
             sub = f"{path}.{key}" if path else key
@@ -386,6 +415,7 @@ def overlay_yaml(text, schema, defaults, where):
     node = _compose(text, where)
     if node is None:
         return copy.deepcopy(defaults)
+    _refuse_aliases(node, where)
     check_yaml(node, schema, where)
     params = _pop_raw_params(node) if schema is Scenario else None
     try:

@@ -1,17 +1,25 @@
 """A catalogue of bad inputs and faults, tried as a new user would: each ends in one line
 on stderr naming what is wrong, exit status 2, no traceback, and an output folder that
-held an earlier run left byte for byte as it was."""
+held an earlier run left byte for byte as it was.
 
+The catalogue calls `cli.main` in this process (an uncaught exception would fail the
+test as a traceback would); the entry point itself, signals and dying workers run as
+processes below."""
+
+import contextlib
+import io
 import os
 import signal
+import socket
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
 import pytest
 
-from biped_drake import outputs
+from biped_drake import batch, outputs
 from biped_drake.cli import main
 
 BAD_CONFIGS = {
@@ -74,6 +82,53 @@ BAD_CONFIGS = {
     "unknown gym action mode": ("gym:\n  action_mode: torque\n", "gym.action_mode must be one of setpoint, raw"),
     "negative control period": ("gym:\n  control_period: -0.02\n", "gym.control_period must be > 0"),
     "word for a reward weight": ("gym:\n  progress_weight: lots\n", "gym.progress_weight: expected a number"),
+    "untagged disturbance": ("disturbances:\n  - {force: [100, 0, 0], start_time: 1}\n", "needs a tag"),
+    "python tag in controller params": ("controller:\n  params: {kp: !!python/object/apply:os.system [echo hi]}\n",
+                                        "controller.params.kp: unsupported YAML tag"),
+    "python tag deep in controller params": ("controller:\n  params: {targets: [[0, !!python/name:os.system ]]}\n",
+                                             "unsupported YAML tag"),
+    "python tag on a number": ("duration: !!python/float 3\n", "duration: unsupported YAML tag"),
+    "a type's tag on a number": ("duration: !Push 3\n", "duration: unsupported YAML tag '!Push'"),
+    "binary tag on a string": ("controller:\n  factory: !!binary aGk=\n", "controller.factory: unsupported YAML tag"),
+    "key given twice": ("duration: 3\nduration: 4\n", "'duration' is given twice"),
+    "nested key given twice": ("contact:\n  friction: 1\n  friction: 2\n", "'contact.friction' is given twice"),
+    "params key given twice": ("controller:\n  params: {kp: 1, kp: 2}\n", "'controller.params.kp' is given twice"),
+    "YAML alias": ("controller:\n  params:\n    a: &x [1, 2]\n    b: *x\n", "aliases"),
+    "list at the top": ("- 1\n- 2\n", "expected a mapping of fields"),
+    "word at the top": ("hello\n", "expected a mapping of fields"),
+    "numeric key": ("contact:\n  3: 1\n", "unknown field 'contact.3'"),
+    "true for a number": ("contact:\n  friction: true\n", "contact.friction: expected a number"),
+    "number for true or false": ("numerics:\n  implicit_damping: 1\n", "expected true or false"),
+    "blocks as a mapping": ("actuation:\n  dofs:\n    knee:\n      flexor: {level: 3}\n", "expected a list"),
+    "NaN initial joint rate": ("initial_state:\n  joint_velocities: {right_knee: .nan}\n", "must be finite"),
+    "negative hysteresis": ("passive:\n  hysteresis_fraction: -0.1\n", "hysteresis_fraction"),
+    "control period between steps": ("gym:\n  control_period: 0.0123\n", "whole number of plant steps"),
+    "log of nothing": ("log:\n  outputs: []\n", "must hold hat_wrench"),
+    "pelvis fraction past one": ("fall:\n  pelvis_height_fraction: 1.5\n", "pelvis_height_fraction"),
+    "feet 10 cm into the ground": ("initial_state:\n  foot_penetration: 0.1\n", "foot_penetration"),
+    "NaN reference angle": ("hat_controller:\n  reference_rpy: [0, .nan, 0]\n", "reference_rpy[1] must be finite"),
+    "push with two force components": ("disturbances:\n  - !Push {force: [100, 0], start_time: 1}\n",
+                                       "force needs 3 components"),
+    "push of negative duration": ("disturbances:\n  - !Push {force: [100, 0, 0], duration: -0.1, start_time: 1}\n",
+                                  "duration must be > 0"),
+    "push on no leg": ("disturbances:\n  - !Push {force: [100, 0, 0], cycle: 2, leg: middle}\n",
+                       "leg must be 'right' or 'left'"),
+    "push at cycle 0": ("disturbances:\n  - !Push {force: [100, 0, 0], cycle: 0}\n", "cycle must be >= 1"),
+    "push at 100 %": ("disturbances:\n  - !Push {force: [100, 0, 0], cycle: 2, percent: 100}\n",
+                      "percent must be in [0, 100)"),
+    "push before time began": ("disturbances:\n  - !Push {force: [100, 0, 0], start_time: -1}\n",
+                               "start_time must be >= 0"),
+    "two grounds": ("disturbances:\n  - !Ground {pitch_deg: 1}\n  - !Ground {roll_deg: 1}\n",
+                    "only one !Ground"),
+    "ground of no friction": ("disturbances:\n  - !Ground {friction: 0}\n", "friction must be > 0"),
+    "payload offset of two": ("disturbances:\n  - !Payload {mass: 5, offset: [0, 0]}\n", "offset needs 3"),
+    "payload on an unknown body": ("disturbances:\n  - !Payload {body: head, mass: 5}\n", "unknown body 'head'"),
+    "shipped controller misspelled": ("controller:\n  factory: balanse\n", "package.module:function"),
+    "a module's function as controller": ("controller:\n  factory: json:loads\n",
+                                          "json.loads is not a controller factory"),
+    "the shell as controller": ("controller:\n  factory: os:system\n", "controller 'os:system'"),
+    "unknown stride param": ("controller:\n  factory: stride\n  params: {kq: 3}\n", "controller.params.kq"),
+    "negative balance gain": ("controller:\n  factory: balance\n  params: {pitch_kd: -5}\n", "pitch_kd"),
 }
 
 WALK = ["walk", "--duration", "0.3", "--no-replay", "--quiet"]
@@ -100,11 +155,229 @@ BAD_ARGUMENTS = {
     "evaluate missing suite": (["evaluate", "--suite", "/nonexistent/suite.yaml", "--quiet"], "suite file not found"),
     "design missing file": (["design", "--design", "/nonexistent.yaml", "--quiet"], "design file not found"),
     "design zero blocks": (["design", "--blocks", "0", "--quiet"], "--blocks must be >= 1"),
+    # Output folders: a run replaces only an earlier run's folder.
+    "walk into the current folder": (WALK + ["--out", "."], "holds the current folder"),
+    "walk into a parent of the current folder": (WALK + ["--out", ".."], "holds the current folder"),
+    "walk into a folder of the user's": (WALK + ["--out", "{project}"], "that no run wrote (first: notes.txt)"),
+    "sweep into a folder of the user's": (["sweep", "--levels", "160", "--quiet", "--out", "{project}"],
+                                          "that no run wrote"),
+    "evaluate into a folder of the user's": (["evaluate", "--quiet", "--out", "{project}"], "that no run wrote"),
+    # Numbers and workers.
+    "negative levels read as levels": (["sweep", "--parameter", "contact.friction", "--levels", "-5,1", "--quiet"],
+                                       "contact.friction must be > 0"),
+    "sweep levels of commas": (["sweep", "--levels", ",,", "--quiet"], "none empty"),
+    "sweep infinite duration": (["sweep", "--duration", "inf", "--quiet"], "--duration must be a positive number"),
+    "sweep a thousand workers": (["sweep", "--workers", "1000", "--quiet"], "--workers must be in [1, "),
+    "evaluate a thousand workers": (["evaluate", "--workers", "1000", "--quiet"], "--workers must be in [1, "),
+    "tune no workers": (["tune", "--workers", "0", "--quiet"], "--workers must be in [1, "),
+    "tune no generations": (["tune", "--generations", "0", "--quiet"], "--generations must be >= 1"),
+    "evaluate zero duration": (["evaluate", "--duration", "0", "--quiet"], "--duration must be a positive number"),
+    "scheduler over HTTP": (["evaluate", "--scheduler", "http://localhost:8786", "--quiet"], "tcp://HOST:PORT"),
+    "scheduler without a port": (["evaluate", "--scheduler", "tcp://localhost", "--quiet"], "tcp://HOST:PORT"),
+    "scheduler with a word for a port": (["sweep", "--scheduler", "tcp://localhost:port", "--quiet"],
+                                         "tcp://HOST:PORT"),
+    # Suites: a trial's name names its replay's folder.
+    "trial named up and out": (["evaluate", "--replays", "--suite", "{suite:up_and_out}", "--quiet"],
+                               "trial name '../X'"),
+    "trial named by an absolute path": (["evaluate", "--suite", "{suite:absolute}", "--quiet"],
+                                        "trial name '/abs/path'"),
+    "trial named with a slash": (["evaluate", "--suite", "{suite:slash}", "--quiet"], "trial name 'a/b'"),
+    "trial named index.html": (["evaluate", "--suite", "{suite:index}", "--quiet"], "name of a scorecard file"),
+    "trial named manifest.json": (["evaluate", "--suite", "{suite:manifest}", "--quiet"], "name of a scorecard file"),
+    "trials named alike but for case": (["evaluate", "--suite", "{suite:case}", "--quiet"], "a name of its own"),
+    "suite of no trials": (["evaluate", "--suite", "{suite:empty}", "--quiet"], "the suite has no trials"),
+    "suite with an untagged push": (["evaluate", "--suite", "{suite:untagged}", "--quiet"], "needs a tag"),
+    "suite of NaN seconds": (["evaluate", "--suite", "{suite:nan}", "--quiet"], "duration must be"),
+    "suite is a folder": (["evaluate", "--suite", "/tmp", "--quiet"], "suite file not found"),
+    "trial with a bad push": (["evaluate", "--suite", "{suite:bad_push}", "--quiet"], "trial 'p'"),
+    # Controllers named on the command line: only marked factories, read before they run.
+    "the shell as controller": (WALK + ["--controller", "os:system"], "controller 'os:system'"),
+    "an unmarked function as controller": (WALK + ["--controller", "faulty_ctl:unmarked"],
+                                           "faulty_ctl.unmarked is not a controller factory"),
+    "an unmarked module never runs": (WALK + ["--controller", "side_effect_ctl:make"], "not a controller factory"),
+    "controller with a syntax error": (WALK + ["--controller", "syntax_error_ctl:make"], "syntax_error_ctl.py:3"),
+    "controller that raises at import": (WALK + ["--controller", "import_error_ctl:make"],
+                                         "importing 'import_error_ctl' failed: RuntimeError: boom at import"),
+    "controller whose calc raises": (WALK + ["--controller", "faulty_ctl:raises_in_calc"],
+                                     "the simulation stopped at t = 0.000 s: RuntimeError: boom in calc"),
+    "controller that outputs NaN": (WALK + ["--controller", "faulty_ctl:nan_output"],
+                                    "activation lumbar_extension_flexor is nan N·m"),
+    "controller that outputs inf": (WALK + ["--controller", "faulty_ctl:inf_output"], "is inf N·m"),
+    "controller that outputs a negative moment": (WALK + ["--controller", "faulty_ctl:negative_output"],
+                                                  "is -1 N·m at t = 0.000 s"),
+    "controller factory that raises": (WALK + ["--controller", "faulty_ctl:factory_raises"],
+                                       "failed: ValueError: bad gain"),
+    "controller factory that returns a number": (WALK + ["--controller", "faulty_ctl:returns_a_number"],
+                                                 "returned int, not a Drake System"),
+    "controller with an unknown input": (WALK + ["--controller", "faulty_ctl:unknown_input"],
+                                         "controller input 'wind'"),
+    "controller of the wrong size": (WALK + ["--controller", "faulty_ctl:wrong_size"], "port 'activation' has 3"),
+    "sweep with an unknown controller": (["sweep", "--controller", "no_such_module:make", "--quiet"],
+                                         "cannot import 'no_such_module'"),
+    # Batches check their controller once, before any trial runs.
+    "evaluate with an unknown stride param": (["evaluate", "--config", "{config:stride_kq}", "--quiet"],
+                                              "controller.params.kq"),
+    "evaluate with a missing controller module": (["evaluate", "--config", "{config:missing_module}", "--quiet"],
+                                                  "cannot import 'gone_module'"),
+    "sweep with an unknown stride param": (["sweep", "--levels", "160", "--config", "{config:stride_kq}", "--quiet"],
+                                           "controller.params.kq"),
+    "tune with an unknown balance param": (["tune", "--config", "{config:balance_zz}", "--quiet"],
+                                           "unknown field 'zz'"),
+    "evaluate where every trial crashes": (["evaluate", "--suite", "{suite:two_short}", "--controller",
+                                            "faulty_ctl:raises_in_calc", "--workers", "2", "--quiet"],
+                                           "every one of the 2 runs crashed"),
+    # biped-drake check
+    "check a missing log": (["check", "/nonexistent/log.npz"], "cannot read /nonexistent/log.npz"),
+    "check a text file": (["check", "{text_file}"], "notes.txt is not an .npz file"),
+    "check negative strides": (["check", "{text_file}", "--min-strides", "-5"], "--min-strides"),
+    "check NaN duration": (["check", "{text_file}", "--duration", "nan"], "--duration"),
+}
+
+SUITES = {
+    "up_and_out": "trials:\n  - {name: ../X}\n",
+    "absolute": "trials:\n  - {name: /abs/path}\n",
+    "slash": "trials:\n  - {name: a/b}\n",
+    "index": "trials:\n  - {name: index.html}\n",
+    "manifest": "trials:\n  - {name: manifest.json}\n",
+    "case": "trials:\n  - {name: Nominal}\n  - {name: nominal}\n",
+    "empty": "duration: 1\ntrials: []\n",
+    "untagged": "trials:\n  - {name: p, disturbances: [{force: [100, 0, 0], start_time: 1}]}\n",
+    "nan": "duration: .nan\ntrials:\n  - {name: nominal}\n",
+    "bad_push": "trials:\n  - {name: p, disturbances: [!Push {body: arm, force: [1, 0, 0], start_time: 1}]}\n",
+    "two_short": "duration: 0.2\ntrials:\n  - {name: a}\n  - {name: b}\n",
+}
+CONFIGS = {
+    "stride_kq": "controller: {factory: stride, params: {kq: 3}}\n",
+    "missing_module": "controller: {factory: 'gone_module:make'}\n",
+    "balance_zz": "controller: {factory: balance, params: {zz: 1}}\n",
+}
+
+# Controller modules that a user might write, each wrong in its own way.
+FAULTY_CONTROLLERS = {
+    "faulty_ctl.py": """
+import os
+import signal
+
+import numpy as np
+from pydrake.systems.framework import LeafSystem
+
+from biped_drake.config import Push
+from biped_drake.control import controller_factory
+from biped_drake.diagram import actuated_joints
+
+
+class Emits(LeafSystem):
+    def __init__(self, scenario, value=None, size=None, inputs=()):
+        super().__init__()
+        n = size or 2 * len(actuated_joints(scenario))
+        for name in inputs:
+            self.DeclareVectorInputPort(name, 3)
+        self._value = value
+        self.DeclareVectorOutputPort("activation", n, self._calc)
+
+    def _calc(self, context, output):
+        if self._value is None:
+            raise RuntimeError("boom in calc")
+        output.SetFromVector(np.full(output.size(), self._value))
+
+
+@controller_factory
+def raises_in_calc(plant, scenario):
+    return Emits(scenario)
+
+
+@controller_factory
+def nan_output(plant, scenario):
+    return Emits(scenario, np.nan)
+
+
+@controller_factory
+def inf_output(plant, scenario):
+    return Emits(scenario, np.inf)
+
+
+@controller_factory
+def negative_output(plant, scenario):
+    return Emits(scenario, -1.0)
+
+
+@controller_factory
+def factory_raises(plant, scenario):
+    raise ValueError("bad gain")
+
+
+@controller_factory
+def returns_a_number(plant, scenario):
+    return 3
+
+
+@controller_factory
+def unknown_input(plant, scenario):
+    return Emits(scenario, 10.0, inputs=["wind"])
+
+
+@controller_factory
+def wrong_size(plant, scenario):
+    return Emits(scenario, 10.0, size=3)
+
+
+@controller_factory
+def dies_with_a_push(plant, scenario):
+    # A crash inside the worker (as the OOM killer or a C++ abort would), in the push trial only.
+    if any(isinstance(d, Push) for d in scenario.disturbances):
+        os.kill(os.getpid(), signal.SIGKILL)
+    return Emits(scenario, 10.0)
+
+
+def unmarked(plant, scenario):
+    return Emits(scenario, 10.0)
+""",
+    "syntax_error_ctl.py": "from biped_drake.control import controller_factory\n@controller_factory\ndef make(:\n",
+    "import_error_ctl.py": ("from biped_drake.control import controller_factory\n"
+                            "raise RuntimeError('boom at import')\n\n"
+                            "@controller_factory\ndef make(plant, scenario):\n    pass\n"),
+    # Importing it would leave a file behind: the check reads it without running it.
+    "side_effect_ctl.py": ("from pathlib import Path\n"
+                           "Path(__file__).with_name('side_effect_ran').write_text('imported')\n\n"
+                           "def make(plant, scenario):\n    pass\n"),
 }
 
 
-def run_cli(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "biped_drake.cli", *args], capture_output=True, text=True, cwd=cwd)
+
+
+
+@pytest.fixture(scope="module")
+def controllers(tmp_path_factory):
+    """A folder of FAULTY_CONTROLLERS, on the Python path for this module's tests."""
+    folder = tmp_path_factory.mktemp("controllers")
+    for name, text in FAULTY_CONTROLLERS.items():
+        (folder / name).write_text(text)
+    sys.path.insert(0, str(folder))
+    yield folder
+    sys.path.remove(str(folder))
+    assert not (folder / "side_effect_ran").exists()  # the unmarked module never ran
+
+
+def run_main(args, cwd=None):
+    """`cli.main(args)` in this process: (exit status, stderr)."""
+    err = io.StringIO()
+    previous = os.getcwd()
+    try:
+        if cwd is not None:
+            os.chdir(cwd)
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+            try:
+                status = main(args)
+            except SystemExit as e:  # argparse's own errors
+                status = e.code
+    finally:
+        os.chdir(previous)
+    return subprocess.CompletedProcess(args, status, "", err.getvalue())
+
+
+def run_cli(*args, cwd=None, **kwargs):
+    return subprocess.run([sys.executable, "-m", "biped_drake.cli", *args], capture_output=True, text=True, cwd=cwd,
+                          **kwargs)
 
 
 def snapshot(folder: Path):
@@ -128,6 +401,10 @@ def run_folder(earlier_run, tmp_path):
 
     folder = tmp_path / "box" / "run"
     shutil.copytree(earlier_run, folder)
+    for project in ("user", "project"):  # the user's working folder, and another of theirs
+        (folder.parent / project / "src").mkdir(parents=True)
+        (folder.parent / project / "notes.txt").write_text("a user's notes")
+        (folder.parent / project / "src" / "main.py").write_text("print('mine')\n")
     return folder
 
 
@@ -140,27 +417,55 @@ def assert_one_clean_line(result, needle):
 
 
 @pytest.mark.parametrize("case", sorted(BAD_CONFIGS))
-def test_bad_config(case, run_folder, tmp_path):
+def test_bad_config(case, run_folder, tmp_path, controllers):
     text, needle = BAD_CONFIGS[case]
     config = tmp_path / "bad.yaml"
     config.write_text(text)
     before = snapshot(run_folder)
-    assert_one_clean_line(run_cli(*WALK, "--config", str(config), "--out", str(run_folder)), needle)
+    assert_one_clean_line(run_main([*WALK, "--config", str(config), "--out", str(run_folder)]), needle)
     assert snapshot(run_folder) == before
 
 
+def materialize(args, folder: Path):
+    """The arguments with their {placeholders} written out as files in `folder`."""
+    out = []
+    for arg in args:
+        if arg.startswith("{suite:") or arg.startswith("{config:"):
+            kind, name = arg[1:-1].split(":")
+            path = folder / f"{kind}_{name}.yaml"
+            path.write_text((SUITES if kind == "suite" else CONFIGS)[name])
+            arg = str(path)
+        elif arg == "{text_file}":
+            arg = str(folder / "notes.txt")
+            Path(arg).write_text("not a log\n")
+        elif arg == "{project}":
+            arg = str(folder / "project")
+        out.append(arg)
+    return out
+
+
 @pytest.mark.parametrize("case", sorted(BAD_ARGUMENTS))
-def test_bad_arguments(case, run_folder):
+def test_bad_arguments(case, run_folder, controllers):
     args, needle = BAD_ARGUMENTS[case]
+    args = materialize(args, run_folder.parent)
     before = snapshot(run_folder)
-    if "--out" not in args:
+    if "--out" not in args and args[0] != "check":
         args = [*args, "--out", str(run_folder)]
-    assert_one_clean_line(run_cli(*args, cwd=run_folder.parent), needle)
+    # From inside the user's project folder: `--out .` must not touch it.
+    assert_one_clean_line(run_main(args, cwd=run_folder.parent / "user"), needle)
     assert snapshot(run_folder) == before
 
 
 def test_catalogue_is_large_enough():
-    assert len(BAD_CONFIGS) + len(BAD_ARGUMENTS) >= 40
+    assert len(BAD_CONFIGS) + len(BAD_ARGUMENTS) > 120
+
+
+def test_the_entry_point_says_one_line(run_folder):
+    """The catalogue's cases through the installed module, as a terminal runs them."""
+    before = snapshot(run_folder)
+    assert_one_clean_line(run_cli(*WALK, "--controller", "os:system", "--out", str(run_folder)), "os:system")
+    assert_one_clean_line(run_cli(*WALK, "--out", "."), "holds the current folder")
+    assert snapshot(run_folder) == before
 
 
 def test_output_path_that_is_a_file(tmp_path):
@@ -267,3 +572,153 @@ def test_sigterm_to_a_sweep_leaves_no_worker(tmp_path):
              if Path(f"/proc/{c}").exists() and "Z" not in Path(f"/proc/{c}/stat").read_text().split()[2]]
     assert children and not alive
     assert not (tmp_path / "s").exists()
+
+
+# ---------------------------------------------------------------- batches
+
+
+def test_a_killed_worker_loses_only_its_trial(controllers, tmp_path):
+    """A worker SIGKILLed inside its trial (as the OOM killer does): that trial is a crash
+    naming the signal, every other trial runs, and the batch says so with exit status 1."""
+    import json
+
+    suite = tmp_path / "suite.yaml"
+    suite.write_text("duration: 0.3\ntrials:\n  - {name: a}\n"
+                     "  - {name: p, disturbances: [!Push {force: [100, 0, 0], start_time: 0.1}]}\n  - {name: b}\n")
+    out = tmp_path / "o"
+    result = run_main(["evaluate", "--suite", str(suite), "--controller", "faulty_ctl:dies_with_a_push",
+                       "--workers", "2", "--quiet", "--out", str(out)])
+    assert result.returncode == 1, result.stderr
+    assert result.stderr.count("\n") == 1 and "1 of 3 trials crashed" in result.stderr
+    rows = {row["trial"]: row for row in json.loads((out / "scorecard.json").read_text())["trials"]}
+    assert rows["a"]["ok"] and rows["b"]["ok"]
+    assert not rows["p"]["ok"] and "killed by SIGKILL" in rows["p"]["error"]
+
+
+def test_a_push_that_never_acted_is_not_applied(tmp_path):
+    """A trial that ends before its push (a gait event never reached, or a push cut off
+    by the trial's end) survives no push: the scorecard says "not applied"."""
+    import json
+
+    suite = tmp_path / "suite.yaml"
+    suite.write_text("duration: 1.0\ntrials:\n"
+                     "  - {name: early, disturbances: [!Push {force: [100, 0, 0], start_time: 0.2}]}\n"
+                     "  - {name: late, disturbances: [!Push {force: [800, 0, 0], cycle: 4, percent: 10}]}\n"
+                     "  - {name: cut, disturbances: [!Push {force: [0, 800, 0], start_time: 0.95}]}\n")
+    out = tmp_path / "o"
+    assert main(["evaluate", "--suite", str(suite), "--workers", "2", "--quiet", "--out", str(out)]) == 0
+    card = json.loads((out / "scorecard.json").read_text())
+    assert card["pushes_not_applied"] == ["late", "cut"]
+    assert card["largest_impulse_survived_N_s"] == {"forward": 10.0}
+    assert [row["push_applied"] for row in card["trials"]] == [True, False, False]
+
+
+@pytest.mark.parametrize("server", ["silent listener", "HTTP server"])
+def test_a_scheduler_that_is_not_one_fails_in_time(server, monkeypatch, tmp_path):
+    """--scheduler at something that never answers as Dask does ends within the connect
+    timeout (shortened here; the shipped one is under 30 s)."""
+    from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
+
+    assert batch.DASK_CONNECT_TIMEOUT < 30
+    monkeypatch.setattr(batch, "DASK_CONNECT_TIMEOUT", 2.0)
+    if server == "HTTP server":
+        httpd = ThreadingHTTPServer(("127.0.0.1", 0), SimpleHTTPRequestHandler)  # a handler never blocks shutdown
+        port, serve, stop = httpd.server_address[1], httpd.serve_forever, httpd.shutdown
+    else:
+        listener = socket.socket()
+        listener.bind(("127.0.0.1", 0))
+        listener.listen()
+        port, held = listener.getsockname()[1], []
+        serve, stop = lambda: held.append(listener.accept()), listener.close
+    threading.Thread(target=serve, daemon=True).start()
+    start = time.monotonic()
+    try:
+        result = run_main(["evaluate", "--scheduler", f"tcp://127.0.0.1:{port}", "--quiet",
+                           "--out", str(tmp_path / "o")])
+    finally:
+        stop()
+    assert time.monotonic() - start < 10
+    assert_one_clean_line(result, "cannot reach the Dask scheduler")
+
+
+def test_a_dask_worker_that_cannot_import_the_controller(controllers, tmp_path):
+    """The client imports the controller (it is on its path), the cluster's workers cannot."""
+    distributed = pytest.importorskip("distributed")
+    (tmp_path / "client_only_ctl.py").write_text(
+        FAULTY_CONTROLLERS["faulty_ctl.py"] + "\n\n@controller_factory\ndef make(plant, scenario):\n"
+        "    return Emits(scenario, 10.0)\n")
+    suite = tmp_path / "suite.yaml"
+    suite.write_text("duration: 0.2\ntrials:\n  - {name: a}\n")
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  host="127.0.0.1") as cluster:
+        result = run_cli("evaluate", "--suite", str(suite), "--controller", "client_only_ctl:make", "--scheduler",
+                         cluster.scheduler_address, "--quiet", "--out", str(tmp_path / "o"),
+                         env={**os.environ, "PYTHONPATH": str(tmp_path)})
+    assert_one_clean_line(result, "a Dask worker cannot load controller 'client_only_ctl:make'")
+    assert not (tmp_path / "o").exists()
+
+
+# ---------------------------------------------------------------- signals
+
+
+def children_of(pid):
+    tasks = Path(f"/proc/{pid}/task")
+    return [int(c) for t in tasks.iterdir() for c in (t / "children").read_text().split()] if tasks.exists() else []
+
+
+def alive(pids):
+    """The processes of `pids` that still run (not gone, not zombies)."""
+    return [p for p in pids
+            if Path(f"/proc/{p}").exists() and "Z" not in Path(f"/proc/{p}/stat").read_text().split()[2]]
+
+
+@pytest.fixture
+def long_evaluate(tmp_path):
+    """An evaluate of three 60 s trials on two workers, in a session of its own (as a
+    terminal's job), once both workers run; yields the process."""
+    suite = tmp_path / "suite.yaml"
+    suite.write_text("duration: 60\ntrials:\n  - {name: a}\n  - {name: b}\n  - {name: c}\n")
+    p = subprocess.Popen([sys.executable, "-m", "biped_drake.cli", "evaluate", "--suite", str(suite), "--workers", "2",
+                          "--quiet", "--out", str(tmp_path / "o")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True, start_new_session=True)
+    for _ in range(200):
+        time.sleep(0.1)
+        if len(children_of(p.pid)) >= 2:
+            break
+    time.sleep(1.0)  # inside their trials
+    p.workers = children_of(p.pid)
+    assert len(p.workers) == 2
+    yield p
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(p.pid, signal.SIGKILL)
+    p.communicate()
+    assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("how", ["Ctrl-C to the process group", "SIGINT to the main process",
+                                 "SIGTERM to the main process"])
+def test_an_interrupted_batch_ends_within_3_s_in_one_line(long_evaluate, how):
+    p = long_evaluate
+    start = time.monotonic()
+    if how.startswith("Ctrl-C"):
+        os.killpg(p.pid, signal.SIGINT)
+    else:
+        p.send_signal(signal.SIGINT if "SIGINT" in how else signal.SIGTERM)
+    _, stderr = p.communicate(timeout=10)
+    assert time.monotonic() - start < 3.0
+    assert p.returncode == 130 and stderr.strip().splitlines() == [
+        "biped-drake: interrupted; no output folder was changed"], stderr
+    time.sleep(0.2)
+    assert not alive(p.workers)
+
+
+def test_a_killed_batch_leaves_no_worker(long_evaluate):
+    """SIGKILL gives the main process no chance to stop its workers: they notice alone."""
+    p = long_evaluate
+    p.kill()
+    p.communicate(timeout=10)
+    for _ in range(30):
+        if not alive(p.workers):
+            break
+        time.sleep(0.1)
+    assert not alive(p.workers)
