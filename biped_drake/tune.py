@@ -15,7 +15,7 @@ import io
 import numpy as np
 
 from biped_drake import design
-from biped_drake.batch import get_parameter, run_jobs
+from biped_drake.batch import every_job_crashed, get_parameter, run_jobs
 from biped_drake.config import dump_scenario, load_scenario_text
 
 # Search coordinates: (name, unit step). A coordinate x maps to a change of x·step.
@@ -101,7 +101,10 @@ def tune(base_scenario, base_cfg, *, executor, generations, seed, duration=10.0,
     for generation in range(generations):
         xs = es.ask()
         jobs = [(tuple(x), base_cfg, base_yaml, duration, extras) for x in xs]
-        rows = [{k: r[k] for k in crashed} if r["ok"] else crashed for r in run_jobs(executor, evaluate, jobs)]
+        results = run_jobs(executor, evaluate, jobs)
+        if generation == 0:
+            every_job_crashed(results)  # a first generation of crashes has nothing to search from
+        rows = [{k: r[k] for k in crashed} if r["ok"] else crashed for r in results]
         # CMA-ES needs finite values: a crash ranks below every walk.
         es.tell(xs, [-r["score"] if np.isfinite(r["score"]) else 1e9 for r in rows])
         for i, (x, r) in enumerate(zip(xs, rows)):
