@@ -60,43 +60,71 @@ def block_table(config, joint_names):
 
 
 def activation_at(t, table: BlockTable):
-    """Every actuator's moment (N·m) at time t (s)."""
-    phase = (t / table.period) % 1.0
-    row = np.searchsorted(table.edges, phase, side="right") - 1
-    return table.levels[min(row, len(table.levels) - 1)]
+    """Every actuator's moment (N·m) at time t (s) on the schedule's own clock."""
+    return table.levels[table_row(t / table.period, table)]
+
+
+def table_row(phase, table: BlockTable):
+    """The row of `table` that plays at `phase` (a fraction of the cycle, wrapped into [0, 1))."""
+    row = np.searchsorted(table.edges, phase % 1.0, side="right") - 1
+    return min(int(row), len(table.levels) - 1)
 
 
 class ActivationSchedule(LeafSystem):
-    """Time -> flexor and extensor moments of every actuated DOF.
+    """The schedule's clock -> flexor and extensor moments of every actuated DOF.
 
     .. pydrake_system::
 
         name: ActivationSchedule
         input_ports:
         - state
+        - phase (driven only)
         output_ports:
         - activation
+        - phase
 
     ``state`` (the plant's [q; v]) is declared so that a feedback controller can take
     this system's place on the same ports; the open-loop schedule does not read it.
     ``activation``: 2n moments (N·m, >= 0), the n flexors then the n extensors.
+    ``phase``: the right leg's phase of the pattern, a fraction of the cycle in [0, 1)
+    (the left leg plays it `left_phase_offset` later).
 
-    The moments change only at block edges, so they are held as discrete state that one
-    periodic event per edge sets: no Python runs on the plant steps in between. A plant
-    step at the very time of an edge still sees the moments before it.
+    On its own clock (`driven=False`) the phase is t / period: the moments change only at
+    block edges, so they are held as discrete state that one periodic event per edge sets,
+    and no Python runs on the plant steps in between. A plant step at the very time of an
+    edge still sees the moments before it. Driven (`driven=True`, a controller that owns
+    the clock), the ``phase`` input is read at every plant step (`step` s) and the row it
+    falls in is held until the next: a controller may then speed the cycle up, slow it
+    down or reset it at a gait event.
     """
 
-    def __init__(self, plant, table: BlockTable):
+    def __init__(self, plant, table: BlockTable, driven=False):
         super().__init__()
         self._table = table
         self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
         levels = self.DeclareDiscreteState(table.levels[0])
+        self.DeclareStateOutputPort("activation", levels)
+        if driven:
+            self._phase_in = self.DeclareVectorInputPort("phase", 1)
+            self._phase = self.DeclareDiscreteState(1)
+            self.DeclarePeriodicDiscreteUpdateEvent(plant.time_step(), 0.0, self._follow)
+            self.DeclareStateOutputPort("phase", self._phase)
+            return
         for row, edge in enumerate(table.edges[:-1]):
             self.DeclarePeriodicDiscreteUpdateEvent(
                 table.period, edge * table.period, functools.partial(self._enter_row, row)
             )
-        self.DeclareStateOutputPort("activation", levels)
+        self.DeclareVectorOutputPort("phase", 1, self._calc_phase, prerequisites_of_calc={self.time_ticket()})
 
     def _enter_row(self, row, context, discrete_state):
-        discrete_state.set_value(self._table.levels[row])
+        discrete_state.get_mutable_vector(0).set_value(self._table.levels[row])
+        return EventStatus.Succeeded()
+
+    def _calc_phase(self, context, output):
+        output.SetAtIndex(0, (context.get_time() / self._table.period) % 1.0)
+
+    def _follow(self, context, discrete_state):
+        phase = self._phase_in.Eval(context)[0] % 1.0
+        discrete_state.get_mutable_vector(0).set_value(self._table.levels[table_row(phase, self._table)])
+        discrete_state.get_mutable_vector(1).SetAtIndex(0, phase)
         return EventStatus.Succeeded()

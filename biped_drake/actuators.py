@@ -8,6 +8,10 @@ P(θ_ref) = -(M_f - M_e). The joint moment is
 
     M = M_f - M_e + (K_f + K_e)(θ_ref - θ) - (B_f + B_e)ω.
 
+Each actuator's moment is at most its joint's `max_moment` (a published peak, so that no
+controller buys its balance with an unbounded stiffness); the actuator gives that much
+where more is asked, and says so on its ``capped`` output.
+
 Sign convention: the paper prints "+(B_f + B_e)ω"; with ω the joint velocity a
 positive coefficient there would pump energy in, so we write the damping as opposing
 motion. Moments are positive in the flexing direction of `model.py`.
@@ -33,6 +37,13 @@ class ActuatorParams:
     extensor_c: np.ndarray  # 1/rad
     distal_inertia: np.ndarray  # J0, kg·m²
     damping_ratio: float  # ζ
+    max_moment: np.ndarray = None  # N·m, the most either actuator gives (inf: uncapped); None: all uncapped
+
+    @functools.cached_property
+    def caps(self):
+        """(2n,) N·m: each flexor's, then each extensor's, most."""
+        caps = np.full(len(self.joint_names), np.inf) if self.max_moment is None else np.asarray(self.max_moment)
+        return np.concatenate([caps, caps])
 
     @functools.cached_property
     def damping_coefficients(self):
@@ -93,7 +104,8 @@ class StiffnessFromMomentActuator(LeafSystem):
 
     ``activation``: 2n moments (N·m, >= 0), the n flexors then the n extensors, in the
     order of ``joint_names``. ``state``: the plant's [q; v]. ``generalized_force``: nv
-    joint moments (N·m), zero on every unactuated DOF.
+    joint moments (N·m), zero on every unactuated DOF. ``capped``: 2n flags, 1 where the
+    activation asks more than the actuator's `max_moment`, which it then gives instead.
     """
 
     def __init__(self, plant, params: ActuatorParams, passive_inverse: MeanPassiveInverse):
@@ -115,6 +127,8 @@ class StiffnessFromMomentActuator(LeafSystem):
             self._calc_generalized_force,
             prerequisites_of_calc={self._activation_port.ticket(), self._state_port.ticket()},
         )
+        self.DeclareVectorOutputPort("capped", 2 * n, self._calc_capped,
+                                     prerequisites_of_calc={self._activation_port.ticket()})
         # The activation-dependent terms, recomputed only when the activation changes:
         # the schedule's holds still for hundreds of steps between block edges.
         self._terms_cache = self.DeclareCacheEntry(
@@ -131,11 +145,15 @@ class StiffnessFromMomentActuator(LeafSystem):
         """`activation_terms` of the current activation, with θ_ref(M_net) solved."""
         activation = self._activation_port.Eval(context)
         check_activation(activation, self._params.joint_names, context.get_time())
+        activation = np.minimum(activation, self._params.caps)
         flexor, extensor = activation[: self._n], activation[self._n :]
         # θ_ref balances the net moment with the passive one: P(θ_ref) = -(M_f - M_e).
         theta_ref = self._inverse(extensor - flexor)
         value.set_value(activation_terms(flexor_moment=flexor, extensor_moment=extensor, theta_ref=theta_ref,
                                          p=self._params))
+
+    def _calc_capped(self, context, output):
+        output.SetFromVector((self._activation_port.Eval(context) > self._params.caps).astype(float))
 
     def _calc_generalized_force(self, context, output):
         offset, stiffness, damping = self._terms_cache.Eval(context)

@@ -36,15 +36,17 @@ def _defaults_tree():
         return yaml.safe_load(f)
 
 
+def _default_tree(path):
+    """A copy of the value at dotted `path` in defaults.yaml."""
+    value = _defaults_tree()
+    for part in path.split("."):
+        value = value[part]
+    return copy.deepcopy(value)
+
+
 def _default(path):
     """A dataclass field whose default is the value at dotted `path` in defaults.yaml."""
-    def read():
-        value = _defaults_tree()
-        for part in path.split("."):
-            value = value[part]
-        return copy.deepcopy(value)
-
-    return dc.field(default_factory=read)
+    return dc.field(default_factory=lambda: _default_tree(path))
 
 
 @functools.cache
@@ -118,6 +120,9 @@ class ActuationConfig:
     # Keyed by generic DOF: a leg DOF ("knee") drives both legs, the left one shifted
     # by left_phase_offset; a lumbar DOF drives itself in the right leg's phase.
     dofs: Dict[str, ActuatorPattern] = dc.field(default_factory=dict)
+    # N·m by generic DOF: the most either actuator of the joint gives; a larger commanded
+    # moment is cut to it (and reported). A DOF not named is uncapped.
+    max_moment: Dict[str, float] = _default("actuation.max_moment")
 
 
 @dc.dataclass
@@ -204,13 +209,30 @@ class Ground:
 
 
 @dc.dataclass
+class SensorNoise:
+    """Normal noise on the controller's `state` input, the same for the same seed."""
+
+    position: float = 0.0  # SD of each q entry but the pelvis quaternion: rad for joints, m for the pelvis
+    velocity: float = 0.0  # SD of each v entry: rad/s, m/s
+    seed: int = 0
+
+
+@dc.dataclass
 class ControllerSpec:
     # "" drives the body with the open-loop schedule alone. Otherwise "package.module:function"
-    # or a shipped controller's short name (controllers/__init__.py): called as
-    # function(plant, scenario, **params), it returns the LeafSystem that drives the actuators.
+    # or a shipped controller's short name (control.SHIPPED): called as
+    # function(walker, **params), it returns the LeafSystem that drives the actuators.
     factory: str = _default("controller.factory")
     # Keyword arguments of the factory, any YAML (checked by the factory itself).
     params: dict = _default("controller.params")
+    # s: > 0 holds the controller's activation for this long (a zero-order hold), so it is
+    # computed at that rate, not at every plant step; a whole number of plant steps.
+    update_period: float = _default("controller.update_period")
+    # s: the controller sees the state this late (a neural delay, 5-20 ms in reflex
+    # models); a whole number of plant steps.
+    sensor_delay: float = _default("controller.sensor_delay")
+    sensor_noise: SensorNoise = dc.field(
+        default_factory=lambda: SensorNoise(**_default_tree("controller.sensor_noise")))
 
 
 @dc.dataclass
@@ -456,14 +478,13 @@ def load_scenario_text(text: str) -> Scenario:
     return scenario
 
 
-@dc.dataclass
-class _FactoryOnly:
-    factory: str = ""
-
-
 # Scenario's schema with controller.params left out: Drake's YAML cannot type free YAML.
+_TYPED_CONTROLLER = dc.make_dataclass("ControllerSpec", [
+    (name, kind, dc.field(default=None)) for name, kind in typing.get_type_hints(ControllerSpec).items()
+    if name != "params"])
 _DUMP_SCHEMA = dc.make_dataclass("Scenario", [
-    (name, _FactoryOnly if name == "controller" else kind) for name, kind in typing.get_type_hints(Scenario).items()
+    (name, _TYPED_CONTROLLER if name == "controller" else kind)
+    for name, kind in typing.get_type_hints(Scenario).items()
 ])
 
 
@@ -590,6 +611,11 @@ def validate(s: Scenario):
                 for edge in (block.start_percent, block.end_percent):
                     _require(0 <= edge <= 100, f"{where}: block edges must be in [0, 100] %, got {edge}")
 
+    for name, cap in a.max_moment.items():
+        _require(name in a.dofs, f"actuation.max_moment: {name!r} is not an actuated joint; actuated: "
+                                 f"{', '.join(a.dofs)}")
+        _require(cap > 0, f"actuation.max_moment.{name} must be > 0 N·m, got {cap}")
+
     h = s.hat_controller
     _non_negative(h, "hat_controller", "rotation_kp", "rotation_kd", "lateral_kp", "lateral_kd", "forward_kv")
     _require(len(h.reference_rpy) == 3, f"hat_controller.reference_rpy needs 3 angles, got {len(h.reference_rpy)}")
@@ -619,7 +645,14 @@ def validate(s: Scenario):
     for name in LOG_OUTPUTS_NEEDED:
         _require(name in s.log.outputs, f"log.outputs must hold {name} (the gait metrics read it)")
 
-    _require(isinstance(s.controller.params, dict), "controller.params must be a mapping")
+    ctl = s.controller
+    _require(isinstance(ctl.params, dict), "controller.params must be a mapping")
+    for name in ("update_period", "sensor_delay"):
+        value = getattr(ctl, name)
+        steps = value / p.time_step
+        _require(value >= 0 and abs(steps - round(steps)) < 1e-6,
+                 f"controller.{name} must be a whole number of plant steps ({p.time_step:g} s) >= 0, got {value}")
+    _non_negative(ctl.sensor_noise, "controller.sensor_noise", "position", "velocity", "seed")
     _validate_gym(s)
     grounds = 0
     for i, d in enumerate(s.disturbances):

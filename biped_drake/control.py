@@ -3,8 +3,9 @@
 A controller is a LeafSystem with an output port `activation` (the flexor then the
 extensor moments of every actuated DOF, N·m, >= 0) and any of the optional inputs in
 `CONTROLLER_INPUTS`, which the builder connects by name. It is built by a factory
-`factory(plant, scenario, **params)` that receives the finalized plant, so it looks its
-indices up by name (`StateView`, `ActivationView`), never by counting. A factory is
+`factory(walker, **params)` that receives the `walker.Walker` (the finalized plant and
+what is derived from the scenario), so it looks its indices up by name
+(`walker.StateView`, `walker.ActivationView`), never by counting. A factory is
 named in the scenario (`controller.factory`) as "package.module:function" or by the
 short name of a shipped controller (`SHIPPED`), so sweeps and Dask workers rebuild it
 from YAML; a named factory must be marked `@controller_factory`.
@@ -30,8 +31,12 @@ SHIPPED = {"balance": "biped_drake.controllers.balance:make", "stride": "biped_d
 
 # Optional controller inputs -> what the builder connects to them.
 CONTROLLER_INPUTS = {
-    "state": "the plant's [q; v] (StateView names its entries)",
+    "state": "the plant's [q; v] (StateView names its entries), as sensed: controller.sensor_delay and _noise",
     "feedforward_activation": "the open-loop schedule's activation (ActivationView names it)",
+    "schedule_phase": "the schedule's phase: the right leg's fraction of the pattern's cycle, [0, 1)",
+    "body_poses": "the plant's body poses (abstract: a list of RigidTransform, by BodyIndex)",
+    "body_spatial_velocities": "the plant's body spatial velocities (abstract: a list of SpatialVelocity)",
+    "center_of_mass": "the whole body's centre of mass, world: position (m), then velocity (m/s)",
     "contact": "GaitPhaseEstimator: each foot in contact (1) or not (0), right then left",
     "phase": "GaitPhaseEstimator: % of each leg's current cycle",
     "heel_strikes": "GaitPhaseEstimator: heel strikes counted per leg",
@@ -181,21 +186,22 @@ def resolve_factory(name):
     return function
 
 
-def build_controller(controller, plant, scenario):
-    """The controller System from a System, a factory(plant, scenario), or None (the
-    scenario's `controller` section; None if it names no factory)."""
+def build_controller(controller, walker):
+    """The controller System from a System, a factory(walker), or None (the scenario's
+    `controller` section, its params as keyword arguments; None if it names no factory)."""
     from pydrake.systems.framework import System
 
     if isinstance(controller, System):
         return controller
     params = {}
     if controller is None:
-        if not scenario.controller.factory:
+        spec = walker.scenario.controller
+        if not spec.factory:
             return None
-        controller, params = resolve_factory(scenario.controller.factory), scenario.controller.params
+        controller, params = resolve_factory(spec.factory), spec.params
     name = getattr(controller, "__name__", repr(controller))
     try:
-        system = controller(plant, scenario, **params)
+        system = controller(walker, **params)
     except (ConfigError, KeyboardInterrupt):
         raise
     except Exception as e:
@@ -209,21 +215,31 @@ def build_controller(controller, plant, scenario):
 
 def check_ports(controller, sizes, exported=()):
     """Raises ConfigError for a controller input the builder does not know, or any port
-    of the wrong size. `sizes`: {port name: size} of `activation` and every known input.
-    `exported`: names of the controller's ports that become the diagram's own, of any size
-    (each must be one of its inputs or outputs)."""
+    of the wrong size or kind. `sizes`: {port name: size, or None for an abstract port} of
+    `activation` and every known input. `exported`: names of the controller's ports that
+    become the diagram's own, of any size (each must be one of its inputs or outputs)."""
+    from pydrake.systems.framework import PortDataType
+
     if not controller.HasOutputPort("activation"):
         raise ConfigError("controller has no output port 'activation'")
     for name in exported:
         if not (controller.HasInputPort(name) or controller.HasOutputPort(name)):
             raise ConfigError(f"controller has no port {name!r} to export")
     ports = [controller.GetOutputPort("activation")]
+    if controller.HasOutputPort("schedule_phase"):
+        ports.append(controller.GetOutputPort("schedule_phase"))
     ports += [controller.get_input_port(i) for i in range(controller.num_input_ports())
               if controller.get_input_port(i).get_name() not in exported]
+    sizes = {**sizes, "schedule_phase": 1}
     for port in ports:
         name = port.get_name()
         if name not in sizes:
             raise ConfigError(f"controller input {name!r} is not one the builder connects; known: "
                               f"{', '.join(CONTROLLER_INPUTS)}")
-        if port.size() != sizes[name]:
+        abstract = port.get_data_type() == PortDataType.kAbstractValued
+        if sizes[name] is None or abstract:
+            if not (sizes[name] is None and abstract):
+                kind = "an abstract (AbstractValue) port" if sizes[name] is None else f"a vector of {sizes[name]}"
+                raise ConfigError(f"controller port {name!r} must be {kind}")
+        elif port.size() != sizes[name]:
             raise ConfigError(f"controller port {name!r} has {port.size()} entries, needs {sizes[name]}")

@@ -23,7 +23,7 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialVelocity
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import Adder, MatrixGain, VectorLogSink
+from pydrake.systems.primitives import Adder, MatrixGain, VectorLogSink, ZeroOrderHold
 
 from biped_drake import control, implicit_damping, model
 from biped_drake.activation import ActivationSchedule, block_table
@@ -33,17 +33,13 @@ from biped_drake.contact import FootContactForces, add_ground_and_contact
 from biped_drake.disturbances import add_disturbances, add_payloads, ground_axes, scenario_ground
 from biped_drake.gait_phase import GaitPhaseEstimator
 from biped_drake.hat_control import HatPdController
-from biped_drake.passive import MeanPassiveInverse, PassiveJointMoments, PassiveParams
+from biped_drake.passive import PassiveJointMoments, PassiveParams
+from biped_drake.sensors import CenterOfMass, StateSensor, noise_sd
+from biped_drake.walker import Walker
 
-# Log name -> (system, output port): the signals that log.npz holds besides the state.
-LOGGED_OUTPUTS = {
-    "activation": ("controller", "activation"),
-    "passive_moment": ("passive", "generalized_force"),
-    "actuator_moment": ("actuator", "generalized_force"),
-    "hat_wrench": ("hat_controller", "wrench"),
-    "foot_forces": ("foot_forces", "foot_forces"),
-    "push_force": ("push", "push_force"),  # only with a !Push
-}
+# Log names beside the state: config.LOG_OUTPUTS, which log.outputs chooses from, then the
+# ones logged whenever they exist (a push's force, the actuators' caps reached).
+LOGGED_OUTPUTS = (*LOG_OUTPUTS, "push_force", "actuator_capped")
 
 
 @dataclasses.dataclass
@@ -62,6 +58,7 @@ class WalkingDiagram:
     loggers: dict  # log name -> VectorLogSink
     initial_state: np.ndarray  # the plant's [q; v] at t = 0
     ground_normal: np.ndarray  # (3,) world: the ground plane's normal; the plane passes through the origin
+    walker: Walker  # what the controller was built from
     push: object = None  # the PushDisturbance, None without a !Push
 
 
@@ -138,7 +135,7 @@ def connect_joint_moments(builder, plant, sources, damping):
 def actuator_params(scenario: Scenario, joints):
     """The actuators' constants (c_f, c_e, J0, ζ) of `joints`, with J0 from the body alone:
     the walking plant cannot be finalized yet, since its joint damping depends on these.
-    Public for controllers that must know what the actuator will make of a moment."""
+    A controller finds them in `walker.actuator`."""
     body = MultibodyPlant(0.0)
     model.add_biped(body)
     body.Finalize()
@@ -150,7 +147,77 @@ def actuator_params(scenario: Scenario, joints):
         np.array([patterns[model.generic_dof(j)].extensor_c for j in joints]),
         np.array([model.distal_inertia(body, context, j) for j in joints]),
         scenario.actuation.damping_ratio,
+        np.array([scenario.actuation.max_moment.get(model.generic_dof(j), np.inf) for j in joints]),
     )
+
+
+def _plant_damping(scenario, actuators, table):
+    """The implicit joint damping D of each joint (implicit_damping.py), {} without it."""
+    return implicit_damping.plant_damping(scenario.numerics, PassiveParams.from_config(scenario.passive), actuators,
+                                          table.levels)
+
+
+def make_walker(scenario: Scenario, builder) -> Walker:
+    """The scenario's plant, finalized in `builder` (with its SceneGraph, named
+    "scene_graph"), and the Walker that describes it to controllers."""
+    joints = actuated_joints(scenario)
+    table = block_table(scenario.actuation, joints)
+    actuators = actuator_params(scenario, joints)
+    plant, _, _ = make_plant(scenario, builder, _plant_damping(scenario, actuators, table))
+    x0, _ = initial_state(plant, scenario)
+    return Walker(scenario, plant, joints, actuators, PassiveParams.from_config(scenario.passive, joint_names=joints),
+                  table, x0, ground_axes(scenario))
+
+
+def _connect_controller(builder, walker, user, schedule, gait_phase, export_ports):
+    """Connects each input of the controller `user` by its name (control.CONTROLLER_INPUTS)
+    and its `schedule_phase` output, if it has one, to the schedule's clock; exports the
+    ports named in `export_ports`."""
+    plant, scenario = walker.plant, walker.scenario
+
+    def sensed_state():
+        spec = scenario.controller
+        steps = round(spec.sensor_delay / plant.time_step())
+        noise = spec.sensor_noise
+        if not steps and not (noise.position or noise.velocity):
+            return plant.get_state_output_port()
+        sensor = builder.AddNamedSystem("state_sensor", StateSensor(
+            plant, walker.initial_state, delay_steps=steps, sd=noise_sd(plant, noise.position, noise.velocity),
+            seed=noise.seed))
+        builder.Connect(plant.get_state_output_port(), sensor.get_input_port())
+        return sensor.get_output_port()
+
+    def center_of_mass():
+        com = builder.AddNamedSystem("center_of_mass", CenterOfMass(plant))
+        builder.Connect(plant.get_state_output_port(), com.get_input_port())
+        return com.get_output_port()
+
+    sources = {  # made only when asked for
+        "state": sensed_state,
+        "feedforward_activation": lambda: schedule.GetOutputPort("activation"),
+        "schedule_phase": lambda: schedule.GetOutputPort("phase"),
+        "body_poses": plant.get_body_poses_output_port,
+        "body_spatial_velocities": plant.get_body_spatial_velocities_output_port,
+        "center_of_mass": center_of_mass,
+        **{name: (lambda name=name: gait_phase.GetOutputPort(name)) for name in control.CONTROLLER_INPUTS
+           if gait_phase.HasOutputPort(name)},
+    }
+    sizes = {"state": plant.num_positions() + plant.num_velocities(), "feedforward_activation": 2 * walker.n,
+             "schedule_phase": 1, "body_poses": None, "body_spatial_velocities": None, "center_of_mass": 6,
+             **{name: gait_phase.GetOutputPort(name).size() for name in control.CONTROLLER_INPUTS
+                if gait_phase.HasOutputPort(name)}}
+    control.check_ports(user, {**sizes, "activation": 2 * walker.n}, exported=export_ports)
+    for i in range(user.num_input_ports()):
+        port = user.get_input_port(i)
+        if port.get_name() in export_ports:
+            builder.ExportInput(port, port.get_name())
+        else:
+            builder.Connect(sources[port.get_name()](), port)
+    if user.HasOutputPort("schedule_phase"):
+        builder.Connect(user.GetOutputPort("schedule_phase"), schedule.GetInputPort("phase"))
+    for name in export_ports:
+        if user.HasOutputPort(name):
+            builder.ExportOutput(user.GetOutputPort(name), name)
 
 
 def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_ports=(), log=True) -> WalkingDiagram:
@@ -158,28 +225,29 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
     PassiveJointMoments, the HatPdController, the FootContactForces sensor and the
     GaitPhaseEstimator, with VectorLogSinks on every logged signal.
 
-    controller: a System, a factory `factory(plant, scenario)` called with the finalized
-    plant, or None for the scenario's `controller` section (control.build_controller).
-    A controller drives the actuator through its `activation` output in place of the
-    schedule; its inputs named in `control.CONTROLLER_INPUTS` are connected (the
-    schedule's output as `feedforward_activation`, the estimator's outputs by name).
+    controller: a System, a factory `factory(walker)` called with the `Walker`, or None
+    for the scenario's `controller` section (control.build_controller). A controller
+    drives the actuator through its `activation` output in place of the schedule (held for
+    `controller.update_period` if > 0); its inputs named in `control.CONTROLLER_INPUTS` are
+    connected, and a `schedule_phase` output drives the schedule's clock.
     export_ports: names of the controller's other ports, which become the diagram's own
     input and output ports of the same names (a Gym environment's `action` and
     `observation`, say). log: False leaves the VectorLogSinks out (state_logger None,
     loggers empty), for runs that read no log.
     """
     builder = DiagramBuilder()
-    joints = actuated_joints(scenario)
-    table = block_table(scenario.actuation, joints)
-    actuators = actuator_params(scenario, joints)
-    damping = implicit_damping.plant_damping(
-        scenario.numerics, PassiveParams.from_config(scenario.passive), actuators, table.levels
-    )
-    plant, scene_graph, passive_params = make_plant(scenario, builder, damping)
-    x0, context0 = initial_state(plant, scenario)
+    walker = make_walker(scenario, builder)
+    plant, joints, table, actuators = walker.plant, walker.joints, walker.table, walker.actuator
+    x0 = walker.initial_state
+    scene_graph = builder.GetSubsystemByName("scene_graph")
+    passive_params = PassiveParams.from_config(scenario.passive)
+    damping = _plant_damping(scenario, actuators, table)
 
     state = plant.get_state_output_port()
-    schedule = builder.AddSystem(ActivationSchedule(plant, table))
+    user = control.build_controller(controller, walker)
+    # A controller with a `schedule_phase` output owns the schedule's clock.
+    driven = user is not None and user.HasOutputPort("schedule_phase")
+    schedule = builder.AddSystem(ActivationSchedule(plant, table, driven=driven))
     feet = builder.AddSystem(FootContactForces(plant))
     builder.Connect(plant.get_contact_results_output_port(), feet.GetInputPort("contact_results"))
     # Updated at the log's rate, the estimator sees the samples the offline analysis sees.
@@ -187,38 +255,27 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
                                                       update_period=1.0 / scenario.log.sample_rate))
     builder.Connect(feet.GetOutputPort("foot_forces"), gait_phase.GetInputPort("foot_forces"))
     builder.Connect(state, gait_phase.GetInputPort("state"))
-    sources = {"state": state, "feedforward_activation": schedule.GetOutputPort("activation")}
-    sources.update({name: gait_phase.GetOutputPort(name) for name in control.CONTROLLER_INPUTS
-                    if gait_phase.HasOutputPort(name)})
 
-    user = control.build_controller(controller, plant, scenario)
     if user is None:
         if export_ports:
             raise ConfigError(f"export_ports {', '.join(export_ports)} needs a controller that has them")
         driver = schedule
     else:
-        sizes = {name: port.size() for name, port in sources.items()}
-        control.check_ports(user, {**sizes, "activation": 2 * len(joints)}, exported=export_ports)
         driver = builder.AddSystem(user)
-        for i in range(user.num_input_ports()):
-            port = user.get_input_port(i)
-            if port.get_name() in export_ports:
-                builder.ExportInput(port, port.get_name())
-            else:
-                builder.Connect(sources[port.get_name()], port)
-        for name in export_ports:
-            if user.HasOutputPort(name):
-                builder.ExportOutput(user.GetOutputPort(name), name)
+        _connect_controller(builder, walker, user, schedule, gait_phase, export_ports)
+    activation = driver.GetOutputPort("activation")
+    if user is not None and scenario.controller.update_period > 0:
+        hold = builder.AddSystem(ZeroOrderHold(scenario.controller.update_period, 2 * len(joints)))
+        builder.Connect(activation, hold.get_input_port())
+        activation = hold.get_output_port()
 
-    inverse = MeanPassiveInverse(PassiveParams.from_config(scenario.passive, joint_names=joints))
-    actuator = builder.AddSystem(StiffnessFromMomentActuator(plant, actuators, inverse))
+    actuator = builder.AddSystem(StiffnessFromMomentActuator(plant, actuators, walker.inverse))
     passive = builder.AddSystem(PassiveJointMoments(plant, passive_params))
-    y_ref = plant.CalcCenterOfMassPositionInWorld(context0)[1]
-    hat = builder.AddSystem(HatPdController(plant, scenario.hat_controller, y_ref))
+    hat = builder.AddSystem(HatPdController(plant, scenario.hat_controller, walker.initial_com[1]))
 
     for system in (schedule, actuator, passive, hat):
         builder.Connect(state, system.GetInputPort("state"))
-    builder.Connect(driver.GetOutputPort("activation"), actuator.GetInputPort("activation"))
+    builder.Connect(activation, actuator.GetInputPort("activation"))
     connect_joint_moments(
         builder, plant, [actuator.GetOutputPort("generalized_force"), passive.GetOutputPort("generalized_force")],
         damping,
@@ -228,14 +285,16 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
                             phase=gait_phase.GetOutputPort("phase"))
 
     period = 1.0 / scenario.log.sample_rate
-    systems = {"controller": driver, "passive": passive, "actuator": actuator, "hat_controller": hat,
-               "foot_forces": feet, "push": push}
+    ports = {"activation": activation, "passive_moment": passive.GetOutputPort("generalized_force"),
+             "actuator_moment": actuator.GetOutputPort("generalized_force"),
+             "hat_wrench": hat.GetOutputPort("wrench"), "foot_forces": feet.GetOutputPort("foot_forces"),
+             "push_force": push.GetOutputPort("push_force") if push is not None else None,
+             "actuator_capped": (actuator.GetOutputPort("capped") if np.isfinite(actuators.caps).any() else None)}
     loggers = {}
-    for name, (system, port) in LOGGED_OUTPUTS.items():
+    for name, source in ports.items():
         # Signals left out of log.outputs are not logged (a long run stays lean); a push's always is.
-        if systems[system] is None or not log or (name in LOG_OUTPUTS and name not in scenario.log.outputs):
+        if source is None or not log or (name in LOG_OUTPUTS and name not in scenario.log.outputs):
             continue
-        source = systems[system].GetOutputPort(port)
         loggers[name] = builder.AddSystem(VectorLogSink(source.size(), period))
         builder.Connect(source, loggers[name].get_input_port())
     state_logger = builder.AddSystem(VectorLogSink(state.size(), period)) if log else None
@@ -248,5 +307,5 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
         )
     diagram = builder.Build()
     return WalkingDiagram(diagram, plant, scene_graph, schedule, driver, actuator, passive, hat, feet, gait_phase,
-                          state_logger, loggers, x0, ground_axes(scenario)[:, 2], push)
+                          state_logger, loggers, x0, walker.up, walker, push)
 

@@ -12,6 +12,13 @@ def scenario():
 
 
 @pytest.fixture(scope="session")
+def walker(scenario):
+    from biped_drake.walker import Walker
+
+    return Walker.from_scenario(scenario)
+
+
+@pytest.fixture(scope="session")
 def plant():
     builder = DiagramBuilder()
     plant, _ = AddMultibodyPlantSceneGraph(builder, 0.001)

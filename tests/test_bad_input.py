@@ -263,13 +263,12 @@ from pydrake.systems.framework import LeafSystem
 
 from biped_drake.config import Push
 from biped_drake.control import controller_factory
-from biped_drake.diagram import actuated_joints
 
 
 class Emits(LeafSystem):
-    def __init__(self, scenario, value=None, size=None, inputs=()):
+    def __init__(self, walker, value=None, size=None, inputs=()):
         super().__init__()
-        n = size or 2 * len(actuated_joints(scenario))
+        n = size or 2 * walker.n
         for name in inputs:
             self.DeclareVectorInputPort(name, 3)
         self._value = value
@@ -282,64 +281,64 @@ class Emits(LeafSystem):
 
 
 @controller_factory
-def raises_in_calc(plant, scenario):
-    return Emits(scenario)
+def raises_in_calc(walker):
+    return Emits(walker)
 
 
 @controller_factory
-def nan_output(plant, scenario):
-    return Emits(scenario, np.nan)
+def nan_output(walker):
+    return Emits(walker, np.nan)
 
 
 @controller_factory
-def inf_output(plant, scenario):
-    return Emits(scenario, np.inf)
+def inf_output(walker):
+    return Emits(walker, np.inf)
 
 
 @controller_factory
-def negative_output(plant, scenario):
-    return Emits(scenario, -1.0)
+def negative_output(walker):
+    return Emits(walker, -1.0)
 
 
 @controller_factory
-def factory_raises(plant, scenario):
+def factory_raises(walker):
     raise ValueError("bad gain")
 
 
 @controller_factory
-def returns_a_number(plant, scenario):
+def returns_a_number(walker):
     return 3
 
 
 @controller_factory
-def unknown_input(plant, scenario):
-    return Emits(scenario, 10.0, inputs=["wind"])
+def unknown_input(walker):
+    return Emits(walker, 10.0, inputs=["wind"])
 
 
 @controller_factory
-def wrong_size(plant, scenario):
-    return Emits(scenario, 10.0, size=3)
+def wrong_size(walker):
+    return Emits(walker, 10.0, size=3)
 
 
 @controller_factory
-def dies_with_a_push(plant, scenario):
+def dies_with_a_push(walker):
     # A crash inside the worker (as the OOM killer or a C++ abort would), in the push trial only.
-    if any(isinstance(d, Push) for d in scenario.disturbances):
+    if any(isinstance(d, Push) for d in walker.scenario.disturbances):
         os.kill(os.getpid(), signal.SIGKILL)
-    return Emits(scenario, 10.0)
+    return Emits(walker, 10.0)
 
 
-def unmarked(plant, scenario):
-    return Emits(scenario, 10.0)
+def unmarked(walker):
+    return Emits(walker, 10.0)
 """,
     "syntax_error_ctl.py": "from biped_drake.control import controller_factory\n@controller_factory\ndef make(:\n",
     "import_error_ctl.py": ("from biped_drake.control import controller_factory\n"
                             "raise RuntimeError('boom at import')\n\n"
-                            "@controller_factory\ndef make(plant, scenario):\n    pass\n"),
+                            "@controller_factory\ndef make(walker):\n    pass\n"),
     # Importing it would leave a file behind: the check reads it without running it.
     "side_effect_ctl.py": ("from pathlib import Path\n"
                            "Path(__file__).with_name('side_effect_ran').write_text('imported')\n\n"
-                           "def make(plant, scenario):\n    pass\n"),
+                           "def make(walker):\n    pass\n"),
 }
 
 
@@ -645,8 +644,8 @@ def test_a_dask_worker_that_cannot_import_the_controller(controllers, tmp_path):
     """The client imports the controller (it is on its path), the cluster's workers cannot."""
     distributed = pytest.importorskip("distributed")
     (tmp_path / "client_only_ctl.py").write_text(
-        FAULTY_CONTROLLERS["faulty_ctl.py"] + "\n\n@controller_factory\ndef make(plant, scenario):\n"
-        "    return Emits(scenario, 10.0)\n")
+        FAULTY_CONTROLLERS["faulty_ctl.py"] + "\n\n@controller_factory\ndef make(walker):\n"
+        "    return Emits(walker, 10.0)\n")
     suite = tmp_path / "suite.yaml"
     suite.write_text("duration: 0.2\ntrials:\n  - {name: a}\n")
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None,

@@ -40,12 +40,12 @@ def params(**changes):
     ((0.1, 0.0, 0.0), (0.1, 0.0, 0.0)),  # leaning right (top toward -y): +x
     ((0.0, 0.0, -0.2), (0.0, 0.0, -0.2)),  # turned right: -z
 ])
-def test_rotation_error_is_the_hat_controllers(rpy, expected):
+def test_the_torso_error_is_the_hat_controllers(rpy, expected):
+    """The error the torso servo acts on, rotation_vector(R_WH·R_WRefᵀ): its signs."""
     R = RollPitchYaw(rpy).ToRotationMatrix().matrix()
-    np.testing.assert_allclose(balance.rotation_error(R, np.eye(3)), expected, atol=1e-12)
-    np.testing.assert_allclose(balance.rotation_error(R, np.eye(3)), rotation_vector(R), atol=1e-12)
+    np.testing.assert_allclose(rotation_vector(R @ np.eye(3).T), expected, atol=1e-12)
     # Relative to a reference: no error at the reference itself.
-    np.testing.assert_allclose(balance.rotation_error(R, R), 0.0, atol=1e-12)
+    np.testing.assert_allclose(rotation_vector(R @ R.T), 0.0, atol=1e-12)
 
 
 def test_trunk_moment_is_a_pd_per_axis_minus_the_integral():
@@ -86,7 +86,7 @@ def test_hip_moments_put_the_moment_on_the_pelvis_and_mirror():
 def test_gravity_moment_about_the_stance_hip():
     # 50 kg 8.5 cm to the left (+y) of a right hip: it rolls the body over to the left,
     # about -x, by 50·9.81·0.085 N·m.
-    m = balance.gravity_moment(p_com_rest=[0.0, 0.0, 1.0], mass_rest=50.0, p_hip=[0.0, -0.085, 0.9])
+    m = balance.gravity_moment(p_com_rest=[0.0, 0.0, 1.0], mass_rest=50.0, p_hip=[0.0, -0.085, 0.9], gravity=9.81)
     np.testing.assert_allclose(m, [-50 * 9.81 * 0.085, 0.0, 0.0])
 
 
@@ -250,8 +250,8 @@ def test_bad_gains_fail_the_walk_command_in_one_line(tmp_path):
 
 
 @pytest.fixture(scope="module")
-def system(plant, scenario):
-    return balance.make(plant, scenario)
+def system(walker):
+    return balance.make(walker)
 
 
 def test_shipped_under_its_short_name():
@@ -263,8 +263,9 @@ def test_ports(system, scenario):
     assert system.GetOutputPort("activation").size() == n
     sizes = {system.get_input_port(i).get_name(): system.get_input_port(i).size()
              for i in range(system.num_input_ports())}
-    assert sizes == {"state": 39, "contact": 2, "phase": 2, "stride_length": 2, "cycle_time": 2, "heel_strikes": 2}
-    feedforward = balance.make(system._plant, scenario, base_pattern="feedforward")
+    assert sizes == {"state": 39, "contact": 2, "phase": 2, "stride_length": 2, "cycle_time": 2, "heel_strikes": 2,
+                     "schedule_phase": 1}
+    feedforward = balance.make(system._walker, base_pattern="feedforward")
     assert feedforward.GetInputPort("feedforward_activation").size() == n
 
 
@@ -276,6 +277,8 @@ def update(system, x, *, contact, phase, heel_strikes=(0, 0)):
     system.GetInputPort("phase").FixValue(context, np.asarray(phase, float))
     system.GetInputPort("stride_length").FixValue(context, np.zeros(2))
     system.GetInputPort("cycle_time").FixValue(context, np.full(2, 1.85))
+    if system.HasInputPort("schedule_phase"):
+        system.GetInputPort("schedule_phase").FixValue(context, [0.0])
     state = system.EvalUniquePeriodicDiscreteUpdate(context)
     return state.get_vector(0).CopyToVector()
 

@@ -44,9 +44,9 @@ def test_walk_with_a_named_controller_records_it(tmp_path):
         "from biped_drake.diagram import actuated_joints\n\n"
         "@controller_factory\n"
         "class Doubled(LeafSystem):\n"
-        "    def __init__(self, plant, scenario):\n"
+        "    def __init__(self, walker):\n"
         "        super().__init__()\n"
-        "        n = 2 * len(actuated_joints(scenario))\n"
+        "        n = 2 * walker.n\n"
         "        self._ff = self.DeclareVectorInputPort('feedforward_activation', n)\n"
         "        self.DeclareVectorOutputPort('activation', n,\n"
         "                                     lambda c, o: o.SetFromVector(2.0 * self._ff.Eval(c)))\n")

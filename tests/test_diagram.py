@@ -42,7 +42,8 @@ def test_log_is_finite_with_expected_shapes(result, short):
 def test_lean_log_keeps_the_state_and_what_the_metrics_read(result, short):
     lean = dataclasses.replace(short, log=dataclasses.replace(short.log, outputs=list(LOG_OUTPUTS_NEEDED)))
     lean_result = run.simulate(lean)
-    assert set(LOGGED_OUTPUTS) == set(LOG_OUTPUTS) | {"push_force"}  # a push's force is logged whenever it acts
+    # A push's force and the actuators' caps reached are logged whenever they exist.
+    assert set(LOGGED_OUTPUTS) == set(LOG_OUTPUTS) | {"push_force", "actuator_capped"}
     for key in ("activation", "passive_moment", "actuator_moment"):
         assert key not in lean_result.log
     for key in ("q", "v", "hat_wrench", "right_foot_force", "left_foot_force"):
@@ -61,11 +62,11 @@ class KneeCoContraction(LeafSystem):
     """A tiny feedback controller built from the plant by names only: co-contraction that
     rises with the right knee's angle, on top of the schedule's activation."""
 
-    def __init__(self, plant, scenario):
+    def __init__(self, walker):
         super().__init__()
-        self._view = control.state_view(plant)
-        n = len(actuated_joints(scenario))
-        self._state = self.DeclareVectorInputPort("state", plant.num_multibody_states())
+        self._view = walker.StateView
+        n = walker.n
+        self._state = self.DeclareVectorInputPort("state", walker.plant.num_multibody_states())
         self._feedforward = self.DeclareVectorInputPort("feedforward_activation", 2 * n)
         self._contact = self.DeclareVectorInputPort("contact", 2)
         self.DeclareVectorOutputPort("activation", 2 * n, self._calc)
@@ -78,9 +79,9 @@ class KneeCoContraction(LeafSystem):
 def test_a_factory_controller_modulates_the_schedule(short):
     seen = {}
 
-    def factory(plant, scenario):
-        seen["finalized"] = plant.is_finalized()
-        return KneeCoContraction(plant, scenario)
+    def factory(walker):
+        seen["finalized"] = walker.plant.is_finalized()
+        return KneeCoContraction(walker)
 
     w = build_diagram(short, controller=factory)
     assert seen["finalized"] and w.controller is not w.schedule
@@ -128,7 +129,7 @@ def test_named_controller_from_the_scenario(short):
         with pytest.raises(ConfigError, match=needle):
             build_diagram(bad)
 
-    def raises(plant, scenario):
+    def raises(walker):
         raise ValueError("bad gain")
 
     with pytest.raises(ConfigError, match="factory raises failed: ValueError: bad gain"):
@@ -192,11 +193,11 @@ class ExtraCoContraction(LeafSystem):
     """The schedule plus a co-contraction read from an input the builder does not know
     (`extra`), with the right knee's angle as a second output (`knee_angle`)."""
 
-    def __init__(self, plant, scenario):
+    def __init__(self, walker):
         super().__init__()
-        self._view = control.state_view(plant)
-        n = len(actuated_joints(scenario))
-        self._state = self.DeclareVectorInputPort("state", plant.num_multibody_states())
+        self._view = walker.StateView
+        n = walker.n
+        self._state = self.DeclareVectorInputPort("state", walker.plant.num_multibody_states())
         self._feedforward = self.DeclareVectorInputPort("feedforward_activation", 2 * n)
         self._extra = self.DeclareVectorInputPort("extra", 1)
         self.DeclareVectorOutputPort("activation", 2 * n, self._calc)

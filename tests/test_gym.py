@@ -25,6 +25,11 @@ from biped_drake.run import simulate  # noqa: E402
 ROOT = Path(__file__).resolve().parent.parent
 
 
+def action_params(walker, scenario):
+    """The action of `scenario`'s gym section on the shipped walker's actuators."""
+    return ActionParams.from_walker(dataclasses.replace(walker, scenario=scenario))
+
+
 def with_gym(scenario, **changes):
     return dataclasses.replace(scenario, gym=dataclasses.replace(scenario.gym, **changes))
 
@@ -55,17 +60,17 @@ def schedule_rows(scenario):
 
 
 @pytest.mark.parametrize("mode", ["setpoint", "raw"])
-def test_a_zero_offset_is_the_schedule_exactly(scenario, schedule_rows, mode):
-    p = ActionParams.from_scenario(with_gym(scenario, action_mode=mode))
+def test_a_zero_offset_is_the_schedule_exactly(walker, scenario, schedule_rows, mode):
+    p = action_params(walker, with_gym(scenario, action_mode=mode))
     zero = np.zeros(2 * len(p.joint_names))
     for row in schedule_rows:
         np.testing.assert_array_equal(activation_from_action(zero, row, p), row)
 
 
-def test_a_set_point_and_stiffness_become_the_command_the_actuator_reads(scenario):
+def test_a_set_point_and_stiffness_become_the_command_the_actuator_reads(walker, scenario):
     """Absolute set-points: the actuator's own θ_ref (P_mean(θ_ref) = -(M_f - M_e)) and
     K = c_f·M_f + c_e·M_e give back the commanded values."""
-    p = ActionParams.from_scenario(with_gym(scenario, relative=False))
+    p = action_params(walker, with_gym(scenario, relative=False))
     n = len(p.joint_names)
     theta = np.linspace(-0.2, 0.3, n)
     stiffness = np.full(n, 300.0)
@@ -76,8 +81,8 @@ def test_a_set_point_and_stiffness_become_the_command_the_actuator_reads(scenari
     np.testing.assert_allclose(p.flexor_c * flexor + p.extensor_c * extensor, stiffness, rtol=1e-12)
 
 
-def test_a_set_point_offset_moves_the_reference_by_that_much(scenario, schedule_rows):
-    p = ActionParams.from_scenario(scenario)
+def test_a_set_point_offset_moves_the_reference_by_that_much(walker, scenario, schedule_rows):
+    p = action_params(walker, scenario)
     n = len(p.joint_names)
     knee = p.joint_names.index("right_knee")
     row = schedule_rows[0]
@@ -94,16 +99,16 @@ def test_a_set_point_offset_moves_the_reference_by_that_much(scenario, schedule_
     np.testing.assert_array_equal(moved[:n][others], row[:n][others])
 
 
-def test_raw_moments_are_clipped_to_the_actuators_range(scenario):
-    p = ActionParams.from_scenario(with_gym(scenario, action_mode="raw", relative=False, max_moment=400.0))
+def test_raw_moments_are_clipped_to_the_actuators_range(walker, scenario):
+    p = action_params(walker, with_gym(scenario, action_mode="raw", relative=False, max_moment=400.0))
     n = len(p.joint_names)
     action = np.linspace(-100.0, 900.0, 2 * n)
     np.testing.assert_array_equal(activation_from_action(action, np.zeros(2 * n), p), np.clip(action, 0.0, 400.0))
 
 
 @pytest.mark.parametrize("mode, relative", [("setpoint", True), ("setpoint", False), ("raw", True), ("raw", False)])
-def test_action_bounds_come_from_the_actuators_ranges(scenario, mode, relative):
-    p = ActionParams.from_scenario(with_gym(scenario, action_mode=mode, relative=relative))
+def test_action_bounds_come_from_the_actuators_ranges(walker, scenario, mode, relative):
+    p = action_params(walker, with_gym(scenario, action_mode=mode, relative=relative))
     n = len(p.joint_names)
     low, high = action_bounds(p)
     assert low.shape == high.shape == (2 * n,) and len(action_names(p)) == 2 * n
@@ -118,8 +123,8 @@ def test_action_bounds_come_from_the_actuators_ranges(scenario, mode, relative):
     assert action_names(p)[:2] == ["lumbar_extension_setpoint", "lumbar_lateral_bending_setpoint"]
 
 
-def test_action_to_activation_ports(scenario, plant, schedule_rows):
-    system = ActionToActivation(plant, with_gym(scenario, action_mode="raw"))
+def test_action_to_activation_ports(walker, scenario, plant, schedule_rows):
+    system = ActionToActivation(dataclasses.replace(walker, scenario=with_gym(scenario, action_mode="raw")))
     context = system.CreateDefaultContext()
     n = 2 * len(actuated_joints(scenario))
     for name in ("feedforward_activation", "action"):
@@ -132,10 +137,10 @@ def test_action_to_activation_ports(scenario, plant, schedule_rows):
 # ---------------------------------------------------------------- the observation and the reward
 
 
-def test_observation_of_a_posed_body(scenario, plant):
+def test_observation_of_a_posed_body(walker, scenario, plant):
     from pydrake.math import RigidTransform, RollPitchYaw
 
-    system = WalkerObservation(plant, scenario)
+    system = WalkerObservation(walker)
     context = system.CreateDefaultContext()
     plant_context = plant.CreateDefaultContext()
     rpy = [0.1, -0.2, 0.3]

@@ -226,11 +226,11 @@ def test_modulate_replaces_the_push_level_only():
 # The LeafSystem.
 
 
-def _controller(plant, scenario, **params):
-    system = stride.make(plant, scenario, **params)
+def _controller(walker, **params):
+    system = stride.make(walker, **params)
     simulator = Simulator(system)
     context = simulator.get_mutable_context()
-    n = 2 * len(actuated_joints(scenario))
+    n = 2 * walker.n
     ff = np.linspace(1.0, 2.0, n) * 100.0  # every entry different
     system.GetInputPort("feedforward_activation").FixValue(context, ff)
     return system, simulator, context, ff
@@ -242,8 +242,8 @@ def _fix_strike(system, context, count, stride_m, cycle_s):
     system.GetInputPort("cycle_time").FixValue(context, [cycle_s, PERIOD])
 
 
-def test_ports_by_name(plant, scenario):
-    system = stride.make(plant, scenario)
+def test_ports_by_name(walker, scenario):
+    system = stride.make(walker)
     n = 2 * len(actuated_joints(scenario))
     sizes = {system.get_input_port(i).get_name(): system.get_input_port(i).size()
              for i in range(system.num_input_ports())}
@@ -256,8 +256,8 @@ def test_ports_by_name(plant, scenario):
     assert system.GetOutputPort("push_level").Eval(context)[0] == pytest.approx(level0)
 
 
-def test_output_is_the_feedforward_except_in_the_push_block(plant, scenario):
-    system, simulator, context, ff = _controller(plant, scenario, targets=[[0.0, 1.40]])
+def test_output_is_the_feedforward_except_in_the_push_block(walker, plant, scenario):
+    system, simulator, context, ff = _controller(walker, targets=[[0.0, 1.40]])
     _fix_strike(system, context, 0.0, 0.0, PERIOD)
     table = block_table(scenario.actuation, actuated_joints(scenario))
     rows = stride.push_rows(table, start_percent=100 / 3, end_percent=50.0, left_phase_offset=0.5)
@@ -277,8 +277,8 @@ def test_output_is_the_feedforward_except_in_the_push_block(plant, scenario):
     assert (seen > 10).all()  # both legs' blocks were visited
 
 
-def test_the_level_changes_at_a_right_strike_only(plant, scenario):
-    system, simulator, context, _ = _controller(plant, scenario, targets=[[0.0, 1.20], [4.0, 1.45]], kp=20.0,
+def test_the_level_changes_at_a_right_strike_only(walker, plant, scenario):
+    system, simulator, context, _ = _controller(walker, targets=[[0.0, 1.20], [4.0, 1.45]], kp=20.0,
                                                 ki=100.0)
     params = stride.stride_params(targets=[[0.0, 1.20], [4.0, 1.45]])
     level = system.GetOutputPort("push_level")

@@ -60,13 +60,10 @@ from pydrake.math import RollPitchYaw
 from pydrake.systems.framework import EventStatus, LeafSystem
 
 from biped_drake import control, design, model
-from biped_drake.activation import block_table
 from biped_drake.actuators import actuator_gains
 from biped_drake.config import ConfigError, overlay_yaml
-from biped_drake.disturbances import ground_axes
-from biped_drake.passive import MeanPassiveInverse, PassiveParams
+from biped_drake.hat_control import rotation_vector
 
-GRAVITY = 9.81  # m/s²
 SIDES = ("right", "left")
 # Per leg, right then left: the sign that mirrors hip adduction and rotation (their axes
 # are +x, +z on the right, -x, -z on the left, model.py), and the world y direction of
@@ -224,15 +221,6 @@ def bar_fraction(value, low, high):
 # ---------------------------------------------------------------- pure functions
 
 
-def rotation_error(R_WH, R_WRef):
-    """The rotation vector (rad, world) of R_WH·R_WRefᵀ, the HAT's orientation relative
-    to its reference: x > 0 leans it to the right, y > 0 forward, z > 0 turns it left."""
-    R = np.asarray(R_WH) @ np.asarray(R_WRef).T
-    angle = math.acos(min(1.0, max(-1.0, 0.5 * (np.trace(R) - 1.0))))
-    scale = 0.5 * (angle / math.sin(angle) if angle > 1e-9 else 1.0)
-    return scale * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-
-
 def trunk_moment(error, rate, integral, p: BalanceParams):
     """The moment (N·m, world) the torso servo asks the stance hips to put on the pelvis:
     -(kp·e + kd·ω) - the integral, per axis (roll x, pitch y, yaw z; the pitch's kp·e
@@ -261,10 +249,11 @@ def hip_moments_for(moments, axes):
     return np.array([-np.linalg.solve(axes[i], m) if np.any(m) else np.zeros(3) for i, m in enumerate(moments)])
 
 
-def gravity_moment(*, p_com_rest, mass_rest, p_hip):
-    """The moment (N·m, world) of gravity about a hip joint at p_hip (m) on a mass
-    `mass_rest` (kg) at p_com_rest (m): the body but that leg, which the leg holds up."""
-    return np.cross(np.asarray(p_com_rest) - np.asarray(p_hip), [0.0, 0.0, -mass_rest * GRAVITY])
+def gravity_moment(*, p_com_rest, mass_rest, p_hip, gravity):
+    """The moment (N·m, world) of gravity (m/s², along -z) about a hip joint at p_hip (m)
+    on a mass `mass_rest` (kg) at p_com_rest (m): the body but that leg, which the leg
+    holds up."""
+    return np.cross(np.asarray(p_com_rest) - np.asarray(p_hip), [0.0, 0.0, -mass_rest * gravity])
 
 
 def integral_update(integral, error, *, dt, p: BalanceParams, walking=True):
@@ -415,18 +404,6 @@ def stance_setpoints(*, theta_ref, theta_base, stiffness, theta, contact, weight
     return out
 
 
-def base_setpoint_table(table, flexor_c, extensor_c, passive: PassiveParams):
-    """(θ_ref rows, K rows): a BlockTable's activation rows as what they ask of each joint,
-    (rows, n) rad and N·m/rad (design.block_setpoints)."""
-    n = len(flexor_c)
-    theta, k = [], []
-    for row in table.levels:
-        t, s = design.block_setpoints(row[:n], row[n:], flexor_c, extensor_c, passive)
-        theta.append(t)
-        k.append(s)
-    return np.array(theta), np.array(k)
-
-
 # ---------------------------------------------------------------- the system
 
 
@@ -455,44 +432,24 @@ class BalanceController(LeafSystem):
     `diagram.actuated_joints(scenario)`, held between updates every `update_period` s.
     """
 
-    def __init__(self, plant, scenario, params: BalanceParams):
+    def __init__(self, walker, params: BalanceParams):
         super().__init__()
-        from biped_drake.diagram import actuated_joints, actuator_params, initial_state
-
         self._p = params
-        self._plant = plant
+        self._walker = walker
+        self._plant = plant = walker.plant
         self._ctx = plant.CreateDefaultContext()  # scratch, overwritten at every update
-        joints = actuated_joints(scenario)
-        self._n = n = len(joints)
+        joints = walker.joints
+        self._n = n = walker.n
         self._hips = HipIndices.of(joints)
-        self._ankles = np.array([joints.index(f"{side}_ankle") for side in SIDES])
-        patterns = scenario.actuation.dofs
-        # The actuator's own constants: the moments must ask what it will do with them.
-        self._c_f = np.array([patterns[model.generic_dof(j)].flexor_c for j in joints])
-        self._c_e = np.array([patterns[model.generic_dof(j)].extensor_c for j in joints])
-        self._passive = PassiveParams.from_config(scenario.passive, joint_names=joints)
-        self._inverse = MeanPassiveInverse(self._passive)
-        self._q_index = model.joint_position_indices(plant, joints)
-        self._rate_index = plant.num_positions() + model.joint_velocity_indices(plant, joints)
-        self._actuator = actuator_params(scenario, joints)
-        self._period = scenario.actuation.period
+        self._ankles = np.array([walker.index(f"{side}_ankle") for side in SIDES])
         if params.base_pattern == "design":
-            cfg = design.load_design_config()
-            cfg = overlay_yaml(yaml.safe_dump(params.design), design.DesignConfig, cfg, "controller.params.design")
-            designed = design.design_pattern(cfg, scenario.passive, design.load_kinematics())
-            actuation = dc.replace(scenario.actuation, dofs={dof: d.pattern for dof, d in designed.items()})
-            missing = sorted({model.generic_dof(j) for j in joints} - set(designed))
-            if missing:
-                raise ConfigError(f"controller.params.design: no design for {missing[0]}")
-            self._table = block_table(actuation, joints)
-            c_f = np.array([actuation.dofs[model.generic_dof(j)].flexor_c for j in joints])
-            c_e = np.array([actuation.dofs[model.generic_dof(j)].extensor_c for j in joints])
-            self._theta_rows, self._k_rows = base_setpoint_table(self._table, c_f, c_e, self._passive)
+            self._theta_rows, self._k_rows, self._table = walker.setpoint_table(design_actuation(walker, params))
             widths = np.diff(self._table.edges)
             for j in self._hips.flexion:
                 mean = widths @ self._theta_rows[:, j]
                 self._theta_rows[:, j] = mean + params.hip_amplitude * (self._theta_rows[:, j] - mean)
             self._feedforward = None
+            self._phase_port = None
         else:
             self._table = None
             self._feedforward = self.DeclareVectorInputPort("feedforward_activation", 2 * n)
@@ -508,21 +465,22 @@ class BalanceController(LeafSystem):
                              (plant.GetBodyByName(f"{side}_{seg}") for seg in ("thigh", "shank", "foot"))]
                             for side in SIDES]
         self._leg_mass = sum(m for _, m, _ in self._leg_bodies[0])
-        self._mass = plant.CalcTotalMass(self._ctx)
+        self._mass, self._gravity = walker.mass, walker.gravity
         self._hip_axes = [([j.frame_on_parent() for j in leg], [j.revolute_axis() for j in leg]) for leg in hip_joints]
-        self._R_WRef = RollPitchYaw(scenario.hat_controller.reference_rpy).ToRotationMatrix().matrix()
-        x0, context0 = initial_state(plant, scenario)
-        self._y_ref = float(plant.CalcCenterOfMassPositionInWorld(context0)[1])
-        self._omega0 = math.sqrt(GRAVITY / params.leg_length)
-        self._up = ground_axes(scenario)[:, 2]
+        self._R_WRef = RollPitchYaw(walker.scenario.hat_controller.reference_rpy).ToRotationMatrix().matrix()
+        self._y_ref = float(walker.initial_com[1])
+        self._omega0 = math.sqrt(walker.gravity / params.leg_length)
+        self._up = walker.up
 
         nx = plant.num_positions() + plant.num_velocities()
         self._state_port = self.DeclareVectorInputPort("state", nx)
         self._contact_port = self.DeclareVectorInputPort("contact", 2)
-        self._phase_port = self.DeclareVectorInputPort("phase", 2)
+        self._gait_phase_port = self.DeclareVectorInputPort("phase", 2)
         self._stride_port = self.DeclareVectorInputPort("stride_length", 2)
         self._cycle_port = self.DeclareVectorInputPort("cycle_time", 2)
         self._strikes_port = self.DeclareVectorInputPort("heel_strikes", 2)
+        if self._table is not None:  # the designed base pattern plays on the schedule's clock
+            self._phase_port = self.DeclareVectorInputPort("schedule_phase", 1)
         self._activation = self.DeclareDiscreteState(self._initial_activation())
         self._integral = self.DeclareDiscreteState(3)
         self._speed_integral = self.DeclareDiscreteState(1)
@@ -535,18 +493,15 @@ class BalanceController(LeafSystem):
         return np.concatenate(self._moments(self._theta_rows[0], self._k_rows[0]))
 
     def _moments(self, theta_ref, stiffness):
-        """(M_f, M_e): the set-point helper with the actuator's own c."""
-        ep = control.equilibrium_point_moments(theta_ref=theta_ref, stiffness=stiffness, flexor_c=self._c_f,
-                                               extensor_c=self._c_e, passive=self._passive)
+        """(M_f, M_e) that ask for `theta_ref` at `stiffness`, with the actuator's own c."""
+        ep = self._walker.moments(theta_ref, stiffness)
         return ep.flexor_moment, ep.extensor_moment
 
     def _base(self, context):
         """(θ_ref, K) of the base pattern now, (n,) each."""
         if self._table is None:
-            a = self._feedforward.Eval(context)
-            m_f, m_e = a[: self._n], a[self._n :]
-            return self._inverse(m_e - m_f), self._c_f * m_f + self._c_e * m_e
-        phase = (context.get_time() / self._period) % 1.0
+            return self._walker.setpoints(self._feedforward.Eval(context))
+        phase = self._phase_port.Eval(context)[0]
         row = min(int(np.searchsorted(self._table.edges, phase, side="right")) - 1, len(self._theta_rows) - 1)
         return self._theta_rows[row], self._k_rows[row]
 
@@ -554,13 +509,13 @@ class BalanceController(LeafSystem):
         p, plant, ctx = self._p, self._plant, self._ctx
         x = self._state_port.Eval(context)
         contact = self._contact_port.Eval(context)
-        phase = self._phase_port.Eval(context)
+        phase = self._gait_phase_port.Eval(context)
         plant.SetPositionsAndVelocities(ctx, x)
         theta_base, stiffness = self._base(context)
-        theta, omega = x[self._q_index], x[self._rate_index]
+        theta, omega = x[self._walker.q_index], x[self._walker.rate_index]
 
         X_WH = self._hat.EvalPoseInWorld(ctx)
-        error = rotation_error(X_WH.rotation().matrix(), self._R_WRef)
+        error = np.array(rotation_vector(X_WH.rotation().matrix() @ self._R_WRef.T))
         rate = self._hat.EvalSpatialVelocityInWorld(ctx).rotational()
         integral = context.get_discrete_state(self._integral).get_value()
         weights = stance_weights(contact, phase, ramp_in_percent=p.ramp_in_percent,
@@ -591,7 +546,7 @@ class BalanceController(LeafSystem):
         swing_moments = np.zeros((2, 3))
         if p.swing_compensation > 0 and contact.min() < 0.5:
             m_f, m_e = self._moments(theta_ref, stiffness)
-            _, damping = actuator_gains(m_f, m_e, self._actuator)
+            _, damping = actuator_gains(m_f, m_e, self._walker.actuator)
             swing_moments = hip_actuator_moments(theta_ref=theta_ref, stiffness=stiffness, damping=damping,
                                                  theta=theta, omega=omega, hips=self._hips)
         axes = np.array([[X.rotation() @ a for X, a in zip((f.CalcPoseInWorld(ctx) for f in frames), leg_axes)]
@@ -604,7 +559,7 @@ class BalanceController(LeafSystem):
                 leg_moment = sum(m * (b.EvalPoseInWorld(ctx) @ c) for b, m, c in legs)
                 rest = self._mass - self._leg_mass
                 gravity[i] = gravity_moment(p_com_rest=(self._mass * p_com - leg_moment) / rest, mass_rest=rest,
-                                            p_hip=p_hip)
+                                            p_hip=p_hip, gravity=self._gravity)
         theta_ref = stance_setpoints(theta_ref=theta_ref, theta_base=theta_base, stiffness=stiffness, theta=theta,
                                      contact=contact, weights=weights,
                                      moment=trunk_moment(error, rate, integral, p), axes=axes,
@@ -617,10 +572,20 @@ class BalanceController(LeafSystem):
         return EventStatus.Succeeded()
 
 
+def design_actuation(walker, params: BalanceParams):
+    """The designed base pattern's actuation: design.yaml with `params.design` on top, for
+    the walker's passive curves and the shipped normal gait."""
+    cfg = overlay_yaml(yaml.safe_dump(params.design), design.DesignConfig, design.load_design_config(),
+                       "controller.params.design")
+    designed = design.design_pattern(cfg, walker.scenario.passive, design.load_kinematics())
+    missing = sorted({model.generic_dof(j) for j in walker.joints} - set(designed))
+    if missing:
+        raise ConfigError(f"controller.params.design: no design for {missing[0]}")
+    return dc.replace(walker.scenario.actuation, dofs={dof: d.pattern for dof, d in designed.items()})
+
+
 @control.controller_factory
-def make(plant, scenario, **params):
+def make(walker, **params):
     """The factory (`controller: {factory: balance, params: {...}}`): a BalanceController
-    for `plant` and `scenario`, its params checked (load_params)."""
-    return BalanceController(plant, scenario, load_params(params))
-
-
+    for `walker`, its params checked (load_params)."""
+    return BalanceController(walker, load_params(params))

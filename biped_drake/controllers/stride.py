@@ -405,16 +405,15 @@ class StrideController(LeafSystem):
     (same period, same offsets), so the output switches on the steps the schedule does.
     """
 
-    def __init__(self, plant, scenario, params: StrideParams = StrideParams()):
+    def __init__(self, walker, params: StrideParams = StrideParams()):
         super().__init__()
-        joints = actuated_joints(scenario)
-        n = 2 * len(joints)
+        scenario, joints, table = walker.scenario, walker.joints, walker.table
+        n = 2 * walker.n
         pattern = scenario.actuation.dofs.get(PUSH_DOF)
         if pattern is None or len(pattern.extensor) <= PUSH_BLOCK:
             raise ConfigError(f"stride controller: actuation.dofs.{PUSH_DOF}.extensor[{PUSH_BLOCK}] (the push) "
                               "is not in the scenario")
         block = pattern.extensor[PUSH_BLOCK]
-        table = block_table(scenario.actuation, joints)
         rows = push_rows(table, start_percent=block.start_percent, end_percent=block.end_percent,
                          left_phase_offset=scenario.actuation.left_phase_offset)
         self._params = params
@@ -502,6 +501,6 @@ class StrideController(LeafSystem):
 
 
 @control.controller_factory
-def make(plant, scenario, **params):
+def make(walker, **params):
     """The shipped factory (`--controller stride`): params as `StrideParams`' fields."""
-    return StrideController(plant, scenario, stride_params(**params))
+    return StrideController(walker, stride_params(**params))

@@ -28,9 +28,8 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from biped_drake import control, model
-from biped_drake.diagram import actuated_joints
-from biped_drake.passive import MeanPassiveInverse, PassiveParams
+from biped_drake import control
+from biped_drake.passive import PassiveParams
 
 
 @dataclasses.dataclass(frozen=True)
@@ -44,24 +43,14 @@ class ActionParams:
     extensor_c: np.ndarray  # 1/rad
     passive: PassiveParams  # the actuated joints' passive curves
     max_moment: float  # N·m
+    inverse: object  # θ(M), the passive curves' mean inverse (walker.inverse)
 
     @staticmethod
-    def from_scenario(scenario):
-        joints = actuated_joints(scenario)
-        patterns = [scenario.actuation.dofs[model.generic_dof(j)] for j in joints]
-        return ActionParams(
-            joints,
-            scenario.gym.action_mode,
-            scenario.gym.relative,
-            np.array([p.flexor_c for p in patterns], dtype=float),
-            np.array([p.extensor_c for p in patterns], dtype=float),
-            PassiveParams.from_config(scenario.passive, joint_names=joints),
-            float(scenario.gym.max_moment),
-        )
-
-    @functools.cached_property
-    def inverse(self):
-        return MeanPassiveInverse(self.passive)
+    def from_walker(walker):
+        """The action of `walker.scenario`'s gym section, on the walker's actuators."""
+        g = walker.scenario.gym
+        return ActionParams(walker.joints, g.action_mode, g.relative, walker.actuator.flexor_c,
+                            walker.actuator.extensor_c, walker.passive, float(g.max_moment), walker.inverse)
 
     @functools.cached_property
     def max_stiffness(self):
@@ -161,9 +150,9 @@ class ActionToActivation(LeafSystem):
     ``activation``: 2n moments (N·m, in [0, max_moment]), flexors then extensors.
     """
 
-    def __init__(self, plant, scenario):
+    def __init__(self, walker):
         super().__init__()
-        self._params = ActionParams.from_scenario(scenario)
+        self._params = ActionParams.from_walker(walker)
         n = 2 * len(self._params.joint_names)
         self._feedforward_port = self.DeclareVectorInputPort("feedforward_activation", n)
         self._action_port = self.DeclareVectorInputPort("action", n)

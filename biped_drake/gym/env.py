@@ -30,13 +30,13 @@ EXPORTED_PORTS = ("action", "observation")
 _END_TOLERANCE = 1e-9  # s
 
 
-def gym_controller(plant, scenario):
+def gym_controller(walker):
     """The controller that a Gym environment puts in the schedule's place: a Diagram of
     ActionToActivation and WalkerObservation, with the inputs `feedforward_activation`,
     `action`, `state`, `contact`, `phase` and the outputs `activation`, `observation`."""
     builder = DiagramBuilder()
-    action = builder.AddNamedSystem("action_to_activation", ActionToActivation(plant, scenario))
-    observation = builder.AddNamedSystem("observation", WalkerObservation(plant, scenario))
+    action = builder.AddNamedSystem("action_to_activation", ActionToActivation(walker))
+    observation = builder.AddNamedSystem("observation", WalkerObservation(walker))
     for name in ("feedforward_activation", "action"):
         builder.ExportInput(action.GetInputPort(name), name)
     for name in ("state", "contact", "phase"):

@@ -25,7 +25,6 @@ from pydrake.math import RollPitchYaw
 from pydrake.systems.framework import LeafSystem
 
 from biped_drake import model
-from biped_drake.disturbances import ground_axes
 
 _BODY_NAMES = ("pelvis_height", "pelvis_roll", "pelvis_pitch", "pelvis_yaw", "pelvis_wx", "pelvis_wy", "pelvis_wz",
                "com_vx", "com_vy", "com_vz")
@@ -129,14 +128,14 @@ class WalkerObservation(LeafSystem):
     not on the action (no direct feedthrough from a Gym action to it).
     """
 
-    def __init__(self, plant, scenario):
+    def __init__(self, walker):
         super().__init__()
-        self._plant = plant
+        self._plant = plant = walker.plant
         # A scratch plant context, overwritten from the input at every evaluation.
         self._plant_context = plant.CreateDefaultContext()
         self._pelvis = plant.GetBodyByName("pelvis")
-        self._up = ground_axes(scenario)[:, 2]
-        self._period = scenario.actuation.period
+        self._up = walker.up
+        self._period = walker.table.period
         names = observation_names(plant)
         # Where each joint entry and the pelvis's angular velocity sit in [q; v], by name.
         index = {name: i for i, name in enumerate(_state_names(plant))}

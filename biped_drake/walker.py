@@ -1,0 +1,165 @@
+"""The walking model, built once from a scenario: what a controller needs to know of it.
+
+`build_diagram` builds one and hands it to the controller's factory, `factory(walker,
+**params)`; `Walker.from_scenario(scenario)` builds one alone (a notebook, a test, a
+design script). It holds the finalized plant and everything derived from the scenario
+that a controller would otherwise re-derive: the actuated joints and their actuator
+constants (c_f, c_e, J0, ζ), their passive curves and the curves' mean inverse, the
+equilibrium-point map both ways, the block table, the ground, the total mass and gravity
+(from the plant), the initial state and the named views of state and activation.
+
+The equilibrium-point map (Skelly & Chizeck 2001, 2.1): a flexor and an extensor moment
+M_f, M_e >= 0 ask the joint for a set-point θ_ref with P_mean(θ_ref) = -(M_f - M_e) and a
+stiffness K = c_f·M_f + c_e·M_e (`setpoints`); a set-point and a stiffness give the two
+moments back (`activation`), clamped at 0 where K is too low for the net moment.
+`modulate` changes a given activation by a set-point shift and a stiffness change, and
+is exact at no change, even where the map does not invert (the hip's push block, whose
+net moment is past the capped passive curve's range).
+"""
+
+import dataclasses
+import functools
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+
+from biped_drake import control, model
+from biped_drake.activation import BlockTable, block_table
+from biped_drake.actuators import ActuatorParams
+from biped_drake.config import ActuationConfig, ActuatorPattern, Scenario
+from biped_drake.passive import MeanPassiveInverse, PassiveParams
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class Walker:
+    """The model a controller drives (module docstring). Build it with `from_scenario`, or
+    take the one `build_diagram` passes to a factory."""
+
+    scenario: Scenario
+    plant: MultibodyPlant  # finalized: look bodies, frames and joints up by name
+    joints: tuple  # the actuated joints, in the activation's order
+    actuator: ActuatorParams  # per joint: c_f, c_e (1/rad), J0 (kg·m²), ζ
+    passive: PassiveParams  # the actuated joints' passive curves (equation 1)
+    table: BlockTable  # the scenario's open-loop schedule
+    initial_state: np.ndarray  # the plant's [q; v] at t = 0
+    ground_axes: np.ndarray  # R_WG: the ground's forward, cross and normal directions (world columns)
+
+    @staticmethod
+    def from_scenario(scenario: Scenario) -> "Walker":
+        """The walker of `scenario` on a plant of its own (the one a walk would build)."""
+        from pydrake.systems.framework import DiagramBuilder
+
+        from biped_drake.diagram import make_walker
+
+        return make_walker(scenario, DiagramBuilder())
+
+    # ------------------------------------------------------------ lookups
+
+    @property
+    def n(self):
+        """The number of actuated joints; an activation has 2n entries."""
+        return len(self.joints)
+
+    def index(self, joint):
+        """The place of `joint` among the actuated joints (its flexor's in an activation)."""
+        try:
+            return self.joints.index(joint)
+        except ValueError:
+            raise KeyError(f"{joint!r} is not an actuated joint; actuated: {', '.join(self.joints)}") from None
+
+    def pattern(self, joint) -> ActuatorPattern:
+        """The scenario's actuator pattern of `joint` (a leg's joints share their DOF's)."""
+        return self.scenario.actuation.dofs[model.generic_dof(joint)]
+
+    @functools.cached_property
+    def q_index(self):
+        """(n,) the actuated joints' angles' places in q (and in [q; v])."""
+        return model.joint_position_indices(self.plant, self.joints)
+
+    @functools.cached_property
+    def v_index(self):
+        """(n,) the actuated joints' rates' places in v."""
+        return model.joint_velocity_indices(self.plant, self.joints)
+
+    @functools.cached_property
+    def rate_index(self):
+        """(n,) the actuated joints' rates' places in [q; v]."""
+        return self.plant.num_positions() + self.v_index
+
+    @functools.cached_property
+    def StateView(self):
+        """A namedview class over [q; v] (`x.right_knee_q`, `x.pelvis_vx`)."""
+        return control.state_view(self.plant)
+
+    @functools.cached_property
+    def ActivationView(self):
+        """A namedview class over an activation (`a.right_knee_flexor`, `a.right_knee_extensor`)."""
+        return control.activation_view(self.joints)
+
+    @functools.cached_property
+    def inverse(self):
+        """θ(M): the mean passive curve's inverse per actuated joint (rad from N·m)."""
+        return MeanPassiveInverse(self.passive)
+
+    @functools.cached_property
+    def mass(self):
+        """kg: the whole body's, payloads included."""
+        return float(self.plant.CalcTotalMass(self.plant.CreateDefaultContext()))
+
+    @functools.cached_property
+    def gravity(self):
+        """m/s²: the magnitude of the plant's gravity."""
+        return float(np.linalg.norm(self.plant.gravity_field().gravity_vector()))
+
+    @property
+    def up(self):
+        """The ground's normal (world); the ground plane passes through the origin."""
+        return self.ground_axes[:, 2]
+
+    @functools.cached_property
+    def initial_com(self):
+        """(3,) m, world: the centre of mass at t = 0 (the HAT controller holds its y)."""
+        context = self.plant.CreateDefaultContext()
+        self.plant.SetPositionsAndVelocities(context, self.initial_state)
+        return self.plant.CalcCenterOfMassPositionInWorld(context)
+
+    # ------------------------------------------------------------ the equilibrium-point map
+
+    def moments(self, theta_ref, stiffness) -> control.EquilibriumPoint:
+        """The flexor and extensor moments (N·m) that ask each joint for `theta_ref` (rad)
+        at `stiffness` (N·m/rad), and where a moment was clamped at 0."""
+        return control.equilibrium_point_moments(theta_ref=theta_ref, stiffness=stiffness,
+                                                 flexor_c=self.actuator.flexor_c, extensor_c=self.actuator.extensor_c,
+                                                 passive=self.passive)
+
+    def activation(self, theta_ref, stiffness):
+        """(2n,) the activation (flexors, then extensors, N·m) of `moments`."""
+        ep = self.moments(theta_ref, stiffness)
+        return np.concatenate([ep.flexor_moment, ep.extensor_moment])
+
+    def setpoints(self, activation, *, flexor_c=None, extensor_c=None):
+        """(θ_ref rad, K N·m/rad) per joint that `activation` asks for, as the actuator
+        solves it; flexor_c, extensor_c: another pattern's constants (default the scenario's)."""
+        activation = np.asarray(activation, float)
+        m_f, m_e = activation[: self.n], activation[self.n:]
+        c_f = self.actuator.flexor_c if flexor_c is None else flexor_c
+        c_e = self.actuator.extensor_c if extensor_c is None else extensor_c
+        return self.inverse(m_e - m_f), c_f * m_f + c_e * m_e
+
+    def modulate(self, activation, *, setpoint_shift=0.0, stiffness_change=0.0):
+        """`activation` with each joint's set-point moved by `setpoint_shift` (rad) and its
+        stiffness by `stiffness_change` (N·m/rad): activation + EP(θ + δθ, K + δK) - EP(θ, K),
+        each moment clipped at 0. Exact at no change, whatever the activation."""
+        theta, stiffness = self.setpoints(activation)
+        moved = self.activation(theta + setpoint_shift, np.maximum(stiffness + stiffness_change, 0.0))
+        return np.maximum(np.asarray(activation, float) + moved - self.activation(theta, stiffness), 0.0)
+
+    def setpoint_table(self, actuation: ActuationConfig = None):
+        """(θ_ref rows, K rows), (rows, n) each: what each row of a schedule asks of the
+        joints, and the schedule's BlockTable; default the scenario's own schedule."""
+        actuation = actuation or self.scenario.actuation
+        table = self.table if actuation is self.scenario.actuation else block_table(actuation, self.joints)
+        c_f = np.array([actuation.dofs[model.generic_dof(j)].flexor_c for j in self.joints])
+        c_e = np.array([actuation.dofs[model.generic_dof(j)].extensor_c for j in self.joints])
+        rows = [self.setpoints(row, flexor_c=c_f, extensor_c=c_e) for row in table.levels]
+        return np.array([t for t, _ in rows]), np.array([k for _, k in rows]), table
