@@ -60,6 +60,17 @@ class WalkingDiagram:
     ground_normal: np.ndarray  # (3,) world: the ground plane's normal; the plane passes through the origin
     walker: Walker  # what the controller was built from
     push: object = None  # the PushDisturbance, None without a !Push
+    hold: object = None  # the ZeroOrderHold of the controller's output (controller.update_period), or None
+
+    def set_initial_state(self, root_context, x0=None):
+        """Puts the plant at `x0` (default: the scenario's initial state) in `root_context`
+        and fills the controller's hold with the controller's output there, so the first
+        plant step does not see an empty hold."""
+        self.plant.SetPositionsAndVelocities(self.plant.GetMyMutableContextFromRoot(root_context),
+                                             self.initial_state if x0 is None else x0)
+        if self.hold is not None:
+            first = self.controller.GetOutputPort("activation").Eval(self.controller.GetMyContextFromRoot(root_context))
+            self.hold.SetVectorState(self.hold.GetMyMutableContextFromRoot(root_context), first)
 
 
 def make_plant(scenario: Scenario, builder, joint_damping=None):
@@ -263,9 +274,10 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
     else:
         driver = builder.AddSystem(user)
         _connect_controller(builder, walker, user, schedule, gait_phase, export_ports)
-    activation = driver.GetOutputPort("activation")
+    activation, hold = driver.GetOutputPort("activation"), None
     if user is not None and scenario.controller.update_period > 0:
-        hold = builder.AddSystem(ZeroOrderHold(scenario.controller.update_period, 2 * len(joints)))
+        hold = builder.AddNamedSystem("controller_hold", ZeroOrderHold(scenario.controller.update_period,
+                                                                         2 * len(joints)))
         builder.Connect(activation, hold.get_input_port())
         activation = hold.get_output_port()
 
@@ -307,5 +319,5 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
         )
     diagram = builder.Build()
     return WalkingDiagram(diagram, plant, scene_graph, schedule, driver, actuator, passive, hat, feet, gait_phase,
-                          state_logger, loggers, x0, walker.up, walker, push)
+                          state_logger, loggers, x0, walker.up, walker, push, hold)
 

@@ -2,7 +2,7 @@
 
 `simulate` returns a RunResult: the log (t, q, v, their names, and every LeafSystem's
 output, diagram.LOGGED_OUTPUTS), the metrics (simulated_s, wall_s, cpu_s, realtime_factor, fell,
-fall_time_s, pushes, gait) and, if recorded, the Meshcat replay. `outputs.write_walk` writes
+fall_time_s, pushes, actuators_capped, gait) and, if recorded, the Meshcat replay. `outputs.write_walk` writes
 them. A fault that is not a fall (a controller that raises or outputs NaN) is a
 SimulationError naming it.
 """
@@ -43,6 +43,15 @@ def push_record(w, scenario, root_context, fell):
     return [{"body": p.body, "start_time_s": float(t) if np.isfinite(t) else None,
              "applied": bool(t < end and (fell or end >= t + p.duration - 1e-9))}
             for p, t in zip(pushes, starts)]
+
+
+def capped_fractions(log, names):
+    """{actuator: the fraction of the log's samples at which it was at its cap}, for the
+    actuators that reached one (actuation.max_moment); {} when none is capped."""
+    if "actuator_capped" not in log:
+        return {}
+    fractions = np.asarray(log["actuator_capped"]).mean(axis=0)
+    return {name: float(f) for name, f in zip(names, fractions) if f > 0}
 
 
 @dataclasses.dataclass
@@ -92,7 +101,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
     w = build_diagram(scenario, controller=controller, meshcat=meshcat)
     simulator = Simulator(w.diagram)
     root = simulator.get_mutable_context()
-    w.plant.SetPositionsAndVelocities(w.plant.GetMyMutableContextFromRoot(root), w.initial_state)
+    w.set_initial_state(root)
     fall = {}
     simulator.set_monitor(fall_monitor(w, scenario, fall))
     if meshcat is not None:
@@ -144,6 +153,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         "samples": int(len(log["t"])),
         "total_mass_kg": mass,
         "pushes": push_record(w, scenario, root, bool(fall)),
+        "actuators_capped": capped_fractions(log, w.walker.ActivationView.get_fields()),
         "gait": gait,
     }
     return RunResult(log, metrics, scenario, html)

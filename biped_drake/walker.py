@@ -152,7 +152,11 @@ class Walker:
         each moment clipped at 0. Exact at no change, whatever the activation."""
         theta, stiffness = self.setpoints(activation)
         moved = self.activation(theta + setpoint_shift, np.maximum(stiffness + stiffness_change, 0.0))
-        return np.maximum(np.asarray(activation, float) + moved - self.activation(theta, stiffness), 0.0)
+        change = moved - self.activation(theta, stiffness)
+        # A joint asked for no change keeps its moments bit for bit (x + y - y is not x in floats).
+        still = np.broadcast_to((np.asarray(setpoint_shift) == 0) & (np.asarray(stiffness_change) == 0), (self.n,))
+        change[np.concatenate([still, still])] = 0.0
+        return np.maximum(np.asarray(activation, float) + change, 0.0)
 
     def setpoint_table(self, actuation: ActuationConfig = None):
         """(θ_ref rows, K rows), (rows, n) each: what each row of a schedule asks of the

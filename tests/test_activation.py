@@ -57,3 +57,24 @@ def test_leaf_system_follows_every_edge_of_three_periods(plant, config):
         simulator.AdvanceTo(t + 1e-9)
         value = simulator.get_system().GetOutputPort("activation").Eval(simulator.get_context())
         np.testing.assert_array_equal(value, activation_at(t + 1e-6, table))
+
+
+def test_the_phase_on_its_own_clock(plant, config):
+    simulator = Simulator(ActivationSchedule(plant, block_table(config, JOINTS)))
+    simulator.AdvanceTo(2.5)  # a quarter into the second 2 s cycle
+    phase = simulator.get_system().GetOutputPort("phase").Eval(simulator.get_context())
+    np.testing.assert_allclose(phase, [0.25])
+
+
+@pytest.mark.parametrize("phase", [0.25, 1.25, -0.75])
+def test_a_driven_schedule_plays_the_row_of_its_phase(plant, config, phase):
+    """Driven, the schedule plays the row its `phase` input falls in (wrapped into a
+    cycle), whatever the time: at 25 % the right flexor's two blocks overlap, 50 + 5 N·m."""
+    table = block_table(config, JOINTS)
+    system = ActivationSchedule(plant, table, driven=True)
+    simulator = Simulator(system)
+    system.GetInputPort("phase").FixValue(simulator.get_mutable_context(), [phase])
+    simulator.AdvanceTo(1.5)  # on its own clock, 75 %: every block off
+    context = simulator.get_context()
+    np.testing.assert_array_equal(system.GetOutputPort("activation").Eval(context), [55, 0, 0, 0])
+    np.testing.assert_allclose(system.GetOutputPort("phase").Eval(context), [0.25])

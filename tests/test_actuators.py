@@ -93,3 +93,30 @@ def test_leaf_system_follows_a_changing_activation(plant, setup):
         k, b = actuators.actuator_gains(m_f, m_e, ap)
         expected = m_f - m_e + k * (inverse(m_e - m_f) - x[q_idx]) - b * x[rate_idx]
         np.testing.assert_allclose(tau[idx], expected, rtol=1e-12)
+
+
+def test_a_capped_actuator_gives_its_cap_and_says_so(plant, setup):
+    """A knee capped at 50 N·m asked 80 by its flexor gives 50 (and K = c·50); the ankle,
+    uncapped, gives what it is asked."""
+    import dataclasses
+
+    _, ap, inverse = setup
+    capped = dataclasses.replace(ap, max_moment=np.array([50.0, np.inf]))
+    system = StiffnessFromMomentActuator(plant, capped, inverse)
+    context = system.CreateDefaultContext()
+    system.GetInputPort("state").FixValue(context, plant.GetPositionsAndVelocities(plant.CreateDefaultContext()))
+    system.GetInputPort("activation").FixValue(context, [80.0, 300.0, 10.0, 20.0])
+    np.testing.assert_array_equal(system.GetOutputPort("capped").Eval(context), [1.0, 0.0, 0.0, 0.0])
+    tau = system.GetOutputPort("generalized_force").Eval(context)
+    m_f, m_e = np.array([50.0, 300.0]), np.array([10.0, 20.0])
+    k, _ = actuators.actuator_gains(m_f, m_e, ap)
+    idx = [plant.GetJointByName(j).velocity_start() for j in JOINTS]
+    np.testing.assert_allclose(tau[idx], m_f - m_e + k * inverse(m_e - m_f))
+
+
+@pytest.mark.parametrize("bad, needle", [(np.nan, "right_knee_flexor is nan"), (-2.0, "right_knee_flexor is -2"),
+                                         (np.inf, "right_knee_flexor is inf")])
+def test_an_activation_that_is_no_moment_is_named(bad, needle):
+    with pytest.raises(ValueError, match=needle):
+        actuators.check_activation(np.array([bad, 1.0, 1.0, 1.0]), JOINTS, 0.5)
+    actuators.check_activation(np.array([0.0, 1.0, 1.0, 1.0]), JOINTS, 0.5)  # zero is a moment

@@ -621,7 +621,11 @@ def test_a_scheduler_that_is_not_one_fails_in_time(server, monkeypatch, tmp_path
     assert batch.DASK_CONNECT_TIMEOUT < 30
     monkeypatch.setattr(batch, "DASK_CONNECT_TIMEOUT", 2.0)
     if server == "HTTP server":
-        httpd = ThreadingHTTPServer(("127.0.0.1", 0), SimpleHTTPRequestHandler)  # a handler never blocks shutdown
+        class Quiet(SimpleHTTPRequestHandler):
+            def log_message(self, *args):  # the Dask handshake it refuses is no news
+                pass
+
+        httpd = ThreadingHTTPServer(("127.0.0.1", 0), Quiet)  # a handler never blocks shutdown
         port, serve, stop = httpd.server_address[1], httpd.serve_forever, httpd.shutdown
     else:
         listener = socket.socket()

@@ -226,3 +226,112 @@ def test_exported_controller_ports_become_the_diagrams(short):
             build_diagram(short, controller=ExtraCoContraction, export_ports=export)
     with pytest.raises(ConfigError, match="needs a controller"):
         build_diagram(short, export_ports=("extra",))
+
+
+# ---------------------------------------------------------------- the controller API's newer parts
+
+
+class ClockShift(LeafSystem):
+    """Plays the schedule half a cycle ahead: it drives the schedule's clock."""
+
+    def __init__(self, walker, update_rate=None):
+        super().__init__()
+        self._period = walker.table.period
+        self._feedforward = self.DeclareVectorInputPort("feedforward_activation", 2 * walker.n)
+        self.DeclareVectorOutputPort("activation", 2 * walker.n,
+                                     lambda context, out: out.SetFromVector(self._feedforward.Eval(context)))
+        self.DeclareVectorOutputPort("schedule_phase", 1, self._phase, prerequisites_of_calc={self.time_ticket()})
+
+    def _phase(self, context, output):
+        output.SetAtIndex(0, context.get_time() / self._period + 0.5)
+
+
+def test_a_controller_owns_the_schedules_clock(short):
+    """Within a plant step of every block edge, the activation is the table's half a cycle on."""
+    from biped_drake.activation import activation_at
+
+    s = dataclasses.replace(short, duration=1.0)
+    result = run.simulate(s, controller=ClockShift)
+    table = build_diagram(s).schedule._table
+    t = result.log["t"]
+    edges = np.concatenate([(table.edges + k) * table.period for k in range(-1, 2)])
+    away = np.min(np.abs(t[:, None] + 0.5 * table.period - edges[None]), axis=1) > 2 * s.plant.time_step
+    for k in np.flatnonzero(away)[::10]:
+        np.testing.assert_array_equal(result.log["activation"][k], activation_at(t[k] + 0.5 * table.period, table))
+
+
+class Ramp(LeafSystem):
+    """The schedule plus 100 N·m per second on every actuator: an output that changes at every step."""
+
+    def __init__(self, walker):
+        super().__init__()
+        self._feedforward = self.DeclareVectorInputPort("feedforward_activation", 2 * walker.n)
+        self.DeclareVectorOutputPort("activation", 2 * walker.n, lambda context, out: out.SetFromVector(
+            self._feedforward.Eval(context) + 100.0 * context.get_time()))
+
+
+def test_an_update_period_holds_the_controllers_output(short):
+    s = dataclasses.replace(short, duration=0.3, controller=dataclasses.replace(short.controller, update_period=0.05))
+    result = run.simulate(s, controller=Ramp)
+    extra = result.log["activation"] - run.simulate(dataclasses.replace(s, duration=0.3)).log["activation"]
+    t = result.log["t"]
+    # Held from each multiple of 50 ms (a sample at a multiple sees the value held before
+    # it), from the controller's own first output at t = 0.
+    held = np.maximum(np.ceil(t / 0.05 - 1e-9) - 1.0, 0.0) * 0.05
+    np.testing.assert_allclose(extra[:, 0], 100.0 * held, atol=1e-9)
+
+
+class Kinematics(LeafSystem):
+    """Reads the body poses, their velocities and the centre of mass; outputs the schedule."""
+
+    seen = {}
+
+    def __init__(self, walker):
+        super().__init__()
+        from pydrake.common.value import AbstractValue
+        from pydrake.math import RigidTransform
+        from pydrake.multibody.math import SpatialVelocity
+
+        self._hat = walker.plant.GetBodyByName("hat").index()
+        self._poses = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
+        self._velocities = self.DeclareAbstractInputPort("body_spatial_velocities",
+                                                         AbstractValue.Make([SpatialVelocity()]))
+        self._com = self.DeclareVectorInputPort("center_of_mass", 6)
+        self._feedforward = self.DeclareVectorInputPort("feedforward_activation", 2 * walker.n)
+        self.DeclareVectorOutputPort("activation", 2 * walker.n, self._calc)
+
+    def _calc(self, context, output):
+        Kinematics.seen.update(hat_z=self._poses.Eval(context)[int(self._hat)].translation()[2],
+                               hat_w=self._velocities.Eval(context)[int(self._hat)].rotational(),
+                               com=self._com.Eval(context).copy())
+        output.SetFromVector(self._feedforward.Eval(context))
+
+
+def test_kinematic_inputs_are_the_plants(short, walker):
+    w = build_diagram(short, controller=Kinematics)
+    context = w.diagram.CreateDefaultContext()
+    w.plant.SetPositionsAndVelocities(w.plant.GetMyMutableContextFromRoot(context), w.initial_state)
+    w.controller.GetOutputPort("activation").Eval(w.controller.GetMyContextFromRoot(context))
+    plant_context = w.plant.GetMyContextFromRoot(context)
+    hat = w.plant.GetBodyByName("hat")
+    assert Kinematics.seen["hat_z"] == hat.EvalPoseInWorld(plant_context).translation()[2]
+    np.testing.assert_array_equal(Kinematics.seen["hat_w"], hat.EvalSpatialVelocityInWorld(plant_context).rotational())
+    np.testing.assert_allclose(Kinematics.seen["com"][:3], walker.initial_com)
+
+
+def test_a_vector_port_where_the_builder_gives_an_abstract_one(short):
+    with pytest.raises(ConfigError, match="'body_poses' must be an abstract"):
+        build_diagram(short, controller=Ports({"body_poses": 3}, 26))
+
+
+def test_a_capped_actuator_is_reported(short):
+    capped = dataclasses.replace(short.actuation, max_moment={"hip_flexion": 150.0})
+    result = run.simulate(dataclasses.replace(short, duration=1.85, actuation=capped))
+    # The schedule asks 165 N·m of the hip flexors and extensors over parts of its cycle:
+    # each is reported for the fraction of the samples at which it asked more than 150.
+    log, reported = result.log, result.metrics["actuators_capped"]
+    assert set(reported) == {f"{side}_hip_flexion_{m}" for side in ("right", "left") for m in ("flexor", "extensor")}
+    names = list(build_diagram(short).walker.ActivationView.get_fields())
+    for name, fraction in reported.items():
+        assert fraction == np.mean(log["activation"][:, names.index(name)] > 150.0) > 0.3
+    assert run.simulate(dataclasses.replace(short, duration=0.2)).metrics["actuators_capped"] == {}

@@ -138,8 +138,8 @@ class BipedWalkingEnv(DrakeGymEnv):
         w.diagram.SetDefaultContext(root)
         root.SetTime(0.0)
         x0 = perturbed_initial_state(w.plant, self.scenario, self.np_random)
-        w.plant.SetPositionsAndVelocities(w.plant.GetMyMutableContextFromRoot(root), x0)
         self.action_port.FixValue(root, self._zero_action)
+        w.set_initial_state(root, x0)
         for logger in self._loggers:  # a log per episode, not one that grows over a training run
             logger.FindMutableLog(root).Clear()
         self._fall.clear()

@@ -1,0 +1,63 @@
+"""What a controller senses: the delayed, noisy state and the centre of mass."""
+
+import numpy as np
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder, LeafSystem
+
+from biped_drake.sensors import CenterOfMass, StateSensor, noise_sd, step_noise
+
+
+class Clock(LeafSystem):
+    """Every entry of a state-sized vector is the time."""
+
+    def __init__(self, size):
+        super().__init__()
+        self.DeclareVectorOutputPort("t", size, lambda context, out: out.SetFromVector(
+            np.full(size, context.get_time())))
+
+
+def sensed_after(plant, t, **kwargs):
+    builder = DiagramBuilder()
+    nx = plant.num_positions() + plant.num_velocities()
+    clock = builder.AddSystem(Clock(nx))
+    sensor = builder.AddSystem(StateSensor(plant, np.full(nx, -1.0), **kwargs))
+    builder.Connect(clock.get_output_port(), sensor.get_input_port())
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    simulator.AdvanceTo(t)
+    return sensor.get_output_port().Eval(sensor.GetMyContextFromRoot(simulator.get_context()))
+
+
+def test_no_delay_no_noise_is_the_state(plant):
+    np.testing.assert_array_equal(sensed_after(plant, 0.0105), 0.0105)
+
+
+def test_a_delay_of_d_steps(plant):
+    """The plant fixture steps 1 ms: 5 steps of delay see the state 5 ms old, and the
+    initial state before the walk has lasted that long."""
+    np.testing.assert_allclose(sensed_after(plant, 0.020, delay_steps=5), 0.015, atol=1e-12)
+    np.testing.assert_array_equal(sensed_after(plant, 0.003, delay_steps=5), -1.0)
+
+
+def test_noise_is_the_same_for_the_same_seed_and_none_on_the_quaternion(plant):
+    sd = noise_sd(plant, 0.01, 0.1)
+    names = plant.GetPositionNames(add_model_instance_prefix=False)
+    assert all(sd[i] == 0.0 for i, n in enumerate(names) if n.startswith("pelvis_q"))
+    assert sd[names.index("right_knee_q")] == 0.01 and sd[plant.num_positions()] == 0.1
+    a = sensed_after(plant, 0.010, sd=sd, seed=3)
+    np.testing.assert_array_equal(a, sensed_after(plant, 0.010, sd=sd, seed=3))
+    np.testing.assert_allclose(a - 0.010, step_noise(10, seed=3, sd=sd), atol=1e-12)
+    assert not np.array_equal(a, sensed_after(plant, 0.010, sd=sd, seed=4))
+    noise = np.array([step_noise(k, seed=0, sd=np.ones(3)) for k in range(4000)])
+    np.testing.assert_allclose(noise.std(axis=0), 1.0, atol=0.05)  # unit normal
+
+
+def test_the_center_of_mass_is_the_plants(plant):
+    context = plant.CreateDefaultContext()
+    plant.GetJointByName("right_knee").set_angle(context, 0.4)
+    plant.GetJointByName("right_knee").set_angular_rate(context, 1.2)
+    com = CenterOfMass(plant)
+    system_context = com.CreateDefaultContext()
+    com.get_input_port().FixValue(system_context, plant.GetPositionsAndVelocities(context))
+    np.testing.assert_allclose(com.get_output_port().Eval(system_context), np.concatenate([
+        plant.CalcCenterOfMassPositionInWorld(context), plant.CalcCenterOfMassTranslationalVelocityInWorld(context)]))

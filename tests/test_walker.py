@@ -1,0 +1,64 @@
+"""The Walker: the lookups and the equilibrium-point map both ways, against hand values."""
+
+import numpy as np
+import pytest
+
+from biped_drake import anthropometry, model
+from biped_drake.passive import mean_passive_moment
+
+
+def test_lookups(walker, scenario):
+    assert walker.joints == tuple(model.expand_dofs(list(scenario.actuation.dofs)))
+    assert walker.n == len(walker.joints) and walker.index("right_knee") == walker.joints.index("right_knee")
+    with pytest.raises(KeyError, match="'right_elbow' is not an actuated joint"):
+        walker.index("right_elbow")
+    assert walker.mass == pytest.approx(anthropometry.BODY_MASS_KG, rel=1e-6)
+    assert walker.gravity == pytest.approx(9.81)
+    np.testing.assert_allclose(walker.up, [0.0, 0.0, 1.0])
+    knee = walker.index("right_knee")
+    assert walker.actuator.flexor_c[knee] == scenario.actuation.dofs["knee"].flexor_c
+    x = walker.StateView(walker.initial_state)
+    assert x.right_knee_q == walker.initial_state[walker.q_index[knee]]
+    assert x.right_knee_w == walker.initial_state[walker.rate_index[knee]]
+
+
+def test_the_map_both_ways(walker):
+    """Set-point and stiffness -> moments -> set-point and stiffness, where no moment is clamped:
+    P_mean(θ_ref) = -(M_f - M_e) and K = c_f·M_f + c_e·M_e by hand."""
+    theta = np.where(np.arange(walker.n) % 2, 0.1, -0.05)
+    stiffness = np.full(walker.n, 300.0)
+    a = walker.activation(theta, stiffness)
+    m_f, m_e = a[:walker.n], a[walker.n:]
+    assert not walker.moments(theta, stiffness).clamped.any()
+    np.testing.assert_allclose(m_f - m_e, -mean_passive_moment(theta, walker.passive), atol=1e-9)
+    np.testing.assert_allclose(walker.actuator.flexor_c * m_f + walker.actuator.extensor_c * m_e, stiffness)
+    back_theta, back_stiffness = walker.setpoints(a)
+    np.testing.assert_allclose(back_theta, theta, atol=1e-9)
+    np.testing.assert_allclose(back_stiffness, stiffness)
+
+
+def test_no_modulation_is_the_schedule_exactly(walker):
+    """Every row of the shipped schedule, the hip's push block too (0 / 165 N·m, whose net
+    moment is past the capped passive curve, so the map does not invert there)."""
+    hip = walker.index("right_hip_flexion")
+    assert any(row[walker.n + hip] == 165.0 and row[hip] == 0.0 for row in walker.table.levels)
+    for row in walker.table.levels:
+        np.testing.assert_array_equal(walker.modulate(row), row)
+
+
+def test_a_set_point_shift_moves_the_set_point_by_that_much(walker):
+    theta = np.full(walker.n, 0.05)
+    a = walker.activation(theta, np.full(walker.n, 400.0))
+    moved = walker.modulate(a, setpoint_shift=0.1, stiffness_change=50.0)
+    back_theta, back_stiffness = walker.setpoints(moved)
+    np.testing.assert_allclose(back_theta, theta + 0.1, atol=1e-9)
+    np.testing.assert_allclose(back_stiffness, 450.0)
+
+
+def test_the_setpoint_table_is_each_rows_command(walker):
+    theta, stiffness, table = walker.setpoint_table()
+    assert table is walker.table and theta.shape == stiffness.shape == (len(table.levels), walker.n)
+    for row, t, k in zip(table.levels, theta, stiffness):
+        expected_t, expected_k = walker.setpoints(row)
+        np.testing.assert_array_equal(t, expected_t)
+        np.testing.assert_array_equal(k, expected_k)
