@@ -1,5 +1,4 @@
-"""Batches of runs, shared by `sweep`, `tune` and `evaluate`: one executor and one way
-to name a scenario field.
+"""Batches of runs, shared by `sweep`, `tune` and `evaluate`: one executor.
 
 Jobs travel as YAML text and plain numbers, never as pickled systems, so the same batch
 runs on a local process pool or on a Dask cluster (`Client.get_executor()`) with the
@@ -8,11 +7,9 @@ the other jobs are kept, and a local batch goes on with a new worker.
 """
 
 import contextlib
-import copy
 import ctypes
 import multiprocessing
 import os
-import re
 import signal
 import threading
 import traceback
@@ -20,70 +17,10 @@ from concurrent.futures import as_completed
 from multiprocessing.connection import wait
 from urllib.parse import urlparse
 
-from biped_drake.config import ConfigError, Scenario, validate
-
-_PART = re.compile(r"^([A-Za-z_]\w*)(?:\[(\d+)\])?$")
-
 
 class BatchError(Exception):
     """An executor that cannot be opened; the message says why."""
 
-
-# ---------------------------------------------------------------- dotted paths
-
-
-def _walk_path(scenario, path):
-    """(container, key) of the field at `path`, or ConfigError naming the bad part.
-    Parts are attribute or mapping names, list items by index: `a.b[2].c`."""
-    obj, parts = scenario, path.split(".")
-    for depth, part in enumerate(parts):
-        match = _PART.match(part)
-        if not match:
-            raise ConfigError(f"parameter {path!r}: cannot parse {part!r}")
-        name, index = match.group(1), match.group(2)
-        where = ".".join(parts[: depth + 1])
-        if isinstance(obj, dict):
-            if name not in obj:
-                raise ConfigError(f"parameter {path!r}: no field {where!r}")
-        elif name.startswith("_") or not hasattr(obj, name) or callable(getattr(obj, name)):
-            raise ConfigError(f"parameter {path!r}: no field {where!r}")
-        container, key = obj, name
-        if index is not None:
-            seq = _get(container, key)
-            if not isinstance(seq, list) or int(index) >= len(seq):
-                raise ConfigError(f"parameter {path!r}: {where!r} has no such item")
-            container, key = seq, int(index)
-        if depth == len(parts) - 1:
-            return container, key
-        obj = _get(container, key)
-
-
-def _get(container, key):
-    return container[key] if isinstance(container, (dict, list)) else getattr(container, key)
-
-
-def get_parameter(scenario, path):
-    return _get(*_walk_path(scenario, path))
-
-
-def with_parameter(scenario: Scenario, path: str, value: float) -> Scenario:
-    """A validated copy of `scenario` with the numeric field at `path` set to `value`."""
-    current = get_parameter(scenario, path)
-    if isinstance(current, bool) or not isinstance(current, (int, float)):
-        raise ConfigError(f"parameter {path!r} is not a numeric field")
-    if isinstance(current, int) and value != int(value):
-        raise ConfigError(f"parameter {path!r} is an integer field, got {value:g}")
-    out = copy.deepcopy(scenario)
-    container, key = _walk_path(out, path)
-    if isinstance(container, (dict, list)):
-        container[key] = type(current)(value)
-    else:
-        setattr(container, key, type(current)(value))
-    validate(out)
-    return out
-
-
-# ---------------------------------------------------------------- executors
 
 MAX_WORKERS_PER_CORE = 4  # more local workers than this only share the cores and the memory
 DASK_CONNECT_TIMEOUT = 20.0  # s: a scheduler that has not answered by then is not one

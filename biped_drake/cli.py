@@ -37,6 +37,16 @@ def _at_least(args, name, low):
         raise UsageError(f"--{name} must be >= {low}, got {value}")
 
 
+def _scenario(args):
+    """The scenario of --config, --controller (where the command has it) and every --set."""
+    from biped_drake.config import parse_assignment, with_field
+
+    scenario = _with_controller(load_scenario(args.config), getattr(args, "controller", None))
+    for assignment in args.set:
+        scenario = with_field(scenario, *parse_assignment(assignment))
+    return scenario
+
+
 def _with_controller(scenario, spec):
     """`scenario` driven by the controller `spec` (module:function or a shipped name), checked
     here so a bad name fails before any run; config.yaml then records it."""
@@ -58,7 +68,7 @@ def _walk(args):
     from biped_drake import outputs, run
 
     _positive(args, "duration")
-    scenario = _with_controller(load_scenario(args.config), args.controller)
+    scenario = _scenario(args)
     if args.duration is not None:
         scenario = dataclasses.replace(scenario, duration=args.duration)
         validate(scenario)
@@ -85,7 +95,7 @@ def _design(args):
     out = Path(args.out)
     if not out.name or out.is_dir():
         raise UsageError(f"--out must name a YAML file, got {args.out!r}")
-    base = load_scenario(args.config)
+    base = _scenario(args)
     scenario, designed = design.design_scenario(base, cfg, design.load_kinematics(args.kinematics))
     validate(scenario)
     try:
@@ -110,7 +120,7 @@ def _tune(args):
     batch.check_workers(args.workers)
     _at_least(args, "popsize", 2)  # CMA-ES recombines at least two candidates
     _positive(args, "duration")
-    base = load_scenario(args.config)
+    base = _scenario(args)
     cfg = design.load_design_config(args.design)
     with OutputFolder(args.out) as folder, batch.open_executor(workers=args.workers, scheduler=args.scheduler) as ex:
         batch.check_batch(ex, base)
@@ -148,8 +158,7 @@ def _sweep(args):
     batch.check_workers(args.workers)
     _positive(args, "duration")
     levels = _parse_levels(args.levels)
-    scenario = dataclasses.replace(_with_controller(load_scenario(args.config), args.controller),
-                                   duration=args.duration)
+    scenario = dataclasses.replace(_scenario(args), duration=args.duration)
     validate(scenario)
     sweep.check_levels(scenario, args.parameter, levels)  # before any run starts
     if args.scheduler:
@@ -172,7 +181,8 @@ def _sweep(args):
         batch.every_job_crashed(results)
         summary = sweep.summarize(results, args.parameter, args.duration)
         out = folder.commit(lambda staging: outputs.write_sweep(results, summary, sweep.sweep_csv(results), staging,
-                                                                parameter_label=args.parameter))
+                                                                parameter_label=sweep.PARAMETER_LABELS.get(
+                                                                    args.parameter, args.parameter)))
     if not args.quiet:
         for e in summary["levels"]:
             if not e["ok"]:
@@ -191,7 +201,7 @@ def _evaluate(args):
 
     batch.check_workers(args.workers)
     _positive(args, "duration")
-    scenario = _with_controller(load_scenario(args.config), args.controller)
+    scenario = _scenario(args)
     suite = evaluate.load_suite(args.suite)
     if args.duration is not None:
         suite = dataclasses.replace(suite, duration=args.duration)
@@ -255,65 +265,75 @@ VALUE_OPTIONS = ("--levels", "--duration")
 _NUMBER_LIST = re.compile(r"^-[\d.]")
 
 
+def _parents():
+    """The options several commands share, declared once."""
+    from biped_drake.control import SHIPPED
+
+    scenario = argparse.ArgumentParser(add_help=False)
+    scenario.add_argument("--config", type=Path, help="scenario YAML (overrides the shipped defaults)")
+    scenario.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                          help="set one scenario field by its dotted path, after --config (repeatable): "
+                               "--set hat_controller.rotation_kp=500")
+    controller = argparse.ArgumentParser(add_help=False)
+    controller.add_argument("--controller", metavar="SPEC",
+                            help=f"a shipped controller ({', '.join(sorted(SHIPPED))}) or package.module:function of "
+                                 "a marked factory (overrides the scenario's)")
+    workers = argparse.ArgumentParser(add_help=False)
+    workers.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local processes (default: cores)")
+    workers.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler instead of local processes")
+    quiet = argparse.ArgumentParser(add_help=False)
+    quiet.add_argument("--quiet", action="store_true", help="no progress bar or summary")
+    return scenario, controller, workers, quiet
+
+
 def parser():
     p = argparse.ArgumentParser(prog="biped-drake", description="3-D bipedal walking on Drake (Skelly & Chizeck 2001).")
     sub = p.add_subparsers(dest="command", required=True)
-    walk = sub.add_parser("walk", help="simulate one scenario and write log, metrics, config and replay")
-    walk.add_argument("--config", type=Path, help="scenario YAML (overrides the shipped defaults)")
+    scenario, controller, workers, quiet = _parents()
+
+    walk = sub.add_parser("walk", parents=[scenario, controller, quiet],
+                          help="simulate one scenario and write log, metrics, config and replay")
     walk.add_argument("--duration", type=float, help="simulated seconds (overrides the scenario)")
     walk.add_argument("--out", default="out/walk", help="output folder (default: out/walk)")
-    walk.add_argument("--controller", help="module:function of a controller factory (overrides the scenario's)")
     walk.add_argument("--no-replay", action="store_true", help="skip the Meshcat replay.html")
-    walk.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     walk.set_defaults(func=_walk)
 
-    des = sub.add_parser("design", help="block activations from target kinematics and a stiffness schedule")
+    des = sub.add_parser("design", parents=[scenario, quiet],
+                         help="block activations from target kinematics and a stiffness schedule")
     des.add_argument("--kinematics", type=Path, help="target kinematics CSV (default: the shipped normal gait)")
     des.add_argument("--design", type=Path, help="design YAML overriding biped_drake/design.yaml")
-    des.add_argument("--config", type=Path, help="base scenario YAML (default: the shipped defaults)")
     des.add_argument("--blocks", type=int, help="blocks per actuator (default: from the design YAML)")
     des.add_argument("--out", default="out/designed.yaml", help="scenario YAML to write")
-    des.add_argument("--quiet", action="store_true")
     des.set_defaults(func=_design)
 
-    tun = sub.add_parser("tune", help="refine a designed pattern with CMA-ES over its design targets")
-    tun.add_argument("--config", type=Path, help="base scenario YAML (default: the shipped defaults)")
+    tun = sub.add_parser("tune", parents=[scenario, workers, quiet],
+                         help="refine a designed pattern with CMA-ES over its design targets")
     tun.add_argument("--design", type=Path, help="design YAML to start from (default: biped_drake/design.yaml)")
     tun.add_argument("--seed", type=int, default=1)
     tun.add_argument("--generations", type=int, default=10)
     tun.add_argument("--popsize", type=int, help="candidates per generation (default: CMA-ES's own)")
-    tun.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local processes")
-    tun.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler instead of local processes")
     tun.add_argument("--duration", type=float, default=20.0, help="simulated seconds per evaluation")
     tun.add_argument("--extras", action="store_true", help="also search the initial speed and HAT gains")
     tun.add_argument("--out", default="out/tune")
-    tun.add_argument("--quiet", action="store_true")
     tun.set_defaults(func=_tune)
 
     from biped_drake.sweep import DEFAULT_LEVELS, DEFAULT_PARAMETER
 
-    swp = sub.add_parser("sweep", help="one walk per level of one scenario parameter (Figs. 6 and 7)")
-    swp.add_argument("--config", type=Path, help="scenario YAML (default: the shipped defaults)")
+    swp = sub.add_parser("sweep", parents=[scenario, controller, workers, quiet],
+                         help="one walk per level of one scenario parameter (Figs. 6 and 7)")
     swp.add_argument("--parameter", default=DEFAULT_PARAMETER, help=f"dotted path (default: {DEFAULT_PARAMETER})")
     swp.add_argument("--levels", default=",".join(f"{x:g}" for x in DEFAULT_LEVELS))
     swp.add_argument("--duration", type=float, default=40.0, help="simulated seconds per level")
-    swp.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local processes")
-    swp.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler instead of local processes")
-    swp.add_argument("--controller", help="module:function of a controller factory (overrides the scenario's)")
     swp.add_argument("--replays", action="store_true", help="write level_<L>/replay.html for each level")
     swp.add_argument("--out", default="out/sweep")
-    swp.add_argument("--quiet", action="store_true")
     swp.set_defaults(func=_sweep)
-    ev = sub.add_parser("evaluate", help="a controller's scorecard over a suite of disturbance trials")
-    ev.add_argument("--config", type=Path, help="scenario YAML (default: the shipped defaults)")
-    ev.add_argument("--controller", help="module:function of a controller factory (overrides the scenario's)")
+
+    ev = sub.add_parser("evaluate", parents=[scenario, controller, workers, quiet],
+                        help="a controller's scorecard over a suite of disturbance trials")
     ev.add_argument("--suite", type=Path, help="suite YAML (default: biped_drake/suite.yaml)")
     ev.add_argument("--duration", type=float, help="simulated seconds per trial (overrides the suite's)")
-    ev.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local processes")
-    ev.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler instead of local processes")
     ev.add_argument("--replays", action="store_true", help="write TRIAL/replay.html for each trial")
     ev.add_argument("--out", default="out/evaluate")
-    ev.add_argument("--quiet", action="store_true")
     ev.set_defaults(func=_evaluate)
 
     from biped_drake import walk_checks

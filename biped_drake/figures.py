@@ -77,7 +77,7 @@ def stride_figure(summary, rows, path, parameter_label):
         ax.plot(*zip(*means), "-", color="tab:blue")
     ax.set_xlabel(parameter_label)
     ax.set_ylabel("stride length (m)")
-    ax.set_title("Stride length vs hip-extensor activation")
+    ax.set_title(f"Stride length vs {parameter_label}")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
 
@@ -96,7 +96,7 @@ def step_figure(summary, rows, path, parameter_label):
             ax.plot(*zip(*means), line, color=color)
     ax.set_xlabel(parameter_label)
     ax.set_ylabel("step length (m)")
-    ax.set_title("Right and left step length vs hip-extensor activation")
+    ax.set_title(f"Right and left step length vs {parameter_label}")
     ax.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=100)

@@ -11,11 +11,13 @@ import io
 
 import numpy as np
 
-from biped_drake.batch import run_jobs, with_parameter
-from biped_drake.config import ConfigError, Scenario, dump_scenario, load_scenario_text
+from biped_drake.batch import run_jobs
+from biped_drake.config import ConfigError, Scenario, dump_scenario, get_field, load_scenario_text, with_field
 
 DEFAULT_PARAMETER = "actuation.dofs.hip_flexion.extensor[2].level"
 DEFAULT_LEVELS = (125.0, 145.0, 165.0, 185.0, 205.0)
+# How a figure names a swept field; any other is named by its dotted path.
+PARAMETER_LABELS = {DEFAULT_PARAMETER: "hip-extensor activation (N·m)"}
 TRANSIENT_CYCLES = 3  # the first cycles of each walk, left out of every statistic
 CSV_FIELDS = ("level", "side", "stride_length_m", "step_length_m", "cycle_time_s")
 
@@ -48,8 +50,11 @@ def check_levels(scenario: Scenario, parameter, levels):
         raise ConfigError("parameter 'duration' is set by --duration, not swept")
     if len(set(levels)) != len(levels):
         raise ConfigError(f"levels repeat: {', '.join(f'{x:g}' for x in levels)}")
+    current = get_field(scenario, parameter)
+    if isinstance(current, bool) or not isinstance(current, (int, float)):
+        raise ConfigError(f"parameter {parameter!r} is not a numeric field")
     for level in levels:
-        with_parameter(scenario, parameter, level)
+        with_field(scenario, parameter, level)
 
 
 def sweep(scenario: Scenario, executor, *, parameter=DEFAULT_PARAMETER, levels=DEFAULT_LEVELS, replays=False,
@@ -58,7 +63,7 @@ def sweep(scenario: Scenario, executor, *, parameter=DEFAULT_PARAMETER, levels=D
     with its "level" (a level that crashed has "ok": False and its "error")."""
     check_levels(scenario, parameter, levels)
     levels = sorted(float(x) for x in levels)
-    jobs = [(dump_scenario(with_parameter(scenario, parameter, level)), level, replays) for level in levels]
+    jobs = [(dump_scenario(with_field(scenario, parameter, level)), level, replays) for level in levels]
     def report(i, result):  # each result as the sweep returns it, with its level
         progress(i, {"level": levels[i], **result})
 

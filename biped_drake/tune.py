@@ -15,8 +15,8 @@ import io
 import numpy as np
 
 from biped_drake import design
-from biped_drake.batch import every_job_crashed, get_parameter, run_jobs
-from biped_drake.config import dump_scenario, load_scenario_text
+from biped_drake.batch import every_job_crashed, run_jobs
+from biped_drake.config import dump_scenario, get_field, load_scenario_text, set_field
 
 # Search coordinates: (name, unit step). A coordinate x maps to a change of x·step.
 TARGET_COORDINATES = [
@@ -37,11 +37,6 @@ def coordinate_names(cfg: design.DesignConfig, extras: bool):
     return names + ([n for n, _ in EXTRA_COORDINATES] if extras else [])
 
 
-def _set_dotted(obj, path, value):
-    parent, _, leaf = path.rpartition(".")
-    setattr(get_parameter(obj, parent) if parent else obj, leaf, value)
-
-
 def apply(x, base_cfg, base_scenario_yaml, extras):
     """(design config, scenario) of search point x."""
     cfg = copy.deepcopy(base_cfg)
@@ -49,14 +44,14 @@ def apply(x, base_cfg, base_scenario_yaml, extras):
     steps = dict(TARGET_COORDINATES)
     for name, xi in zip(coordinate_names(cfg, extras), x):
         if name in steps:
-            _set_dotted(cfg, name, get_parameter(cfg, name) + xi * steps[name])
+            set_field(cfg, name, get_field(cfg, name) + xi * steps[name])
         elif name.startswith("stiffness."):
             _, dof, phase = name.split(".")
             pair = cfg.stiffness[dof]
             setattr(pair, phase, getattr(pair, phase) * float(np.exp(STIFFNESS_STEP * xi)))
         else:
             step = dict(EXTRA_COORDINATES)[name]
-            _set_dotted(scenario, name, max(0.0, get_parameter(scenario, name) + xi * step))
+            set_field(scenario, name, max(0.0, get_field(scenario, name) + xi * step))
     scenario, _ = design.design_scenario(scenario, cfg, design.load_kinematics())
     return cfg, scenario
 

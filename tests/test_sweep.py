@@ -9,20 +9,20 @@ import pytest
 
 from biped_drake import batch, sweep
 from biped_drake.cli import main
-from biped_drake.config import ConfigError
+from biped_drake.config import ConfigError, with_field
 
 LEVELS = (150.0, 180.0)
 
 
 def test_dotted_path_override(scenario):
-    s = batch.with_parameter(scenario, sweep.DEFAULT_PARAMETER, 185.0)
+    s = with_field(scenario, sweep.DEFAULT_PARAMETER, 185.0)
     assert s.actuation.dofs["hip_flexion"].extensor[2].level == 185.0
     assert scenario.actuation.dofs["hip_flexion"].extensor[2].level == 165.0  # the original is untouched
-    assert batch.with_parameter(scenario, "hat_controller.forward_kv", 50).hat_controller.forward_kv == 50.0
-    assert batch.with_parameter(scenario, "passive.dofs.knee.a1", 7).passive.dofs["knee"].a1 == 7.0
+    assert with_field(scenario, "hat_controller.forward_kv", 50).hat_controller.forward_kv == 50.0
+    assert with_field(scenario, "passive.dofs.knee.a1", 7).passive.dofs["knee"].a1 == 7.0
     # A controller's parameters sweep like any field: they travel in the scenario's YAML.
     tuned = dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller, params={"kp": 1.0}))
-    assert batch.with_parameter(tuned, "controller.params.kp", 2.5).controller.params == {"kp": 2.5}
+    assert with_field(tuned, "controller.params.kp", 2.5).controller.params == {"kp": 2.5}
 
 
 @pytest.mark.parametrize(
@@ -31,13 +31,13 @@ def test_dotted_path_override(scenario):
         ("actuation.dofs.elbow.extensor[2].level", "actuation.dofs.elbow"),
         ("hat_controller.gain", "hat_controller.gain"),
         ("actuation.dofs.hip_flexion.extensor[9].level", "no such item"),
-        ("plant.contact_model", "not a numeric field"),
+        ("plant.contact_model", "takes str"),
         ("duration..x", "cannot parse"),
     ],
 )
 def test_bad_paths_are_named(scenario, path, needle):
     with pytest.raises(ConfigError, match=needle.replace("[", r"\[").replace("]", r"\]")):
-        batch.with_parameter(scenario, path, 1.0)
+        with_field(scenario, path, 1.0)
 
 
 def test_cli_reports_an_unknown_path(tmp_path, capsys):
