@@ -226,6 +226,16 @@ BAD_ARGUMENTS = {
     "evaluate where every trial crashes": (["evaluate", "--suite", "{suite:two_short}", "--controller",
                                             "faulty_ctl:raises_in_calc", "--workers", "2", "--quiet"],
                                            "every one of the 2 runs crashed"),
+    # --set PATH=VALUE
+    "set an unknown field": (WALK + ["--set", "hat_controller.gain=3"], "no field 'hat_controller.gain'"),
+    "set a word for a number": (WALK + ["--set", "contact.friction=high"], "takes a number, got 'high'"),
+    "set without a value": (WALK + ["--set", "contact.friction"], "--set takes PATH=VALUE"),
+    "set a negative friction": (["sweep", "--set", "contact.friction=-1", "--quiet"], "contact.friction must be > 0"),
+    "set a list for a number": (["evaluate", "--set", "duration=[1, 2]", "--quiet"], "takes a number"),
+    "set a fraction for an integer": (WALK + ["--set", "controller.sensor_noise.seed=1.5"], "takes an integer"),
+    "set a delay between steps": (WALK + ["--set", "controller.sensor_delay=0.0123"], "whole number of plant steps"),
+    "set a cap on no joint": (WALK + ["--config", "{config:cap_elbow}"], "actuation.max_moment: 'elbow'"),
+    "set a cap of nothing": (WALK + ["--config", "{config:cap_zero}"], "actuation.max_moment.knee must be > 0"),
     # biped-drake check
     "check a missing log": (["check", "/nonexistent/log.npz"], "cannot read /nonexistent/log.npz"),
     "check a text file": (["check", "{text_file}"], "notes.txt is not an .npz file"),
@@ -250,6 +260,8 @@ CONFIGS = {
     "stride_kq": "controller: {factory: stride, params: {kq: 3}}\n",
     "missing_module": "controller: {factory: 'gone_module:make'}\n",
     "balance_zz": "controller: {factory: balance, params: {zz: 1}}\n",
+    "cap_elbow": "actuation: {max_moment: {elbow: 100}}\n",
+    "cap_zero": "actuation: {max_moment: {knee: 0}}\n",
 }
 
 # Controller modules that a user might write, each wrong in its own way.

@@ -78,3 +78,16 @@ def test_the_dataclass_defaults_are_the_shipped_scenario():
 
     validate(Scenario())
     assert dump_scenario(Scenario()) == dump_scenario(load_scenario())
+
+
+def test_set_overrides_any_field_after_the_config(tmp_path):
+    config = tmp_path / "c.yaml"
+    config.write_text("hat_controller: {rotation_kp: 700}\nduration: 5\n")
+    out = tmp_path / "o"
+    assert main(["walk", "--config", str(config), "--set", "hat_controller.rotation_kp=500", "--set", "duration=0.2",
+                 "--set", "actuation.dofs.knee.flexor[0].level=12.5", "--no-replay", "--quiet", "--out", str(out)]) == 0
+    from biped_drake.config import load_scenario
+
+    recorded = load_scenario(out / "config.yaml")
+    assert recorded.hat_controller.rotation_kp == 500.0 and recorded.duration == 0.2
+    assert recorded.actuation.dofs["knee"].flexor[0].level == 12.5
