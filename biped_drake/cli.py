@@ -54,8 +54,11 @@ def _with_controller(scenario, spec):
         return scenario
     from biped_drake.control import resolve_factory
 
+    from biped_drake.config import complete_params
+
     resolve_factory(spec)
-    return dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller, factory=spec))
+    return complete_params(dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller,
+                                                                                         factory=spec)))
 
 
 def _progress_bar(total, unit):

@@ -422,15 +422,50 @@ def _compose(text, where):
 
 
 def _pop_raw_params(node):
-    """Removes `controller.params` (free YAML, typed by its factory) from the composed
-    scenario `node`; returns it as plain Python, or None if absent."""
+    """Removes `controller.params` (typed by its factory, not by the scenario's schema) from
+    the composed scenario `node`; returns (its node, it as plain Python), or (None, None)."""
     for key, section in node.value if isinstance(node, yaml.MappingNode) else ():
         if key.value == "controller" and isinstance(section, yaml.MappingNode):
             for i, (sub, params) in enumerate(section.value):
                 if sub.value == "params":
                     del section.value[i]
-                    return yaml.SafeLoader("").construct_document(params)
-    return None
+                    return params, yaml.SafeLoader("").construct_document(params)
+    return None, None
+
+
+def typed_params(schema, params, where="controller.params", node=None, file=None):
+    """`params` (a mapping) checked against the dataclass `schema` and completed with its
+    defaults, as plain data; `node`, the YAML it came from in `file`, for errors that name
+    the line. Fields typed `dict` stay free YAML, as they were given."""
+    if node is not None:
+        check_yaml(node, schema, file, where)
+    # Free YAML, and lists of lists, which Drake's typed YAML does not read: checked above
+    # where the YAML is at hand, then taken as they are.
+    free = {name for name, kind in _fields(schema).items()
+            if kind is dict or (typing.get_origin(kind) is list and typing.get_origin(typing.get_args(kind)[0]))}
+    typed = {k: v for k, v in params.items() if k not in free}
+    try:
+        out = overlay_yaml(yaml.safe_dump(typed), schema, schema(), where) if typed else schema()
+    except ConfigError as e:  # the line of a dump is no help
+        raise ConfigError(re.sub(rf"^{re.escape(where)}:\d+: ", f"{where}: ", str(e))) from None
+    plain = dc.asdict(out)
+    plain.update({k: copy.deepcopy(v) for k, v in params.items() if k in free})
+    return plain
+
+
+def complete_params(scenario, node=None, where=None):
+    """`scenario` with its `controller.params` typed and completed by the factory's params
+    dataclass (`control.controller_factory(params=...)`), if it declares one."""
+    spec = scenario.controller
+    if not spec.factory:
+        return scenario
+    from biped_drake.control import params_schema
+
+    schema = params_schema(spec.factory)
+    if schema is None:
+        return scenario
+    params = typed_params(schema, spec.params, node=node, file=where)
+    return dc.replace(scenario, controller=dc.replace(spec, params=params))
 
 
 def overlay_yaml(text, schema, defaults, where):
@@ -440,7 +475,7 @@ def overlay_yaml(text, schema, defaults, where):
         return copy.deepcopy(defaults)
     _refuse_aliases(node, where)
     check_yaml(node, schema, where)
-    params = _pop_raw_params(node) if schema is Scenario else None
+    params_node, params = _pop_raw_params(node) if schema is Scenario else (None, None)
     try:
         out = yaml_load_typed(schema=schema, data=yaml.serialize(node), defaults=defaults,
                               allow_schema_with_no_yaml=True)
@@ -449,6 +484,8 @@ def overlay_yaml(text, schema, defaults, where):
         raise ConfigError(f"{where}: {lines[0] if lines else type(e).__name__}") from None
     if params is not None:
         out.controller.params = params
+    if schema is Scenario:
+        out = complete_params(out, params_node, where)
     return out
 
 
@@ -757,6 +794,7 @@ def with_field(scenario: Scenario, path: str, value) -> Scenario:
     """A validated copy of `scenario` with the field at `path` set to `value`, which must be
     of the field's kind: a number for a number (an integer for an integer), true or false,
     a string, a list."""
+    scenario = complete_params(scenario)  # a typed controller's every param has a field
     current = get_field(scenario, path)
     number = (int, float)
     if isinstance(current, bool) or isinstance(value, bool):

@@ -100,12 +100,33 @@ _UNMARKED = ("controller {name!r}: {where} is not a controller factory; mark it 
              "@biped_drake.control.controller_factory")
 
 
-def controller_factory(function):
+PARAMS_MARK = "__biped_drake_controller_params__"
+
+
+def controller_factory(function=None, *, params=None):
     """Marks `function` (or a class) as a controller factory, which `controller.factory`
     may then name as "package.module:function". A name reaches code from a YAML file, so
-    only marked factories are called, never any other function of any module."""
-    setattr(function, FACTORY_MARK, True)
-    return function
+    only marked factories are called, never any other function of any module.
+
+    params: the dataclass of the factory's keyword arguments. With it, `controller.params`
+    loads typed, as the rest of the scenario does (a misspelled key or a wrong type names
+    its file and line), and every param's default is known (so `sweep --parameter
+    controller.params.NAME` and `--set` reach a param the YAML leaves out):
+
+        @controller_factory(params=MyParams)
+        def make(walker, **params): ...
+    """
+    def mark(f):
+        setattr(f, FACTORY_MARK, True)
+        setattr(f, PARAMS_MARK, params)
+        return f
+
+    return mark if function is None else mark(function)
+
+
+def params_schema(name):
+    """The params dataclass of the factory named `name`, or None if it declares none."""
+    return getattr(resolve_factory(name), PARAMS_MARK, None)
 
 
 def _source_marks_factory(tree, function_name):

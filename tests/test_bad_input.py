@@ -222,7 +222,7 @@ BAD_ARGUMENTS = {
     "sweep with an unknown stride param": (["sweep", "--levels", "160", "--config", "{config:stride_kq}", "--quiet"],
                                            "controller.params.kq"),
     "tune with an unknown balance param": (["tune", "--config", "{config:balance_zz}", "--quiet"],
-                                           "unknown field 'zz'"),
+                                           "config_balance_zz.yaml:1: unknown field 'controller.params.zz'"),
     "evaluate where every trial crashes": (["evaluate", "--suite", "{suite:two_short}", "--controller",
                                             "faulty_ctl:raises_in_calc", "--workers", "2", "--quiet"],
                                            "every one of the 2 runs crashed"),

@@ -127,3 +127,17 @@ def test_dask_cluster_gives_the_pool_result(tiny, tmp_path):
         args = ["sweep", "--levels", ",".join(map(str, LEVELS)), "--duration", "12", "--quiet"]
         assert main([*args, "--scheduler", cluster.scheduler_address, "--out", str(tmp_path)]) == 0
     assert (tmp_path / "sweep.csv").read_text() == (tiny / "a" / "sweep.csv").read_text()
+
+
+def test_a_typed_controllers_params_are_fields_with_defaults():
+    """`controller.params.ki` is a field of a stride scenario that never names ki: the
+    stride controller declares its params, so loading completes them."""
+    from biped_drake.config import load_scenario_text
+    from biped_drake.controllers.stride import StrideParams
+
+    s = load_scenario_text("controller: {factory: stride}\n")
+    assert s.controller.params["ki"] == StrideParams().ki
+    sweep.check_levels(s, "controller.params.ki", [100.0, 200.0])
+    assert with_field(s, "controller.params.ki", 120).controller.params["ki"] == 120.0
+    with pytest.raises(ConfigError, match="scenario text:3: controller.params.ki: expected a number"):
+        load_scenario_text("controller:\n  factory: stride\n  params: {ki: fast}\n")

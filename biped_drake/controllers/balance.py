@@ -584,7 +584,7 @@ def design_actuation(walker, params: BalanceParams):
     return dc.replace(walker.scenario.actuation, dofs={dof: d.pattern for dof, d in designed.items()})
 
 
-@control.controller_factory
+@control.controller_factory(params=BalanceParams)
 def make(walker, **params):
     """The factory (`controller: {factory: balance, params: {...}}`): a BalanceController
     for `walker`, its params checked (load_params)."""

@@ -80,6 +80,7 @@ The estimator's first strike has no stride before it and leaves the level as it 
 import dataclasses
 import math
 import numbers
+from typing import List
 
 import numpy as np
 from pydrake.systems.framework import EventStatus, LeafSystem
@@ -105,14 +106,15 @@ PUSH_BLOCK = 2
 PUSH_OUTPUTS = ("right_hip_flexion_extensor", "left_hip_flexion_extensor")  # activation_view names
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass
 class StrideParams:
     """The controller's parameters: `controller.params` in a scenario."""
 
-    targets: tuple = DEFAULT_TARGETS  # ((time s, stride m), ...): each target holds from its time on
+    # [[time s, stride m], ...]: each target holds from its time on
+    targets: List[List[float]] = dataclasses.field(default_factory=lambda: [list(t) for t in DEFAULT_TARGETS])
     kp: float = 0.0  # N·m per m of the error the law takes, ê (0: see the module docstring)
     ki: float = 150.0  # N·m per m of summed error (per cycle): slope·ki = 0.59
-    level_range: tuple = WALKABLE_LEVELS  # N·m, (lo, hi): the level is clipped to it
+    level_range: List[float] = dataclasses.field(default_factory=lambda: list(WALKABLE_LEVELS))  # N·m, [lo, hi]
     open_loop_level: float = OPEN_LOOP_LEVEL  # N·m: level_0 of the feed-forward line
     open_loop_stride: float = OPEN_LOOP_STRIDE  # m: stride_0, the stride at level_0
     stride_per_level: float = STRIDE_PER_LEVEL  # m/(N·m): slope
@@ -405,8 +407,9 @@ class StrideController(LeafSystem):
     (same period, same offsets), so the output switches on the steps the schedule does.
     """
 
-    def __init__(self, walker, params: StrideParams = StrideParams()):
+    def __init__(self, walker, params: StrideParams = None):
         super().__init__()
+        params = params or StrideParams()
         scenario, joints, table = walker.scenario, walker.joints, walker.table
         n = 2 * walker.n
         pattern = scenario.actuation.dofs.get(PUSH_DOF)
@@ -500,7 +503,7 @@ class StrideController(LeafSystem):
         ))
 
 
-@control.controller_factory
+@control.controller_factory(params=StrideParams)
 def make(walker, **params):
     """The shipped factory (`--controller stride`): params as `StrideParams`' fields."""
     return StrideController(walker, stride_params(**params))
