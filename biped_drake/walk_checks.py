@@ -46,6 +46,34 @@ def model_position_names():
     return plant.GetPositionNames(add_model_instance_prefix=False)
 
 
+# ---------------------------------------------------------------- walking with little help
+
+# The bars of a 100 s walk that leans little on the HAT controller and walks like a person
+# (docs/shipped_controllers.md, "The balance controller"): (label, its value in a walk's
+# gait summary, lowest, highest; None: no bound on that side).
+WALKING_BARS = (
+    ("HAT sagittal moment RMS <= 20 N·m", lambda s: s["hat_effort_rms"]["moment_y"]["mean"], None, 20.0),
+    ("HAT frontal moment RMS <= 10 N·m", lambda s: s["hat_effort_rms"]["moment_x"]["mean"], None, 10.0),
+    ("HAT forward force RMS <= 2 % BW", lambda s: s["hat_force_rms_percent_body_weight"]["x"], None, 2.0),
+    ("HAT lateral force RMS <= 2 % BW", lambda s: s["hat_force_rms_percent_body_weight"]["y"], None, 2.0),
+    ("|mean HAT Fx| <= 5 N", lambda s: s["hat_force_x_mean_N"], -5.0, 5.0),
+    ("pelvic tilt mean 8-12 deg", lambda s: s["pelvic_tilt_mean_deg"]["mean"], 8.0, 12.0),
+    ("pelvic tilt excursion <= 7 deg", lambda s: s["pelvic_tilt_excursion_deg"]["mean"], None, 7.0),
+    ("RMS to normal hip <= 6 deg", lambda s: s["rms_to_normal_deg"]["hip"], None, 6.0),
+    ("RMS to normal knee <= 8 deg", lambda s: s["rms_to_normal_deg"]["knee"], None, 8.0),
+    ("RMS to normal ankle <= 5 deg", lambda s: s["rms_to_normal_deg"]["ankle"], None, 5.0),
+)
+
+
+def bar_fraction(value, low, high):
+    """How far `value` goes toward a bar's edge, 1 at the edge (<= 1 meets the bar):
+    value / high for a bar with no lower bound, |value - middle| / half its width for a
+    band [low, high]."""
+    if low is None:
+        return value / high
+    return abs(value - 0.5 * (low + high)) / (0.5 * (high - low))
+
+
 def load_log(path):
     """The arrays of the log.npz at `path`, read without unpickling anything."""
     try:

@@ -1,4 +1,4 @@
-"""The balance controller against the open-loop pattern: both walks, the issue's bars,
+"""The balance controller against the open-loop pattern: both walks, the walking bars,
 and Figure 5 of both on the same axes.
 
     python scripts/balance_report.py [--duration 100] [--out out/balance]
@@ -19,7 +19,7 @@ import sys
 
 from biped_drake import figures, load_scenario, outputs, run
 from biped_drake.config import ConfigError, validate
-from biped_drake.controllers.balance import WALKING_BARS, bar_fraction
+from biped_drake.walk_checks import WALKING_BARS, bar_fraction
 
 
 def measure(value, summary):

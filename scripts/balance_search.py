@@ -4,7 +4,7 @@
                                      [--robust-weight 2] [--workers 2] [--out out/balance_search.jsonl]
 
 Each candidate is scored on trials of the shipped evaluation suite (`TRIALS`, 15 s each)
-with the walking bars of issue 11 as constraints, measured on a 30 s nominal walk:
+with the walking bars (`walk_checks.WALKING_BARS`) as constraints, measured on a 30 s nominal walk:
 
     score = Σ over survived trials of its weight (payloads and slopes `--robust-weight`,
             pushes 1) − 5 · Σ over bars of how far the nominal walk misses it (in units of
@@ -18,7 +18,7 @@ score, survived and crashed trials, the bars as fractions of their limits), so a
 can be read or plotted, and continued from a line's params (`--start`, with another
 seed). Runs are deterministic, so a seed and a start give the same search.
 
-The shipped defaults in `controllers/balance.yaml` came from two runs of this search's
+The shipped defaults in `controllers/balance/balance.yaml` came from two runs of this search's
 first version (the same trials, steps and score, before the lateral placement measured
 the hip's height above a slope): seed 1 from the earlier defaults with every trial
 weighted 1 (26 candidates), then seed 2 from its best with a robust weight of 2 (82
@@ -36,7 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
-from biped_drake import batch, evaluate, load_scenario, run
+from biped_drake import batch, evaluate, load_scenario, run, walk_checks
 from biped_drake.config import ConfigError, dump_scenario, load_scenario_text
 from biped_drake.controllers import balance
 
@@ -53,9 +53,9 @@ CONSTRAINT_WEIGHT = 5.0
 
 
 def bar_fractions(summary):
-    """Issue 11's walking bars (`balance.WALKING_BARS`) as fractions of their edges (<= 1
-    meets the bar, `balance.bar_fraction`), from a walk's gait summary."""
-    return [balance.bar_fraction(value(summary), low, high) for _, value, low, high in balance.WALKING_BARS]
+    """The walking bars (`walk_checks.WALKING_BARS`) as fractions of their edges (<= 1
+    meets the bar, `walk_checks.bar_fraction`), from a walk's gait summary."""
+    return [walk_checks.bar_fraction(value(summary), low, high) for _, value, low, high in walk_checks.WALKING_BARS]
 
 
 def trial_job(job):

@@ -63,7 +63,7 @@ def tracking_report(result, params, cycles):
 
 
 def bars(report):
-    """[(name, ok, detail)] for the issue's acceptance bars."""
+    """[(name, ok, detail)] for the stride tracking's acceptance bars."""
     out = [("no fall", not report["fell"], f"fell at {report['fall_time_s']}" if report["fell"] else "walked")]
     for s in report["segments"]:
         name = f"{s['target_m']:.2f} m from {s['start_s']:g} s"

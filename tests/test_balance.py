@@ -1,4 +1,4 @@
-"""The balance controller (controllers/balance.py): its pure functions against hand
+"""The balance controller (controllers/balance/): its pure functions against hand
 values, the LeafSystem by its ports, bad params as one-line errors, and a short walk
 that holds the torso with less HAT effort than the open-loop pattern."""
 
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from pydrake.math import RollPitchYaw
 
-from biped_drake import control, run
+from biped_drake import control, run, walk_checks
 from biped_drake.config import ConfigError
 from biped_drake.controllers import balance
 from biped_drake.diagram import actuated_joints, initial_state
@@ -60,14 +60,14 @@ def test_trunk_moment_is_a_pd_per_axis_minus_the_integral():
 
 
 def test_bar_fraction_is_one_at_a_bars_edge():
-    assert balance.bar_fraction(15.0, None, 20.0) == pytest.approx(0.75)
-    assert balance.bar_fraction(20.0, None, 20.0) == pytest.approx(1.0)
+    assert walk_checks.bar_fraction(15.0, None, 20.0) == pytest.approx(0.75)
+    assert walk_checks.bar_fraction(20.0, None, 20.0) == pytest.approx(1.0)
     # Bands: |mean HAT Fx| <= 5 N as [-5, 5], the pelvic tilt's 8-12°.
-    assert balance.bar_fraction(-4.4, -5.0, 5.0) == pytest.approx(0.88)
-    assert balance.bar_fraction(-5.5, -5.0, 5.0) == pytest.approx(1.1)
-    assert balance.bar_fraction(12.0, 8.0, 12.0) == pytest.approx(1.0)
-    assert balance.bar_fraction(7.0, 8.0, 12.0) == pytest.approx(1.5)
-    labels = [label for label, *_ in balance.WALKING_BARS]
+    assert walk_checks.bar_fraction(-4.4, -5.0, 5.0) == pytest.approx(0.88)
+    assert walk_checks.bar_fraction(-5.5, -5.0, 5.0) == pytest.approx(1.1)
+    assert walk_checks.bar_fraction(12.0, 8.0, 12.0) == pytest.approx(1.0)
+    assert walk_checks.bar_fraction(7.0, 8.0, 12.0) == pytest.approx(1.5)
+    labels = [label for label, *_ in walk_checks.WALKING_BARS]
     assert len(labels) == 10 and "pelvic tilt mean 8-12 deg" in labels
 
 

@@ -129,7 +129,7 @@ def test_a_bad_trial_fails_before_any_run(tmp_path, capsys):
     assert "trial 'steep'" in capsys.readouterr().err and not (tmp_path / "o").exists()
 
 
-def test_shipped_suite_covers_the_issue():
+def test_shipped_suite_covers_every_kind_of_trial():
     suite = evaluate.load_suite()
     pushes = [evaluate.push_impulses(t) for t in suite.trials if evaluate.push_impulses(t)]
     for direction in ("forward", "backward", "left"):
