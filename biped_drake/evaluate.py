@@ -18,15 +18,14 @@ import re
 from pathlib import Path
 from typing import List, Union
 
-import numpy as np
 
+from biped_drake import scorecard_metrics
 from biped_drake.batch import run_jobs
 from biped_drake.outputs import MANIFEST
 from biped_drake.config import (ConfigError, Ground, Payload, Push, dump_scenario, load_scenario_text, overlay_yaml,
                                 read_text, validate)
 
 DEFAULT_SUITE = Path(__file__).with_name("suite.yaml")
-GRAVITY = 9.81  # m/s²
 
 
 @dc.dataclass
@@ -81,65 +80,9 @@ def trial_scenario(scenario, trial: Trial, duration):
     return out
 
 
-def positive_work(log):
-    """Positive mechanical work of the actuators (J): ∫ Σ max(τ·ω, 0) dt over the log."""
-    power = np.maximum(log["actuator_moment"] * log["v"], 0.0).sum(axis=1)
-    return float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(log["t"])))
-
-
-RECOVERY_BAND = 0.03  # a stride within ±3 % of the walk's own before the push has recovered
-RECOVERY_REFERENCE_CYCLES = 2  # the walk's own stride: the mean of the last cycles before the push
-
-
-def recovery_cycles(log, gait, band=RECOVERY_BAND):
-    """Complete cycles after a push's start until a stride within ±band of the mean stride
-    of the last RECOVERY_REFERENCE_CYCLES cycles that ended before it (the last ones: a
-    controller may still be settling earlier). None: no push, no stride before it, or
-    none back."""
-    if "push_force" not in log or not np.any(log["push_force"]):
-        return None
-    t = log["t"]
-    start = t[np.argmax(np.any(log["push_force"] != 0, axis=1))]
-    ends = np.array([t[b] for _, b in gait["cycles"]])
-    strides = np.asarray(gait["stride_length_m"])
-    before, after = strides[ends < start], strides[ends >= start]
-    if not len(before):
-        return None
-    back = np.flatnonzero(np.abs(after / before[-RECOVERY_REFERENCE_CYCLES:].mean() - 1.0) <= band)
-    return int(back[0]) + 1 if len(back) else None
-
-
-def trial_row(name, metrics, log, mass_kg):
-    """One scorecard row from a run's metrics and log."""
-    g = metrics["gait"]
-    s = g["summary"]
-    distance = s["forward_progress_m"]
-    # A lean log (log.outputs without actuator_moment) has no work to report.
-    work = positive_work(log) if "actuator_moment" in log else None
-    moving = work is not None and distance > 0.1
-    right, left = s["right_step_length_m"]["mean"], s["left_step_length_m"]["mean"]
-    effort = s["hat_effort_rms"]
-    return {
-        "trial": name,
-        "survived": not metrics["fell"],
-        "time_to_fall_s": metrics["fall_time_s"],
-        "distance_m": distance,
-        "speed_m_per_s": s["speed_m_per_s"],
-        "stride_mean_m": s["stride_length_m"]["mean"],
-        "stride_cv": s["stride_cv"],
-        "step_asymmetry_m": right - left if right is not None and left is not None else None,
-        "push_recovery_cycles": recovery_cycles(log, g),
-        # None without a push; False if a push never acted in full (it waited for a gait
-        # event the walk never reached, or the trial ended first): no push survived.
-        "push_applied": all(p["applied"] for p in metrics["pushes"]) if metrics["pushes"] else None,
-        **{f"hat_{axis}_rms": effort[axis]["mean"] for axis in ("moment_x", "moment_y", "moment_z", "force_x",
-                                                                 "force_y")},
-        "hat_force_x_percent_bw": s["hat_force_rms_percent_body_weight"]["x"],
-        "hat_force_y_percent_bw": s["hat_force_rms_percent_body_weight"]["y"],
-        "positive_work_J_per_m": work / distance if moving else None,
-        "cost_of_transport": work / (mass_kg * GRAVITY * distance) if moving else None,
-        **{f"rms_to_normal_{k}_deg": v for k, v in s.get("rms_to_normal_deg", {}).items()},
-    }
+def trial_row(name, metrics, log):
+    """One scorecard row (`scorecard_metrics.METRICS`) from a run's metrics and log."""
+    return {"trial": name, **scorecard_metrics.row(scorecard_metrics.TrialRun(metrics, log))}
 
 
 def run_trial(job):
@@ -148,7 +91,7 @@ def run_trial(job):
 
     name, scenario_yaml, replay = job
     result = run.simulate(load_scenario_text(scenario_yaml), replay=replay)
-    row = trial_row(name, result.metrics, result.log, result.metrics["total_mass_kg"])
+    row = trial_row(name, result.metrics, result.log)
     return {"row": row, "replay_html": result.replay_html}
 
 
@@ -223,11 +166,7 @@ def headline_text(card, separator=", "):
     return separator.join(parts) or "no push applied"
 
 
-CSV_FIELDS = ("trial", "ok", "survived", "time_to_fall_s", "distance_m", "speed_m_per_s", "stride_mean_m", "stride_cv",
-              "step_asymmetry_m", "push_applied", "push_recovery_cycles", "hat_moment_x_rms", "hat_moment_y_rms",
-              "hat_moment_z_rms", "hat_force_x_rms", "hat_force_y_rms", "hat_force_x_percent_bw",
-              "hat_force_y_percent_bw", "positive_work_J_per_m", "cost_of_transport", "rms_to_normal_hip_deg",
-              "rms_to_normal_knee_deg", "rms_to_normal_ankle_deg", "error")
+CSV_FIELDS = ("trial", "ok", *scorecard_metrics.NAMES, "error")
 
 
 def scorecard(suite: Suite, results, controller):
@@ -250,26 +189,35 @@ def scorecard_csv(card):
 
 
 def index_html(card, suite: Suite, replays):
-    """A self-contained page: the headline, the push-recovery figure, the table, replays."""
+    """A self-contained page: the headline, the push-recovery figure, the table (the
+    metrics marked `on_page`, with their units, three significant digits), replays."""
     import html
 
     head = "".join(f"<li>{html.escape(line)}</li>" for line in headline_text(card, "\n").splitlines())
-    cols = ("trial", "survived", "push_applied", "time_to_fall_s", "distance_m", "stride_mean_m", "stride_cv",
-            "hat_moment_y_rms", "hat_force_y_percent_bw", "cost_of_transport")
+    metrics = [m for m in scorecard_metrics.METRICS if m.on_page]
+    headers = ["trial"] + [f"{m.label} ({m.unit})" if m.unit else m.label for m in metrics]
 
-    def cell(row, key):
-        v = row.get(key)
-        text = f"{v:.4g}" if isinstance(v, float) else ("" if v is None else str(v))
-        if key == "trial" and replays:
-            return f'<td><a href="{html.escape(row["trial"])}/replay.html">{html.escape(text)}</a></td>'
-        return f"<td>{html.escape(text if row['ok'] or key == 'trial' else row.get('error', ''))}</td>"
+    def cells(row):
+        name = html.escape(row["trial"])
+        first = f'<td><a href="{name}/replay.html">{name}</a></td>' if replays and row.get("ok") else f"<td>{name}</td>"
+        if not row["ok"]:
+            return first + f"<td colspan='{len(metrics)}'>crashed: {html.escape(row.get('error', ''))}</td>"
+        out = []
+        for m in metrics:
+            text = scorecard_metrics.format_value(row.get(m.name))
+            if m.name == "survived":
+                text = "survived" if row[m.name] else "fell"
+            out.append(f"<td class='{text if m.name == 'survived' else ''}'>{html.escape(text)}</td>")
+        return first + "".join(out)
 
-    table = "".join("<tr>" + "".join(cell(row, k) for k in cols) + "</tr>" for row in card["trials"])
-    return (f"<!doctype html><html><head><meta charset='utf-8'><title>biped-drake scorecard</title></head><body>"
+    table = "".join(f"<tr>{cells(row)}</tr>" for row in card["trials"])
+    style = "td.survived{background:#d7f2d7}td.fell{background:#f6d3d3}td,th{padding:2px 6px}"
+    return (f"<!doctype html><html><head><meta charset='utf-8'><title>biped-drake scorecard</title>"
+            f"<style>{style}</style></head><body>"
             f"<h1>Scorecard: {html.escape(card['controller'])}</h1><p>{len(suite.trials)} trials of "
             f"{suite.duration:g} s; {card['survived']} survived.</p><h2>Largest push impulse survived</h2><ul>{head}"
             f"</ul><img src='push_recovery.png' alt='survival against impulse'><h2>Trials</h2><table border='1'>"
-            f"<tr>{''.join(f'<th>{c}</th>' for c in cols)}</tr>{table}</table></body></html>")
+            f"<tr>{''.join(f'<th>{html.escape(h)}</th>' for h in headers)}</tr>{table}</table></body></html>")
 
 
 def write_scorecard(card, suite, results, folder: Path):

@@ -137,8 +137,8 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         html = meshcat.StaticHtml()
 
     simulated = float(root.get_time())
-    mass = w.plant.CalcTotalMass(w.plant.CreateDefaultContext())  # with any payload
-    weight = mass * 9.81
+    mass, gravity = w.walker.mass, w.walker.gravity  # with any payload; the plant's gravity
+    weight = mass * gravity
     gait = gait_metrics.analyze(log, weight, skip_cycles=skip_cycles)
     angles = gait_metrics.cycle_angles(log, gait["cycles"])
     gait["summary"]["rms_to_normal_deg"] = gait_metrics.rms_to_normal(angles)
@@ -152,6 +152,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         "fall_reason": fall.get("reason"),
         "samples": int(len(log["t"])),
         "total_mass_kg": mass,
+        "gravity_m_per_s2": gravity,
         "pushes": push_record(w, scenario, root, bool(fall)),
         "actuators_capped": capped_fractions(log, w.walker.ActivationView.get_fields()),
         "gait": gait,

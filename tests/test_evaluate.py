@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from biped_drake import evaluate
+from biped_drake import evaluate, scorecard_metrics
 from biped_drake.cli import main
 from biped_drake.config import ConfigError, Push
 
@@ -35,6 +35,10 @@ def test_scorecard_outputs(two_trials):
     assert csv_text.splitlines()[0].split(",") == list(evaluate.CSV_FIELDS) and len(csv_text.splitlines()) == 3
     page = (two_trials / "pool" / "index.html").read_text()
     assert "push_recovery.png" in page and "<li>left 25 N·s (all tried)</li>" in page
+    # Headers with units, survival at a glance, three significant digits.
+    assert "<th>distance (m)</th>" in page and "<th>HAT moment y RMS (N·m)</th>" in page
+    assert page.count("<td class='survived'>survived</td>") == 2
+    assert f"<td class=''>{nominal['distance_m']:.3g}</td>" in page
     assert (two_trials / "pool" / "push_recovery.png").read_bytes()[:4] == b"\x89PNG"
 
 
@@ -86,10 +90,10 @@ def test_recovery_cycles_by_hand():
     ends = [2, 4, 6, 8, 10, 12, 14]  # cycle ends at 1, 2, 3 (before) and 4, 5, 6, 7 s (from the push on)
     # The first cycle (1.3 m) is still settling: the reference is the last two, 1.0 m.
     gait = {"cycles": [[e - 2, e] for e in ends], "stride_length_m": [1.3, 1.02, 0.98, 0.8, 0.9, 1.01, 1.0]}
-    assert evaluate.recovery_cycles({"t": t, "push_force": push}, gait) == 3  # 1.01 is within 3 % of 1.0
-    assert evaluate.recovery_cycles({"t": t, "push_force": np.zeros((len(t), 3))}, gait) is None
+    assert scorecard_metrics.recovery_cycles({"t": t, "push_force": push}, gait) == 3  # 1.01 is within 3 % of 1.0
+    assert scorecard_metrics.recovery_cycles({"t": t, "push_force": np.zeros((len(t), 3))}, gait) is None
     never = dict(gait, stride_length_m=[1.0, 1.0, 1.0, 0.5, 0.5, 0.5, 0.5])
-    assert evaluate.recovery_cycles({"t": t, "push_force": push}, never) is None
+    assert scorecard_metrics.recovery_cycles({"t": t, "push_force": push}, never) is None
 
 
 def test_positive_work_by_hand():
@@ -98,7 +102,7 @@ def test_positive_work_by_hand():
     log = {"t": np.array([0.0, 1.0, 2.0]), "actuator_moment": np.array([[2.0, 1.0], [2.0, -1.0], [0.0, 0.0]]),
            "v": np.array([[1.0, 3.0], [1.0, 3.0], [5.0, 5.0]])}
     # Power 2 + 3 = 5 W, then 2 W (the negative -3 W is not work done), then 0: trapezoids 3.5 + 1.
-    assert evaluate.positive_work(log) == pytest.approx(4.5)
+    assert scorecard_metrics.positive_work(log) == pytest.approx(4.5)
 
 
 @pytest.mark.parametrize("text, needle", [
@@ -136,3 +140,12 @@ def test_shipped_suite_covers_every_kind_of_trial():
         assert len({i for d, i in pushes if d == direction}) >= 4
     names = [t.name for t in suite.trials]
     assert {"nominal", "payload_10kg", "payload_20kg", "slope_up_2deg", "slope_down_4deg", "friction_0.4"} <= set(names)
+
+
+def test_every_metric_is_a_column_with_a_unit_and_a_label():
+    names = [m.name for m in scorecard_metrics.METRICS]
+    assert len(set(names)) == len(names) and evaluate.CSV_FIELDS == ("trial", "ok", *names, "error")
+    assert all(m.label for m in scorecard_metrics.METRICS)
+    assert scorecard_metrics.format_value(1234.5678) == "1.23e+03"
+    assert scorecard_metrics.format_value(0.71234) == "0.712"
+    assert scorecard_metrics.format_value(True) == "yes" and scorecard_metrics.format_value(None) == ""
