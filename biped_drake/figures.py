@@ -129,7 +129,7 @@ def stride_tracking_figure(cycles, targets, path, *, duration, feedforward=None,
     """The stride controller's run: each cycle's stride (a dot at its middle) against the
     target schedule with its ±tolerance band, and the push level each cycle played (a
     step over the cycle), beside the feed-forward level `feedforward(target)` if given.
-    `cycles` as `controllers.stride.logged_cycles` returns them; pushes: start times (s)."""
+    `cycles` as `controllers.stride_analysis.logged_cycles` returns them; pushes: start times (s)."""
     fig, (top, bottom) = _subplots(2, 1, figsize=(8, 6), sharex=True)
     times = [t for t, _ in targets] + [duration]
     for (t0, r), t1 in zip(targets, times[1:]):

@@ -33,7 +33,7 @@ import sys
 import numpy as np
 import yaml
 
-from biped_drake import batch, evaluate, figures, load_scenario, run
+from biped_drake import batch, evaluate, figures, load_scenario, run, stride_analysis
 from biped_drake.config import ConfigError, Push, dump_scenario, load_scenario_text, validate
 from biped_drake.controllers import stride
 from biped_drake.outputs import OutputError, OutputFolder, write_walk
@@ -44,14 +44,14 @@ MAX_MAE = 0.02
 
 
 def tracking_report(result, params, cycles):
-    """tracking.json's content from a finished run and its cycles (`stride.logged_cycles`)."""
-    segments = stride.segment_tracking(cycles, params.targets, tolerance=TOLERANCE)
-    starts = stride.push_starts(result.log)
+    """tracking.json's content from a finished run and its cycles (`stride_analysis.logged_cycles`)."""
+    segments = stride_analysis.segment_tracking(cycles, params.targets, tolerance=TOLERANCE)
+    starts = stride_analysis.push_starts(result.log)
     changes = [t for t, _ in params.targets[1:]]
     pushes = []
     for start in starts:
         until = min([t for t in starts + changes if t > start], default=np.inf)
-        pushes.append(stride.push_recovery(cycles, start, until=until, tolerance=TOLERANCE))
+        pushes.append(stride_analysis.target_recovery(cycles, start, until=until, tolerance=TOLERANCE))
     return {
         "fell": result.metrics["fell"],
         "fall_time_s": result.metrics["fall_time_s"],
@@ -87,13 +87,14 @@ def push_trial(job):
     scenario = load_scenario_text(scenario_yaml)
     result = run.simulate(scenario)
     typed = stride.stride_params(**scenario.controller.params)
-    cycles = stride.logged_cycles(result.log, scenario, typed)
+    cycles = stride_analysis.logged_cycles(result.log, scenario, typed)
     out = {"trial": name, "fell": result.metrics["fell"], "fall_time_s": result.metrics["fall_time_s"]}
-    starts = stride.push_starts(result.log)  # none if the walk ended before the push's gait event
+    starts = stride_analysis.push_starts(result.log)  # none if the walk ended before the push's gait event
     if not starts:
         return {**out, "pushed": False}
     until = min([t for t, _ in typed.targets if t > starts[0]], default=np.inf)  # a new target is no push's
-    return {**out, "pushed": True, **stride.push_recovery(cycles, starts[0], until=until, tolerance=TOLERANCE)}
+    recovery = stride_analysis.target_recovery(cycles, starts[0], until=until, tolerance=TOLERANCE)
+    return {**out, "pushed": True, **recovery}
 
 
 def suite_recovery(scenario, suite_path, workers, out):
@@ -182,7 +183,7 @@ def main():
 
     with OutputFolder(args.out or "out/stride_tracking") as folder:
         result = run.simulate(scenario, replay=args.replay)
-        cycles = stride.logged_cycles(result.log, scenario, typed)
+        cycles = stride_analysis.logged_cycles(result.log, scenario, typed)
         report = tracking_report(result, typed, cycles)
 
         def write(staging):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
-from biped_drake import control, run
+from biped_drake import control, run, stride_analysis
 from biped_drake.activation import BlockTable, block_table
 from biped_drake.config import ConfigError, load_scenario_text
 from biped_drake.controllers import stride
@@ -376,7 +376,7 @@ def _cycles(strides, target=1.2, start=0.0):
 def test_segment_tracking_by_hand():
     cycles = _cycles([1.10, 1.15, 1.19, 1.21, 1.20, 1.45, 1.40, 1.45])  # targets change at 5·1.85 s
     cycles["target_m"][5:] = 1.45
-    out = stride.segment_tracking(cycles, ((0.0, 1.2), (5 * PERIOD, 1.45)), tolerance=0.03)
+    out = stride_analysis.segment_tracking(cycles, ((0.0, 1.2), (5 * PERIOD, 1.45)), tolerance=0.03)
     # 1.10 and 1.15 are more than 3 % off 1.20; 1.19 is the 3rd cycle; then 1.21 and 1.20.
     assert out[0]["settle_cycles"] == 3 and out[0]["cycles"] == 5
     assert out[0]["mae"] == pytest.approx((0.01 / 1.2 + 0.0) / 2) and out[0]["max_error"] == pytest.approx(0.01 / 1.2)
@@ -386,10 +386,10 @@ def test_segment_tracking_by_hand():
 def test_push_recovery_by_hand():
     cycles = _cycles([1.20, 1.20, 1.30, 1.15, 1.18, 1.21, 1.20])
     # The push in the 3rd cycle (1.30, 8 % long), then 1.15 (4 % short), then within 3 %.
-    out = stride.push_recovery(cycles, 2.2 * PERIOD, tolerance=0.03)
+    out = stride_analysis.target_recovery(cycles, 2.2 * PERIOD, tolerance=0.03)
     assert out["push_cycle_error"] == pytest.approx(0.1 / 1.2)
     assert out["recovered_cycles"] == 2
-    assert stride.push_recovery(_cycles([1.2, 1.3, 1.0]), 1.2 * PERIOD)["recovered_cycles"] is None
+    assert stride_analysis.target_recovery(_cycles([1.2, 1.3, 1.0]), 1.2 * PERIOD)["recovered_cycles"] is None
 
 
 # The closed loop.
@@ -404,7 +404,7 @@ def test_the_loop_brings_the_stride_to_a_target_its_model_misses(scenario):
                             controller=dataclasses.replace(scenario.controller, factory="stride", params=params))
     result = run.simulate(s)
     assert not result.metrics["fell"]
-    cycles = stride.logged_cycles(result.log, s, stride.stride_params(**params))
+    cycles = stride_analysis.logged_cycles(result.log, s, stride.stride_params(**params))
     last = cycles["stride_m"][-3:]
     assert len(cycles["stride_m"]) >= 8
     assert np.all(np.abs(last - 1.45) < abs(stride.OPEN_LOOP_STRIDE - 1.45))
