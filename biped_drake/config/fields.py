@@ -1,0 +1,95 @@
+"""One way to name a field, for `sweep --parameter`, `--set` and `tune`: attribute or
+mapping names joined by dots, list items by index (`actuation.dofs.knee.flexor[0].level`)."""
+
+import copy
+import dataclasses as dc
+import re
+
+import yaml
+
+from biped_drake.config.params import complete_params
+from biped_drake.config.schema import Scenario
+from biped_drake.config.validation import validate
+from biped_drake.config.yaml_schema import ConfigError
+
+_PART = re.compile(r"^([A-Za-z_]\w*)(?:\[(\d+)\])?$")
+
+
+def _get(container, key):
+    return container[key] if isinstance(container, (dict, list)) else getattr(container, key)
+
+
+def field_location(obj, path):
+    """(container, key) of the field at dotted `path` in `obj` (a Scenario, a DesignConfig,
+    ...), or ConfigError naming the part that is not there."""
+    parts = path.split(".")
+    for depth, part in enumerate(parts):
+        match = _PART.match(part)
+        if not match:
+            raise ConfigError(f"parameter {path!r}: cannot parse {part!r}")
+        name, index = match.group(1), match.group(2)
+        where = ".".join(parts[: depth + 1])
+        if isinstance(obj, dict):
+            if name not in obj:
+                raise ConfigError(f"parameter {path!r}: no field {where!r}")
+        elif name.startswith("_") or not hasattr(obj, name) or callable(getattr(obj, name)):
+            raise ConfigError(f"parameter {path!r}: no field {where!r}")
+        container, key = obj, name
+        if index is not None:
+            seq = _get(container, key)
+            if not isinstance(seq, list) or int(index) >= len(seq):
+                raise ConfigError(f"parameter {path!r}: {where!r} has no such item")
+            container, key = seq, int(index)
+        if depth == len(parts) - 1:
+            return container, key
+        obj = _get(container, key)
+
+
+def get_field(obj, path):
+    """The value at dotted `path` in `obj`."""
+    return _get(*field_location(obj, path))
+
+
+def set_field(obj, path, value):
+    """Sets the field at dotted `path` in `obj` to `value`, in place."""
+    container, key = field_location(obj, path)
+    if isinstance(container, (dict, list)):
+        container[key] = value
+    else:
+        setattr(container, key, value)
+
+
+def with_field(scenario: Scenario, path: str, value) -> Scenario:
+    """A validated copy of `scenario` with the field at `path` set to `value`, which must be
+    of the field's kind: a number for a number (an integer for an integer), true or false,
+    a string, a list."""
+    scenario = complete_params(scenario)  # a typed controller's every param has a field
+    current = get_field(scenario, path)
+    number = (int, float)
+    if isinstance(current, bool) or isinstance(value, bool):
+        ok = isinstance(current, bool) and isinstance(value, bool)
+    elif isinstance(current, number):
+        ok = isinstance(value, number) and (not isinstance(current, int) or value == int(value))
+        value = type(current)(value) if ok else value
+    else:
+        ok = isinstance(value, type(current)) and not isinstance(current, (dict,)) and not dc.is_dataclass(current)
+    if not ok:
+        kind = "an integer" if isinstance(current, int) and not isinstance(current, bool) else (
+            "a number" if isinstance(current, float) else type(current).__name__)
+        raise ConfigError(f"parameter {path!r} takes {kind}, got {value!r}")
+    out = copy.deepcopy(scenario)
+    set_field(out, path, value)
+    validate(out)
+    return out
+
+
+def parse_assignment(text):
+    """(path, value) of `PATH=VALUE`, VALUE read as YAML (3, 0.5, true, [1, 2], text)."""
+    path, sep, raw = text.partition("=")
+    if not sep or not path.strip():
+        raise ConfigError(f"--set takes PATH=VALUE, got {text!r}")
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError:
+        raise ConfigError(f"--set {path.strip()}: cannot read the value {raw!r}") from None
+    return path.strip(), value
