@@ -158,6 +158,24 @@ class Walker:
         change[np.concatenate([still, still])] = 0.0
         return np.maximum(np.asarray(activation, float) + change, 0.0)
 
+    def designed_actuation(self, overrides=None, where="design"):
+        """The scenario's actuation with the equilibrium-point design of `design.yaml`
+        (`overrides`, a mapping of its fields, on top) in place of its patterns: a base
+        pattern for a controller that plays its own (`setpoint_table` reads it)."""
+        import yaml
+
+        from biped_drake import design
+        from biped_drake.config import ConfigError, overlay_yaml
+
+        cfg = design.load_design_config()
+        if overrides:
+            cfg = overlay_yaml(yaml.safe_dump(dict(overrides)), design.DesignConfig, cfg, where)
+        designed = design.design_pattern(cfg, self.scenario.passive, design.load_kinematics())
+        missing = sorted({model.generic_dof(j) for j in self.joints} - set(designed))
+        if missing:
+            raise ConfigError(f"{where}: no design for {missing[0]}")
+        return dataclasses.replace(self.scenario.actuation, dofs={dof: d.pattern for dof, d in designed.items()})
+
     def setpoint_table(self, actuation: ActuationConfig = None):
         """(θ_ref rows, K rows), (rows, n) each: what each row of a schedule asks of the
         joints, and the schedule's BlockTable; default the scenario's own schedule."""

@@ -52,4 +52,4 @@ as a pure function) and `system` (the LeafSystem that applies them).
 
 from biped_drake.controllers.balance.laws import *  # noqa: F401,F403 - the rules, as the tests and users name them
 from biped_drake.controllers.balance.params import BalanceParams, load_params  # noqa: F401
-from biped_drake.controllers.balance.system import BalanceController, design_actuation, make  # noqa: F401
+from biped_drake.controllers.balance.system import BalanceController, make  # noqa: F401

@@ -1,17 +1,14 @@
 """The balance controller as a LeafSystem: it reads the walk, applies the rules of `laws`
 and asks the actuators for the result through the Walker's equilibrium-point map."""
 
-import dataclasses as dc
 import math
 
 import numpy as np
-import yaml
 from pydrake.math import RollPitchYaw
 from pydrake.systems.framework import EventStatus, LeafSystem
 
-from biped_drake import control, design, model
+from biped_drake import control
 from biped_drake.actuators import actuator_gains
-from biped_drake.config import ConfigError, overlay_yaml
 from biped_drake.controllers.balance.laws import (SIDES, HipIndices, gravity_moment, hip_actuator_moments,
                                                   integral_update, lateral_foot_target, push_off_shift,
                                                   speed_integral_update, stance_setpoints, stance_weights,
@@ -55,7 +52,8 @@ class BalanceController(LeafSystem):
         self._hips = HipIndices.of(joints)
         self._ankles = np.array([walker.index(f"{side}_ankle") for side in SIDES])
         if params.base_pattern == "design":
-            self._theta_rows, self._k_rows, self._table = walker.setpoint_table(design_actuation(walker, params))
+            self._theta_rows, self._k_rows, self._table = walker.setpoint_table(walker.designed_actuation(
+                params.design, where="controller.params.design"))
             widths = np.diff(self._table.edges)
             for j in self._hips.flexion:
                 mean = widths @ self._theta_rows[:, j]
@@ -182,18 +180,6 @@ class BalanceController(LeafSystem):
         discrete_state.set_value(self._speed_integral, [speed_integral_update(
             speed_integral, speed - p.speed_target, dt=p.update_period, p=p)])
         return EventStatus.Succeeded()
-
-
-def design_actuation(walker, params: BalanceParams):
-    """The designed base pattern's actuation: design.yaml with `params.design` on top, for
-    the walker's passive curves and the shipped normal gait."""
-    cfg = overlay_yaml(yaml.safe_dump(params.design), design.DesignConfig, design.load_design_config(),
-                       "controller.params.design")
-    designed = design.design_pattern(cfg, walker.scenario.passive, design.load_kinematics())
-    missing = sorted({model.generic_dof(j) for j in walker.joints} - set(designed))
-    if missing:
-        raise ConfigError(f"controller.params.design: no design for {missing[0]}")
-    return dc.replace(walker.scenario.actuation, dofs={dof: d.pattern for dof, d in designed.items()})
 
 
 @control.controller_factory(params=BalanceParams)
