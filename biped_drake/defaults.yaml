@@ -160,7 +160,7 @@ log:
   # walk's process peaks at 465 MB with all five, 344 MB with those two alone.
   outputs: [activation, passive_moment, actuator_moment, hat_wrench, foot_forces]
 
-gym:  # the Gymnasium environment (biped_drake.gym, README "Gymnasium environment"); walks ignore it
+gym:  # the Gymnasium environment (biped_drake.gym, docs/gym.md); walks ignore it
   control_period: 0.02  # s, each step() holds its action this long: a whole number of plant steps
   # "setpoint": a set-point (rad) and a stiffness (N·m/rad) per actuated DOF, turned into
   # flexor and extensor moments by control.equilibrium_point_moments; "raw": the flexor
@@ -168,7 +168,7 @@ gym:  # the Gymnasium environment (biped_drake.gym, README "Gymnasium environmen
   action_mode: setpoint
   relative: true  # actions are offsets from the open-loop pattern: a zero action walks as the schedule does
   max_moment: 500.0  # N·m, each actuator's range is [0, max_moment]; estimated, above the largest block (375)
-  target_speed: 0.7  # m/s, the shipped pattern's speed (README: 0.71 m/s over 100 s)
+  target_speed: 0.7  # m/s, the shipped pattern's speed (docs/model.md: 0.71 m/s over 100 s)
   # reward = progress_weight·progress - hat_effort_weight·hat_effort - actuator_work_weight·actuator_work,
   # each term over one control period (biped_drake/gym/reward.py). Estimated: at a zero action
   # (10 s, seed 0) the three shares are 0.70, -0.09 and -0.11 per simulated second (the HAT's
@@ -189,5 +189,5 @@ controller:
   sensor_noise: {position: 0.0, velocity: 0.0, seed: 0}  # SD: rad or m, rad/s or m/s
 
 # Pushes, payloads and the ground's slope and friction: a list of !Push, !Payload,
-# !Ground items (README, "Disturbances").
+# !Ground items (docs/scenario.md, "Disturbances").
 disturbances: []

@@ -22,7 +22,7 @@ The shipped defaults in `controllers/balance/balance.yaml` came from two runs of
 first version (the same trials, steps and score, before the lateral placement measured
 the hip's height above a slope): seed 1 from the earlier defaults with every trial
 weighted 1 (26 candidates), then seed 2 from its best with a robust weight of 2 (82
-candidates; README, "The balance controller"). Those runs cannot be replayed from the
+candidates; docs/shipped_controllers.md, "The balance controller"). Those runs cannot be replayed from the
 shipped defaults, which are now their result. A trial's survival changes with a change
 of 1 % in a gain, so a score is a point's, not its neighbourhood's: check a result on
 the whole suite and on trials the search did not see.

@@ -1,6 +1,6 @@
 # Forward pushes of 20, 30 and 45 N·s (a 0.1 s push on the pelvis) at ten phases of the right
 # leg's 4th cycle (0, 10, ..., 90 %): whether a controller catches a forward push wherever in
-# the step it comes, which the shipped suite's two phases cannot say (README, "The balance
+# the step it comes, which the shipped suite's two phases cannot say (docs/shipped_controllers.md, "The balance
 # controller"):
 #   biped-drake evaluate --controller balance --suite scripts/forward_phases_suite.yaml
 duration: 15.0

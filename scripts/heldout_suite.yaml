@@ -1,6 +1,6 @@
 # A held-out suite: the shipped suite's kinds of trial at phases, loads and slopes it does not
 # try (pushes at 30 % and 70 % of the right leg's 4th cycle, backpacks of 5 and 15 kg, slopes of
-# ±1° and ±3°), to check a controller tuned on the shipped suite (README, "The balance controller"):
+# ±1° and ±3°), to check a controller tuned on the shipped suite (docs/shipped_controllers.md, "The balance controller"):
 #   biped-drake evaluate --controller balance --suite scripts/heldout_suite.yaml
 duration: 15.0
 trials:

@@ -1,6 +1,6 @@
 # Pushes beyond the shipped suite's 80 N·s: 100, 120, 160 and 200 N·s (a 0.1 s push on the
 # pelvis) forward, backward and to the left, at 10 % and 50 % of the right leg's 4th cycle
-# as in the shipped suite, for where a headline there reads "(all tried)" (README, "The
+# as in the shipped suite, for where a headline there reads "(all tried)" (docs/shipped_controllers.md, "The
 # balance controller"):
 #   biped-drake evaluate --controller balance --suite scripts/reach_suite.yaml
 duration: 15.0

@@ -11,7 +11,7 @@ target segment the cycles it took to come within ±3 % and the mean absolute err
 per push the cycles to recover, and the cycles themselves. Prints them against the bars
 (each target reached within ±3 % in <= 5 cycles and held with a mean absolute error <=
 2 %; recovery within 5 cycles of each push; no fall) and exits 1 if one is missed.
-Pushes come from the scenario (`disturbances: [!Push {...}]`, README "Disturbances"); a
+Pushes come from the scenario (`disturbances: [!Push {...}]`, docs/scenario.md, "Disturbances"); a
 scenario that names the stride controller keeps its params unless an option overrides one.
 
     python scripts/stride_tracking.py --suite [FILE] [--duration 30] [--workers 2] [--out out/stride_pushes]

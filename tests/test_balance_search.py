@@ -63,7 +63,7 @@ def test_one_step_of_the_search(tmp_path):
                           "--out", str(out)], capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
     start, candidate = [json.loads(line) for line in out.read_text().splitlines()]
-    # The shipped gains meet every walking bar and walk 2° uphill (README, "The balance controller").
+    # The shipped gains meet every walking bar and walk 2° uphill (docs/shipped_controllers.md).
     assert start["survived"] == ["slope_up_2deg"] and start["crashed"] == [] and max(start["bars"]) <= 1.0
     assert start["score"] == pytest.approx(2.0)
     assert 1 <= len(candidate["params"]) <= 3

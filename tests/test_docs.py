@@ -1,8 +1,17 @@
+import dataclasses
+import functools
+import re
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
+DOCS = ROOT / "docs"
+PAGES = [ROOT / "README.md", *sorted(DOCS.rglob("*.md"))]
+EXAMPLE_DURATION = 2.0  # s: every controller example runs this long
 
 
 def test_model_reference_matches_the_shipped_defaults(tmp_path):
@@ -22,23 +31,176 @@ def test_model_reference_names_every_constant_group():
     assert "estimated" in text and "Winter" in text and "Anderson & Pandy" in text
 
 
-def test_readme_controller_example_runs_and_acts():
-    """The "Writing a controller" example, names only, run for 2 s: it co-contracts the
-    right knee by its 40 N·m exactly while the right foot is loaded."""
-    import dataclasses
-    import re
+# ---------------------------------------------------------------- the python examples
 
-    import numpy as np
 
-    text = (ROOT / "README.md").read_text()
-    code = re.search(r"## Writing a controller.*?```python\n(.*?)```", text, re.S).group(1)
-    assert not re.search(r"\[\d+\]", code)  # no index literals
-    namespace = {"dataclasses": dataclasses, "__name__": "readme"}
-    exec(code.replace("load_scenario()", "dataclasses.replace(load_scenario(), duration=2.0)"), namespace)
-    from biped_drake import simulate
+def python_blocks(path):
+    """The ```python blocks of the Markdown file at `path`, in order."""
+    return re.findall(r"^```python\n(.*?)^```", Path(path).read_text(), re.S | re.M)
 
-    log, plain = namespace["result"].log, simulate(namespace["scenario"]).log
+
+def run_example(code):
+    """Runs a controller example on a namespace of its own, its walk shortened to
+    EXAMPLE_DURATION; returns the namespace."""
+    assert not re.search(r"\[\d+\]", code)  # names only: no index literals
+    assert code.count("load_scenario()") == 1
+    namespace = {"dataclasses": dataclasses, "__name__": "docs_example"}
+    exec(code.replace("load_scenario()", f"dataclasses.replace(load_scenario(), duration={EXAMPLE_DURATION})"),
+         namespace)
+    return namespace
+
+
+@functools.cache
+def open_loop_log(duration):
+    """The log of the shipped scenario's open-loop walk of `duration` s."""
+    from biped_drake import load_scenario, simulate
+
+    return simulate(dataclasses.replace(load_scenario(), duration=duration)).log
+
+
+def check_knee_stiffener(namespace):
+    """It co-contracts the right knee by its 40 N·m exactly while the right foot is loaded."""
+    log, plain = namespace["result"].log, open_loop_log(namespace["scenario"].duration)
     joints = list(log["actuated_joints"])
     knee = joints.index("right_knee")
     extra = log["activation"][:, knee] - plain["activation"][:, knee]
     assert set(np.round(np.unique(extra), 9)) <= {0.0, 40.0} and (extra == 40.0).any() and (extra == 0.0).any()
+
+
+def test_readme_controller_example_runs_and_acts():
+    """The "Writing a controller" example, names only, run for 2 s: it co-contracts the
+    right knee by its 40 N·m exactly while the right foot is loaded."""
+    text = (ROOT / "README.md").read_text()
+    code = re.search(r"## Writing a controller.*?```python\n(.*?)```", text, re.S).group(1)
+    check_knee_stiffener(run_example(code))
+
+
+def test_controllers_page_first_example_is_the_readme_one_and_acts():
+    first = python_blocks(DOCS / "controllers.md")[0]
+    assert first == python_blocks(ROOT / "README.md")[0]
+    check_knee_stiffener(run_example(first))
+
+
+def test_controllers_page_torso_servo_shifts_only_the_stance_hips():
+    """The torso servo, run for 2 s: its activation is the open loop's but at the two hip
+    flexions, and each of those differs exactly on the samples where the gait phase
+    estimator had that foot on the ground; it takes a share of the HAT's pitch moment."""
+    from biped_drake.gait_phase import track_gait
+
+    namespace = run_example(python_blocks(DOCS / "controllers.md")[1])
+    log, plain = namespace["result"].log, open_loop_log(namespace["scenario"].duration)
+    joints = list(log["actuated_joints"])
+    n = len(joints)
+    changed = log["activation"] != plain["activation"]
+    hips = {side: joints.index(f"{side}_hip_flexion") for side in ("right", "left")}
+    assert set(np.flatnonzero(changed.any(axis=0))) <= {i + k * n for i in hips.values() for k in (0, 1)}
+    force_z = np.stack([log["right_foot_force"][:, 2], log["left_foot_force"][:, 2]], axis=1)
+    contact = track_gait(log["t"], force_z, np.zeros_like(force_z))["contact"] > 0.5
+    for column, (side, hip) in enumerate(hips.items()):
+        shifted = changed[:, hip] | changed[:, hip + n]
+        assert shifted.any() and not shifted.all(), side
+        # The controller's output at sample k sees the estimator's update of sample k - 1.
+        np.testing.assert_array_equal(shifted[1:], contact[:-1, column], err_msg=side)
+
+    def rms(x):
+        return float(np.sqrt(np.mean(np.square(x))))
+
+    assert rms(log["hat_wrench"][:, 1]) < 0.8 * rms(plain["hat_wrench"][:, 1])
+
+
+def test_gym_page_example_runs():
+    pytest.importorskip("gymnasium")
+    (code,) = python_blocks(DOCS / "gym.md")
+    namespace = {"__name__": "docs_example"}
+    exec(code, namespace)
+    env, observation = namespace["env"], namespace["observation"]
+    try:
+        assert observation.shape == env.observation_space.shape == (41,)
+        assert np.all(np.isfinite(observation)) and np.isfinite(namespace["reward"])
+        assert {"progress", "time", "fell"} <= set(namespace["info"])
+    finally:
+        env.close()
+
+
+def test_every_python_block_in_the_docs_is_run():
+    """A ```python block is an example that a test above runs; a fragment is a plain block."""
+    run = {ROOT / "README.md": 1, DOCS / "controllers.md": 2, DOCS / "gym.md": 1}
+    for page in PAGES:
+        assert len(python_blocks(page)) == run.get(page, 0), page.relative_to(ROOT)
+
+
+# ---------------------------------------------------------------- the pages say what the code does
+
+
+def test_controllers_page_names_the_state_and_every_input(walker):
+    from biped_drake import control
+
+    text = (DOCS / "controllers.md").read_text()
+    section = re.search(r"## The state's names\n(.*?)\n## ", text, re.S).group(1)
+    listed = re.search(r"\n\n((?:    \S.*\n)+)", section).group(1).split()
+    assert tuple(listed) == walker.StateView.get_fields()
+    section = re.search(r"## The inputs the builder connects\n(.*?)\n## ", text, re.S).group(1)
+    rows = re.findall(r"^\| *(`.*?) *\|", section, re.M)
+    assert [name for row in rows for name in re.findall(r"`([^`]+)`", row)] == list(control.CONTROLLER_INPUTS)
+
+
+def test_gym_page_tables_the_observation_in_order(plant):
+    pytest.importorskip("gymnasium")
+    from biped_drake.gym.observation import observation_names
+
+    names = observation_names(plant)
+    section = re.search(r"## Observation\n(.*?)\n## ", (DOCS / "gym.md").read_text(), re.S).group(1)
+    rows = re.findall(r"^\| *\d+(?:[–-]\d+)? *\| *`([^`]+)`(?: … `([^`]+)`)?", section, re.M)
+    # The joints are grouped: their first and last entries, then every other entry by name.
+    assert rows[:2] == [(names[0], names[12]), (names[13], names[25])]
+    assert [first for first, _ in rows[2:]] == names[26:]
+
+
+def test_scenario_page_yaml_blocks_load():
+    from biped_drake.config import load_scenario_text
+
+    blocks = re.findall(r"^```yaml\n(.*?)^```", (DOCS / "scenario.md").read_text(), re.S | re.M)
+    assert len(blocks) == 3
+    for block in blocks:
+        load_scenario_text(block)
+
+
+# ---------------------------------------------------------------- the pages and their links
+
+
+def test_readme_is_a_landing_page():
+    assert len((ROOT / "README.md").read_text().splitlines()) <= 220
+
+
+def _prose(text):
+    """`text` without its fenced code blocks and inline code, which hold no links."""
+    text = re.sub(r"^```.*?^```", "", text, flags=re.S | re.M)
+    return re.sub(r"`[^`\n]*`", "", text)
+
+
+def anchors(path):
+    """The anchors of the headings of the Markdown file at `path`, as GitHub makes them."""
+    seen, out = {}, set()
+    for heading in re.findall(r"^#+ +(.*)$", re.sub(r"^```.*?^```", "", path.read_text(), flags=re.S | re.M),
+                              re.M):
+        slug = re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+        count = seen.get(slug, 0)
+        seen[slug] = count + 1
+        out.add(slug if count == 0 else f"{slug}-{count}")
+    return out
+
+
+def test_every_relative_link_points_to_an_existing_file():
+    broken = []
+    for page in PAGES:
+        for target in re.findall(r"\]\(([^)\s]+)\)", _prose(page.read_text())):
+            if re.match(r"[a-z]+:", target):  # https:, mailto:
+                continue
+            file, _, anchor = target.partition("#")
+            path = (page.parent / file).resolve() if file else page
+            where = f"{page.relative_to(ROOT)}: {target}"
+            if not path.is_file():
+                broken.append(f"{where} (no such file)")
+            elif anchor and path.suffix == ".md" and anchor not in anchors(path):
+                broken.append(f"{where} (no such heading)")
+    assert not broken, "\n".join(broken)

@@ -283,15 +283,3 @@ def test_bad_gym_settings_are_one_line(tmp_path, text, needle):
     with pytest.raises(ConfigError) as error:
         gymnasium.make(biped_drake.gym.ENV_ID, scenario=str(path))
     assert needle in str(error.value) and "\n" not in str(error.value)
-
-
-def test_readme_tables_the_observation_in_order(plant):
-    section = re.search(r"## Gymnasium environment(.*?)\n## ", (ROOT / "README.md").read_text(), re.S).group(1)
-    names = re.findall(r"^\| *\d+(?:[–-]\d+)? *\| *`([^`]+)`", section, re.M)
-    layout = biped_drake.gym.format_layout()
-    listed = re.findall(r"^ *\d+ +(\S+)", layout, re.M)
-    assert listed[:41] == observation_names(plant)
-    # The README groups the joints: their first entries, then every other entry by name.
-    assert names[:2] == [observation_names(plant)[0], observation_names(plant)[13]]
-    assert names[2:] == observation_names(plant)[26:]
-

@@ -22,7 +22,7 @@ def run_suite(tmp_path, trials, *args):
 
 def test_suite_recovery_of_a_push(tmp_path):
     # 45 N·s backward in the third cycle puts that cycle's stride far off its 1.20 m
-    # target; the stride controller's walk is back on it within five cycles (README, "The
+    # target; the stride controller's walk is back on it within five cycles (docs/shipped_controllers.md, "The
     # stride controller"). A push timed at a gait event after the run's end never acts.
     run, out = run_suite(tmp_path, [
         "{name: nominal}",

@@ -7,7 +7,7 @@ from biped_drake import model
 from biped_drake.config.schema import LOG_OUTPUTS, LOG_OUTPUTS_NEEDED, Ground, Payload, Scenario
 from biped_drake.config.yaml_schema import ConfigError, fields_of, is_schema
 
-# Bounds that the README states (section "The scenario YAML").
+# Bounds that docs/scenario.md states ("The scenario YAML").
 TIME_STEP_RANGE = (1e-4, 0.01)  # s: below, a walk takes hours; above, contact is unresolved
 MAX_DURATION = 3600.0  # s: the log grows by about 0.45 MB per simulated second
 MIN_STEPS_PER_PERIOD = 20  # a gait cycle of fewer plant steps cannot hold its blocks

@@ -2,7 +2,7 @@
 
 Skelly & Chizeck's Figures 6 and 7 vary one block of the pattern, the hip extensor over
 33-50 % of each leg's own cycle (the paper's asterisk; the push, 165 N·m in the shipped
-pattern), and the stride follows it: the open-loop sweep on the defaults (README, "Sweep
+pattern), and the stride follows it: the open-loop sweep on the defaults (docs/model.md, "Sweep
 results") walked from 95 to 225 N·m and measured mean strides of 1.164, 1.257, 1.316,
 1.393 and 1.482 m at 125, 145, 165, 185 and 205 N·m, a slope of 0.0039 m per N·m.
 
@@ -46,7 +46,7 @@ comes back); minmod sums no one-cycle error, and b stays below 1 (no alternation
 minmod would stop summing) for a local slope up to 1.7 times the line's (the sweep's
 ranged 0.0030-0.0047 m/(N·m)). The feed-forward line alone is within 1 % of every default
 target on the shipped scenario, so there the loop trims; with a 10 kg backpack the line
-misses by 2.5-7 %, and the loop closes that gap. The README gives the measured tracking.
+misses by 2.5-7 %, and the loop closes that gap. docs/shipped_controllers.md gives the measured tracking.
 kp stays in the law for patterns whose stride carries over from cycle to cycle (a plant
 pole that a PI zero cancels).
 
@@ -89,7 +89,7 @@ from biped_drake import control
 from biped_drake.activation import BlockTable
 from biped_drake.config import ConfigError
 
-# The open-loop sweep on the shipped defaults (README, "Sweep results"): the stride at the
+# The open-loop sweep on the shipped defaults (docs/model.md, "Sweep results"): the stride at the
 # designed level and the slope of the stride against the level, 125..205 N·m.
 OPEN_LOOP_LEVEL = 165.0  # N·m
 OPEN_LOOP_STRIDE = 1.316  # m

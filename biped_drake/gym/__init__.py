@@ -10,7 +10,7 @@
 
 `gymnasium.make("biped_drake.gym:BipedDrake-v0")` imports this module itself. The
 scenario's `gym:` section configures the environment; `python -m biped_drake.gym` prints
-the observation's and the action's layout (README "Gymnasium environment").
+the observation's and the action's layout (docs/gym.md).
 """
 
 try:

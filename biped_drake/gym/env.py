@@ -75,7 +75,7 @@ def _load(scenario):
 
 
 class BipedWalkingEnv(DrakeGymEnv):
-    """The walking model as a Gymnasium environment (README "Gymnasium environment").
+    """The walking model as a Gymnasium environment (docs/gym.md).
 
     scenario: a Scenario, the path of a scenario YAML, or None for the shipped defaults;
     its `gym:` section sets the control period, the action mode, the reward weights and

@@ -3,7 +3,7 @@
 `observation_names(plant)` gives the layout, `observation_view(plant)` a namedview over it
 and `format_layout` the table that `python -m biped_drake.gym --layout` prints. In order:
 
-- ``<joint>_q`` for every joint DOF (rad, the plant's order; signs as in README "The model"),
+- ``<joint>_q`` for every joint DOF (rad, the plant's order; signs as in docs/model.md),
 - ``<joint>_w``, their rates (rad/s),
 - ``pelvis_height``: m, the pelvis origin's height above the ground plane (along its normal),
 - ``pelvis_roll``, ``pelvis_pitch``, ``pelvis_yaw``: rad, the pelvis's orientation in world

@@ -1,10 +1,10 @@
-# Defaults of the balance controller (controllers/balance.py; README, "The balance
+# Defaults of the balance controller (controllers/balance/; docs/shipped_controllers.md, "The balance
 # controller"). A scenario's `controller: {factory: balance, params: {...}}` overrides
 # any of them. The structure (which terms are on) and the first values came from the
-# scans the README records (20 s walks on the default scenario with the HAT controller
+# scans docs/shipped_controllers.md records (20 s walks on the default scenario with the HAT controller
 # at its shipped gains); "0: off" marks the SIMBICON terms that measured worse here and
 # are kept for experiments. The values with four digits are where a (1+1) search over
-# 15 of them stopped (README, "The balance controller": 16 trials of the shipped suite
+# 15 of them stopped (docs/shipped_controllers.md, "The balance controller": 16 trials of the shipped suite
 # scored, the 100 s walking bars as constraints); survival of a single trial changes
 # with a change of 1 % in a gain, so they are a point that scored, not an optimum.
 
