@@ -6,7 +6,9 @@ every output folder as it was.
 """
 
 import argparse
+import contextlib
 import dataclasses
+import logging
 import math
 import os
 import re
@@ -16,12 +18,15 @@ from pathlib import Path
 
 from biped_drake.batch import BatchError
 from biped_drake.config import ConfigError, load_scenario, validate
-from biped_drake.outputs import OutputError, OutputFolder
+from biped_drake.outputs import InterruptedAfterCommit, OutputError, OutputFolder
 from biped_drake.run import SimulationError
 
 
 class UsageError(Exception):
     pass
+
+
+MAX_POPSIZE = 1000  # candidates of one CMA-ES generation, each a walk
 
 
 def _positive(args, *names):
@@ -122,6 +127,10 @@ def _tune(args):
     _at_least(args, "generations", 1)
     batch.check_workers(args.workers)
     _at_least(args, "popsize", 2)  # CMA-ES recombines at least two candidates
+    if args.popsize is not None and args.popsize > MAX_POPSIZE:
+        raise UsageError(f"--popsize must be <= {MAX_POPSIZE}, got {args.popsize}")
+    if not 0 <= args.seed < 2**32:
+        raise UsageError(f"--seed must be in [0, 2**32), got {args.seed}")
     _positive(args, "duration")
     base = _scenario(args)
     cfg = design.load_design_config(args.design)
@@ -289,9 +298,16 @@ def _parents():
     return scenario, controller, workers, quiet
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with its errors as every other: one line, exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"biped-drake: error: {_one_line(message)} (see {self.prog} -h)\n")
+
+
 def parser():
-    p = argparse.ArgumentParser(prog="biped-drake", description="3-D bipedal walking on Drake (Skelly & Chizeck 2001).")
-    sub = p.add_subparsers(dest="command", required=True)
+    p = _Parser(prog="biped-drake", description="3-D bipedal walking on Drake (Skelly & Chizeck 2001).")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     scenario, controller, workers, quiet = _parents()
 
     walk = sub.add_parser("walk", parents=[scenario, controller, quiet],
@@ -351,25 +367,49 @@ def _interrupt(signum, frame):
     raise KeyboardInterrupt
 
 
+def _one_line(text):
+    """A message on one line: a path or a value with a newline in it cannot add a second."""
+    return " ".join(str(text).split("\n"))
+
+
 def main(argv=None):
-    args = parser().parse_args(_numbers_as_values(sys.argv[1:] if argv is None else argv))
+    # A path that is not valid in the terminal's encoding is printed escaped, not lost.
+    for stream in (sys.stdout, sys.stderr):
+        if hasattr(stream, "reconfigure"):  # a terminal's or a pipe's; not a capture's StringIO
+            stream.reconfigure(errors="backslashreplace")
     # SIGTERM ends a run as Ctrl-C does: staging folders removed, workers stopped.
     previous = signal.signal(signal.SIGTERM, _interrupt)
     try:
-        return args.func(args)
+        args = parser().parse_args(_numbers_as_values(sys.argv[1:] if argv is None else argv))
+        if getattr(args, "quiet", False):
+            logging.getLogger("drake").setLevel(logging.WARNING)  # Meshcat's address is no news to --quiet
+        status = args.func(args)
+        sys.stdout.flush()  # a full disk or a closed pipe is found here, not at exit
+        return status
     except (ConfigError, UsageError, OutputError, BatchError, SimulationError) as e:
-        print(f"biped-drake: error: {e}", file=sys.stderr)
+        print(f"biped-drake: error: {_one_line(e)}", file=sys.stderr)
         return 2
     except BrokenPipeError:
         # The reader of stdout went away (`| head`): the outputs are written, say so once.
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         print("biped-drake: error: standard output was closed before the summary was printed", file=sys.stderr)
         return 2
+    except InterruptedAfterCommit as e:
+        print(f"biped-drake: interrupted; the run had finished, its outputs are complete in {_one_line(e.path)}",
+              file=sys.stderr)
+        return 130
     except KeyboardInterrupt:
         print("biped-drake: interrupted; no output folder was changed", file=sys.stderr)
         return 130
+    except OSError as e:  # the machine's, not the input's: a full disk, a folder gone
+        where = f" ({_one_line(e.filename)})" if e.filename else ""
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        print(f"biped-drake: error: {e.strerror or e}{where}", file=sys.stderr)
+        return 2
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        with contextlib.suppress(KeyboardInterrupt):  # a SIGTERM now finds the run already over
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

@@ -27,7 +27,7 @@ from biped_drake.config import ConfigError
 from biped_drake.passive import PassiveParams, mean_passive_moment
 
 # Shipped controllers by short name (biped_drake/controllers/).
-SHIPPED = {"balance": "biped_drake.controllers.balance:make", "stride": "biped_drake.controllers.stride:make"}
+SHIPPED = {"balance": "biped_drake.controllers.balance.system:make", "stride": "biped_drake.controllers.stride:make"}
 
 # Optional controller inputs -> what the builder connects to them.
 CONTROLLER_INPUTS = {
@@ -132,7 +132,7 @@ def params_schema(name):
 def _source_marks_factory(tree, function_name):
     """How the module's syntax tree defines `function_name` at its top level: "marked"
     (decorated with, or assigned from, `controller_factory`), "unmarked", "imported" (by
-    name from another module, whose marker is checked once imported) or None."""
+    name from another module) or None."""
     def is_mark(node):
         node = node.func if isinstance(node, ast.Call) else node
         return (isinstance(node, ast.Name) and node.id == "controller_factory") or (
@@ -181,6 +181,9 @@ def _check_source(name, module_name, function_name):
                           "factory is a function marked @biped_drake.control.controller_factory)")
     if found == "unmarked":
         raise ConfigError(_UNMARKED.format(name=name, where=f"{module_name}.{function_name}"))
+    if found == "imported":  # its mark cannot be read without running another module
+        raise ConfigError(f"controller {name!r}: {module_name} imports {function_name!r} from another module; name "
+                          "the module that defines it")
 
 
 def resolve_factory(name):
@@ -225,7 +228,7 @@ def build_controller(controller, walker):
         system = controller(walker, **params)
     except (ConfigError, KeyboardInterrupt):
         raise
-    except Exception as e:
+    except (Exception, SystemExit) as e:  # a factory that exits is a factory that failed
         first = str(e).strip().splitlines()
         raise ConfigError(f"controller factory {name} failed: {type(e).__name__}: {first[0] if first else ''}"
                           ) from None

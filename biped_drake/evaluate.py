@@ -63,7 +63,7 @@ SCORECARD_FILES = ("scorecard.json", "scorecard.csv", "push_recovery.png", "inde
 
 def check_trial_name(name, where):
     """ConfigError unless `name` can name a folder beside the scorecard's files."""
-    if not TRIAL_NAME.match(name) or ".." in name:
+    if not TRIAL_NAME.fullmatch(name) or ".." in name:
         raise ConfigError(f"{where}: trial name {name!r}: use 1-100 letters, digits, '.', '_', '+' or '-', starting "
                           "with a letter or digit, no '..' (it names the folder of the trial's replay)")
     if name.lower() in SCORECARD_FILES:
@@ -163,7 +163,9 @@ def headline_text(card, separator=", "):
              for d, v in card["largest_impulse_survived_N_s"].items()]
     if card["pushes_not_applied"]:
         parts.append(f"{len(card['pushes_not_applied'])} pushes not applied (left out)")
-    return separator.join(parts) or "no push applied"
+    if not card["largest_impulse_survived_N_s"]:
+        parts.insert(0, "no push applied")
+    return separator.join(parts)
 
 
 CSV_FIELDS = ("trial", "ok", *scorecard_metrics.NAMES, "error")

@@ -1,7 +1,7 @@
 """Writing outputs so that a folder always holds exactly one complete run.
 
 A run writes into a staging folder beside its output folder and swaps it in when every
-file is written; the output folder is locked (an flock on `.NAME.lock` beside it) from
+file is written; the output folder is locked (an flock on `.NAME.biped-drake-lock` beside it) from
 before the simulation to after the swap, so a second run on the same folder is refused.
 If the output folder cannot be written, the outputs go to a temporary folder whose path
 the error names: a finished simulation is never thrown away.
@@ -27,48 +27,98 @@ from biped_drake.config import dump_scenario
 
 
 MANIFEST = "manifest.json"  # in every output folder: the files its run wrote
+WRITTEN_BY = "biped-drake"  # the manifest's signature: a file of that name from another tool is no manifest
+MAX_NAME_BYTES = 200  # an output folder's name; its staging and lock files beside it add to it
 
 
 class OutputError(Exception):
     """An output that cannot be written; the message says where the results went."""
 
 
+class InterruptedAfterCommit(KeyboardInterrupt):
+    """Ctrl-C or SIGTERM that came while a finished run's outputs were swapped in: they are
+    complete, in `path`."""
+
+    def __init__(self, path):
+        super().__init__(str(path))
+        self.path = path
+
+
+def _entries(folder: Path):
+    """(relative path, is a folder) of everything under `folder`, symbolic links not
+    followed, as they are found; OutputError if a folder in it cannot be read (it may hold
+    a user's files)."""
+    def refuse(error):
+        raise OutputError(f"cannot read {error.filename} in output folder {folder} ({error.strerror}); "
+                          "a run replaces only a folder it can see all of")
+
+    for root, dirs, files in os.walk(folder, onerror=refuse):
+        for name in sorted(files):
+            yield str(Path(root, name).relative_to(folder)), False
+        for name in sorted(dirs):
+            path = Path(root, name)
+            yield str(path.relative_to(folder)), not path.is_symlink()
+
+
 def _written_files(folder: Path):
     """Every file and symbolic link under `folder`, as sorted relative paths."""
-    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_symlink() or not p.is_dir())
+    return sorted(name for name, is_folder in _entries(folder) if not is_folder)
 
 
-def foreign_files(folder: Path):
-    """The paths under an existing `folder` that no run wrote (its manifest does not list
-    them), sorted; every path when it has no manifest, none when it does not exist."""
-    if not folder.is_dir():
-        return []
+def _manifest_files(folder: Path):
+    """The files the manifest in `folder` lists, or an empty set if it holds none of ours."""
     try:
-        listed = set(json.loads((folder / MANIFEST).read_text())["files"])
-    except (OSError, ValueError, KeyError, TypeError):
-        listed = set()
-    listed.add(MANIFEST)
+        manifest = json.loads((folder / MANIFEST).read_text())
+    except (OSError, ValueError):
+        return set()
+    if not isinstance(manifest, dict) or manifest.get("written_by") != WRITTEN_BY:
+        return set()
+    files = manifest.get("files")
+    return set(files) if isinstance(files, list) and all(isinstance(f, str) for f in files) else set()
+
+
+def first_foreign_file(folder: Path):
+    """The first path found under an existing `folder` that no run wrote (its manifest does
+    not list it; every path when it has no manifest of ours), or None."""
+    if not folder.is_dir():
+        return None
+    listed = _manifest_files(folder) | {MANIFEST}
     folders = {str(parent) for name in listed for parent in Path(name).parents}
-    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*")
-                  if str(p.relative_to(folder)) not in (folders if p.is_dir() and not p.is_symlink() else listed))
+    return next((name for name, is_folder in _entries(folder) if name not in (folders if is_folder else listed)),
+                None)
 
 
 def _refuse_foreign(folder: Path):
-    foreign = foreign_files(folder)
-    if foreign:
-        raise OutputError(f"output folder {folder} holds {len(foreign)} file(s) that no run wrote "
-                          f"(first: {foreign[0]}); a run replaces only an earlier run's folder: "
-                          "choose a new folder")
+    foreign = first_foreign_file(folder)
+    if foreign is not None:
+        raise OutputError(f"output folder {folder} holds files that no run wrote (first: {foreign}); a run replaces "
+                          "only an earlier run's folder: choose a new folder")
 
 
 @contextlib.contextmanager
 def _signals_held():
-    """Holds SIGINT and SIGTERM off for the two renames of a swap."""
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    """Holds SIGINT and SIGTERM off for the two renames of a swap: their handlers only note
+    them meanwhile (a mask would not do: a signal may reach another thread, Meshcat's, and
+    Python runs its handler all the same). `pending` says whether one came."""
+    noted = []
+    previous = {s: signal.signal(s, lambda signum, frame: noted.append(signum))
+                for s in (signal.SIGINT, signal.SIGTERM)}
+    state = {"pending": False}
     try:
-        yield
+        yield state
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+        state["pending"] = bool(noted)
+
+
+def _remove_tree(path: Path):
+    """Removes an earlier run's folder, read-only parts too (a user may have chmodded it)."""
+    def writable(function, name, _):
+        os.chmod(os.path.dirname(name), 0o755)
+        function(name)
+
+    shutil.rmtree(path, onerror=writable)
 
 
 @contextlib.contextmanager
@@ -113,6 +163,11 @@ class OutputFolder:
 
     def __enter__(self):
         parent = self.path.parent
+        if len(os.fsencode(self.path.name)) > MAX_NAME_BYTES:
+            raise OutputError(f"output folder name is too long ({len(os.fsencode(self.path.name))} bytes, at most "
+                              f"{MAX_NAME_BYTES}): {self.path.name[:40]}...")
+        if self.path.is_symlink():
+            raise OutputError(f"output folder {self.path} is a symbolic link; name the folder itself")
         if self.path.exists() and not self.path.is_dir():
             raise OutputError(f"output folder {self.path} is a file")
         cwd, real = Path.cwd(), self.path.resolve()
@@ -129,9 +184,18 @@ class OutputFolder:
         return self
 
     def _lock(self):
-        lock_path = self.path.with_name(f".{self.path.name}.lock")
+        lock_path = self.path.with_name(f".{self.path.name}.biped-drake-lock")
         while True:
-            fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                # Never through a symbolic link, and never a file that is not a lock of ours.
+                fd = os.open(lock_path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+            except OSError as e:
+                raise OutputError(f"cannot lock output folder {self.path}: {lock_path} "
+                                  f"({e.strerror})") from None
+            held = os.pread(fd, 64, 0).decode(errors="replace").strip()
+            if held and not held.isdigit():
+                os.close(fd)
+                raise OutputError(f"cannot lock output folder {self.path}: {lock_path} is not a lock of biped-drake's")
             try:
                 fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
             except BlockingIOError:
@@ -147,7 +211,8 @@ class OutputFolder:
         self._lock_fd, self._lock_path = fd, lock_path
 
     def __exit__(self, *exc):
-        os.unlink(self._lock_path)
+        with contextlib.suppress(FileNotFoundError):  # its folder may have gone meanwhile
+            os.unlink(self._lock_path)
         os.close(self._lock_fd)
 
     def commit(self, write):
@@ -162,18 +227,20 @@ class OutputFolder:
             write(staging)
             _write_manifest(staging)
             os.chmod(staging, 0o755)
-            foreign = foreign_files(self.path)  # a file added while the run went on is kept too
-            if foreign:
+            foreign = first_foreign_file(self.path)  # a file added while the run went on is kept too
+            if foreign is not None:
                 shutil.rmtree(staging, ignore_errors=True)
-                return self._rescue(write, f"it now holds {foreign[0]}, which no run wrote")
-            with _signals_held():
+                return self._rescue(write, f"it now holds {foreign}, which no run wrote")
+            with _signals_held() as held:
                 old = None
                 if self.path.exists():
                     old = self.path.with_name(f".{self.path.name}.old-{os.getpid()}")
                     os.rename(self.path, old)
                 os.rename(staging, self.path)
             if old is not None:
-                shutil.rmtree(old, ignore_errors=True)
+                _remove_tree(old)
+            if held["pending"]:
+                raise InterruptedAfterCommit(self.path)
             return self.path
         except OSError as e:
             shutil.rmtree(staging, ignore_errors=True)
@@ -183,14 +250,22 @@ class OutputFolder:
             raise
 
     def _rescue(self, write, reason):
-        kept = Path(tempfile.mkdtemp(prefix=f"biped-drake-{self.path.name}-"))
-        write(kept)
-        _write_manifest(kept)
+        try:
+            kept = Path(tempfile.mkdtemp(prefix="biped-drake-"))
+        except OSError as e:
+            raise OutputError(f"cannot write {self.path} ({reason}), nor a temporary folder ({e.strerror}): "
+                              "the run's outputs are lost") from None
+        try:
+            write(kept)
+            _write_manifest(kept)
+        except OSError as e:
+            raise OutputError(f"cannot write {self.path} ({reason}), and keeping its outputs in {kept} failed too "
+                              f"({e.strerror}): what was written is there") from None
         raise OutputError(f"cannot write {self.path} ({reason}); the run's outputs are kept in {kept}")
 
 
 def _write_manifest(folder: Path):
-    (folder / MANIFEST).write_text(json.dumps({"files": _written_files(folder)}, indent=1))
+    (folder / MANIFEST).write_text(json.dumps({"written_by": WRITTEN_BY, "files": _written_files(folder)}, indent=1))
 
 
 # Files inside a staging folder are written directly: the swap makes them all appear at once.

@@ -98,7 +98,11 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
     live = meshcat is not None
     if meshcat is None and replay:
         meshcat = Meshcat(MeshcatParams(host="localhost"))
-    w = build_diagram(scenario, controller=controller, meshcat=meshcat)
+    try:
+        w = build_diagram(scenario, controller=controller, meshcat=meshcat)
+    except RuntimeError as e:  # what Drake itself refuses
+        lines = str(e).strip().splitlines()
+        raise SimulationError(f"the diagram could not be built: {lines[0] if lines else type(e).__name__}") from None
     simulator = Simulator(w.diagram)
     root = simulator.get_mutable_context()
     w.set_initial_state(root)
@@ -116,9 +120,9 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         if "failed to converge" not in str(e):
             raise SimulationError(_failure(e, root)) from None
         fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")
-    except (KeyboardInterrupt, SystemExit):
+    except KeyboardInterrupt:
         raise
-    except Exception as e:  # a controller's calc that raises, a NaN moment, ...
+    except (Exception, SystemExit) as e:  # a controller's calc that raises or exits, a NaN moment, ...
         raise SimulationError(_failure(e, root)) from None
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     log = collect_log(w, root)

@@ -50,6 +50,9 @@ def check_levels(scenario: Scenario, parameter, levels):
         raise ConfigError("parameter 'duration' is set by --duration, not swept")
     if len(set(levels)) != len(levels):
         raise ConfigError(f"levels repeat: {', '.join(f'{x:g}' for x in levels)}")
+    if len({f"{x:g}" for x in levels}) != len(levels):  # each names its replay's folder, level_<L:g>
+        raise ConfigError(f"levels {', '.join(f'{x!r}' for x in levels)} print alike as level_<L> folders: "
+                          "space them further apart")
     current = get_field(scenario, parameter)
     if isinstance(current, bool) or not isinstance(current, (int, float)):
         raise ConfigError(f"parameter {parameter!r} is not a numeric field")

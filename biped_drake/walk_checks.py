@@ -76,6 +76,8 @@ def bar_fraction(value, low, high):
 
 def load_log(path):
     """The arrays of the log.npz at `path`, read without unpickling anything."""
+    if os.path.exists(path) and not os.path.isfile(path):  # a folder, a device, a pipe
+        raise LogError(f"{path} is not a file")
     try:
         with open(path, "rb") as f:
             if not zipfile.is_zipfile(f):
@@ -93,6 +95,8 @@ def load_log(path):
         raise LogError(f"cannot read {path}: {e.strerror or e}") from None
     except (zipfile.BadZipFile, zlib.error, EOFError) as e:
         raise LogError(f"{path} is a damaged .npz file: {e}") from None
+    except MemoryError:
+        raise LogError(f"{path} holds an array larger than this machine's memory") from None
 
 
 def validate_log(log):
@@ -117,6 +121,28 @@ def validate_log(log):
             raise LogError(f"the log's {key} has shape {log[key].shape}, expected {shape}")
         if not np.isfinite(log[key]).all():  # the replay's SetPositions refuses them
             raise LogError(f"the log's {key} holds NaN or inf")
+    norms = np.linalg.norm(log["q"][:, _quaternion_columns(names)].astype(float), axis=1)
+    # A walk's quaternion drifts off unit length by a few 1e-3 (the discrete step does not
+    # renormalize it, and `checks` does); far off, it is no orientation.
+    if not np.all(np.abs(norms - 1.0) < QUATERNION_TOLERANCE):
+        raise LogError(f"the log's pelvis quaternion (pelvis_qw .. pelvis_qz) is {norms.min():.3g} to "
+                       f"{norms.max():.3g} long, not about 1")
+
+
+QUATERNION_TOLERANCE = 0.1
+
+
+def _quaternion_columns(names):
+    return [i for i, name in enumerate(names) if str(name).startswith("pelvis_q")]
+
+
+def _unit_quaternion(log):
+    """`log` with its pelvis quaternion scaled to unit length, in double precision, as the
+    replay through the model needs it."""
+    q = np.array(log["q"], dtype=float)
+    columns = _quaternion_columns(log["position_names"])
+    q[:, columns] /= np.linalg.norm(q[:, columns], axis=1, keepdims=True)
+    return {**log, "q": q}
 
 
 def _cycle_check(name, value, passes, detail):
@@ -128,6 +154,7 @@ def _cycle_check(name, value, passes, detail):
 
 def checks(log, min_strides, duration):
     """[(check, passed, detail)] of a log that `validate_log` accepts."""
+    log = _unit_quaternion(log)
     g = gait_metrics.analyze(log, anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
     s = g["summary"]
     t = log["t"]

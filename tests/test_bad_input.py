@@ -129,6 +129,16 @@ BAD_CONFIGS = {
     "the shell as controller": ("controller:\n  factory: os:system\n", "controller 'os:system'"),
     "unknown stride param": ("controller:\n  factory: stride\n  params: {kq: 3}\n", "controller.params.kq"),
     "negative balance gain": ("controller:\n  factory: balance\n  params: {pitch_kd: -5}\n", "pitch_kd"),
+    "a list for a key": ("? [a, b]\n: 1\n", "a key must be a plain name"),
+    "a mapping for a key in params": ("controller:\n  params: {? {a: 1}: 3}\n", "a key must be a plain name"),
+    "nested forty deep": ("duration: " + "[" * 40 + "]" * 40 + "\n", "nested deeper than"),
+    "nested thirty thousand deep": ("duration: " + "[" * 30000 + "]" * 30000 + "\n", "nested too deep"),
+    "a number too large for a double": ("duration: 1" + "0" * 400 + "\n", "a number a double can hold"),
+    "a cycle too large for an integer": ("disturbances:\n  - !Push {force: [1, 0, 0], "
+                                         "cycle: 99999999999999999999999}\n", "an integer within"),
+    "unknown contact surface": ("plant:\n  contact_surface_representation: blah\n", "contact_surface_representation"),
+    "a control character": ("contact:\n  friction: \x1b\n", "unacceptable character"),
+    "a NUL byte": ("duration: 3\x00\n", "unacceptable character"),
 }
 
 WALK = ["walk", "--duration", "0.3", "--no-replay", "--quiet"]
@@ -236,11 +246,32 @@ BAD_ARGUMENTS = {
     "set a delay between steps": (WALK + ["--set", "controller.sensor_delay=0.0123"], "whole number of plant steps"),
     "set a cap on no joint": (WALK + ["--config", "{config:cap_elbow}"], "actuation.max_moment: 'elbow'"),
     "set a cap of nothing": (WALK + ["--config", "{config:cap_zero}"], "actuation.max_moment.knee must be > 0"),
+    # Output folders the red team found.
+    "walk into a symbolic link": (WALK + ["--out", "{symlink}"], "is a symbolic link"),
+    "walk into a name too long": (WALK + ["--out", "a" * 251], "name is too long"),
+    "sweep levels that print alike": (["sweep", "--levels", "100,100.0000001", "--replays", "--quiet"],
+                                      "print alike"),
+    # Controllers that exit, or that another module exports.
+    "controller re-exported from another module": (WALK + ["--controller", "reexport_ctl:make"],
+                                                   "imports 'make' from another module"),
+    "a tool's main as controller": (WALK + ["--controller", "unittest.__main__:main"], "imports 'main'"),
+    "controller factory that exits": (WALK + ["--controller", "faulty_ctl:exits"], "failed: SystemExit"),
+    "controller whose calc exits": (WALK + ["--controller", "faulty_ctl:exits_in_calc"],
+                                    "the simulation stopped at t = 0.000 s: SystemExit"),
+    # argparse's own errors, in one line too.
+    "workers not an integer": (["sweep", "--workers", "1.5", "--quiet"], "invalid int value: '1.5'"),
+    "duration without a value": (["walk", "--duration"], "expected one argument"),
+    "unknown command": (["stroll"], "invalid choice: 'stroll'"),
+    "unknown option": (WALK + ["--fast"], "unrecognized arguments: --fast"),
+    "tune seed below zero": (["tune", "--seed", "-1", "--quiet"], "--seed must be in [0, 2**32)"),
+    "tune a hundred million candidates": (["tune", "--popsize", "100000000", "--quiet"], "--popsize must be <="),
+    "trial name ending in a newline": (["evaluate", "--suite", "{suite:newline}", "--quiet"], "trial name"),
     # biped-drake check
     "check a missing log": (["check", "/nonexistent/log.npz"], "cannot read /nonexistent/log.npz"),
     "check a text file": (["check", "{text_file}"], "notes.txt is not an .npz file"),
     "check negative strides": (["check", "{text_file}", "--min-strides", "-5"], "--min-strides"),
     "check NaN duration": (["check", "{text_file}", "--duration", "nan"], "--duration"),
+    "check a device": (["check", "/dev/zero"], "/dev/zero is not a file"),
 }
 
 SUITES = {
@@ -255,6 +286,7 @@ SUITES = {
     "nan": "duration: .nan\ntrials:\n  - {name: nominal}\n",
     "bad_push": "trials:\n  - {name: p, disturbances: [!Push {body: arm, force: [1, 0, 0], start_time: 1}]}\n",
     "two_short": "duration: 0.2\ntrials:\n  - {name: a}\n  - {name: b}\n",
+    "newline": 'trials:\n  - {name: "abc\\n"}\n',
 }
 CONFIGS = {
     "stride_kq": "controller: {factory: stride, params: {kq: 3}}\n",
@@ -333,6 +365,21 @@ def wrong_size(walker):
 
 
 @controller_factory
+def exits(walker):
+    raise SystemExit(3)
+
+
+class ExitsInCalc(Emits):
+    def _calc(self, context, output):
+        raise SystemExit(7)
+
+
+@controller_factory
+def exits_in_calc(walker):
+    return ExitsInCalc(walker, 10.0)
+
+
+@controller_factory
 def dies_with_a_push(walker):
     # A crash inside the worker (as the OOM killer or a C++ abort would), in the push trial only.
     if any(isinstance(d, Push) for d in walker.scenario.disturbances):
@@ -343,6 +390,7 @@ def dies_with_a_push(walker):
 def unmarked(walker):
     return Emits(walker, 10.0)
 """,
+    "reexport_ctl.py": "from faulty_ctl import raises_in_calc as make  # noqa: F401\n",
     "syntax_error_ctl.py": "from biped_drake.control import controller_factory\n@controller_factory\ndef make(:\n",
     "import_error_ctl.py": ("from biped_drake.control import controller_factory\n"
                             "raise RuntimeError('boom at import')\n\n"
@@ -451,6 +499,10 @@ def materialize(args, folder: Path):
             Path(arg).write_text("not a log\n")
         elif arg == "{project}":
             arg = str(folder / "project")
+        elif arg == "{symlink}":
+            arg = str(folder / "link")
+            os.symlink(folder / "empty", arg)
+            (folder / "empty").mkdir()
         out.append(arg)
     return out
 
@@ -541,7 +593,7 @@ def test_a_folder_held_by_another_run_is_refused(run_folder):
     before = snapshot(run_folder)
     with outputs.OutputFolder(run_folder):
         result = run_cli(*WALK, "--out", str(run_folder))
-        after = {k: v for k, v in snapshot(run_folder).items() if ".lock" not in k}
+        after = {k: v for k, v in snapshot(run_folder).items() if "biped-drake-lock" not in k}
     assert_one_clean_line(result, "being written by another run")
     assert after == before
 
@@ -737,3 +789,68 @@ def test_a_killed_batch_leaves_no_worker(long_evaluate):
             break
         time.sleep(0.1)
     assert not alive(p.workers)
+
+
+# ---------------------------------------------------------------- output folders, as the red team found them
+
+
+def test_a_users_file_by_the_locks_name_is_kept(run_folder):
+    lock = run_folder.with_name(f".{run_folder.name}.biped-drake-lock")
+    lock.write_text("my notes")
+    assert_one_clean_line(run_main([*WALK, "--out", str(run_folder)]), "is not a lock of biped-drake's")
+    assert lock.read_text() == "my notes"
+    lock.unlink()
+    victim = run_folder.parent / "victim.txt"
+    victim.write_text("mine")
+    lock.symlink_to(victim)  # through a link, the lock would cut the user's file down to a pid
+    assert_one_clean_line(run_main([*WALK, "--out", str(run_folder)]), "cannot lock output folder")
+    assert victim.read_text() == "mine"
+
+
+def test_another_tools_manifest_is_no_manifest(tmp_path):
+    """A web app's manifest.json lists its files too: no run wrote them."""
+    app = tmp_path / "webapp"
+    app.mkdir()
+    (app / "main.js").write_text("console.log(1)")
+    (app / "manifest.json").write_text('{"files": {"main.js": "main.3f2a.js"}}')
+    assert_one_clean_line(run_main([*WALK, "--out", str(app)]), "that no run wrote")
+    (app / "manifest.json").write_text('{"written_by": "biped-drake", "files": "main.js"}')
+    assert_one_clean_line(run_main([*WALK, "--out", str(app)]), "that no run wrote")
+    assert (app / "main.js").read_text() == "console.log(1)"
+
+
+def test_a_read_only_earlier_run_is_replaced_without_leftovers(run_folder):
+    (run_folder / "replay.html").chmod(0o444)
+    run_folder.chmod(0o555)
+    assert run_main([*WALK, "--out", str(run_folder)]).returncode == 0
+    assert not [p for p in run_folder.parent.iterdir() if p.name.startswith(".")]
+    assert not (run_folder / "replay.html").exists()
+
+
+def test_an_interrupt_during_the_swap_says_the_outputs_are_complete(run_folder, monkeypatch):
+    real = os.rename
+
+    def rename_then_sigterm(src, dst):
+        real(src, dst)
+        os.kill(os.getpid(), signal.SIGTERM)  # held until both renames are done
+
+    monkeypatch.setattr(outputs.os, "rename", rename_then_sigterm)
+    result = run_main([*WALK, "--out", str(run_folder)])
+    assert result.returncode == 130
+    assert result.stderr.strip().splitlines() == [
+        f"biped-drake: interrupted; the run had finished, its outputs are complete in {run_folder}"]
+    assert (run_folder / "log.npz").exists() and not (run_folder / "replay.html").exists()  # the new run's
+    assert not [p for p in run_folder.parent.iterdir() if p.name.startswith(".")]
+
+
+def test_a_name_the_terminal_cannot_print_and_a_full_stdout(tmp_path):
+    odd = os.fsdecode(bytes(tmp_path) + b"/x\xff")
+    result = run_cli(*WALK[:-1], "--out", odd, env={**os.environ, "PYTHONIOENCODING": "utf-8"})
+    assert result.returncode == 0 and "Traceback" not in result.stderr and "\\udcff" in result.stdout
+    with open("/dev/full", "w") as full:
+        done = subprocess.run([sys.executable, "-m", "biped_drake.cli", *WALK[:-1], "--out", str(tmp_path / "o")],
+                              stdout=full, stderr=subprocess.PIPE, text=True)
+    errors = [line for line in done.stderr.splitlines() if line.startswith("biped-drake:")]  # beside the progress bar
+    assert done.returncode == 2 and errors == ["biped-drake: error: No space left on device"]
+    assert "Traceback" not in done.stderr
+    assert (tmp_path / "o" / "log.npz").exists()

@@ -103,7 +103,7 @@ def write_damaged_npz(path):
 
 BAD_FILES = {  # writes the file at the path given (or nothing), and the needle of its error
     "missing file": (lambda path: None, "No such file or directory"),
-    "folder": (lambda path: path.mkdir(), "Is a directory"),
+    "folder": (lambda path: path.mkdir(), "is not a file"),
     "empty file": (lambda path: path.write_bytes(b""), "is not an .npz file"),
     "text file": (lambda path: path.write_text("t,q\n0.0,1.0\n"), "is not an .npz file"),
     "a lone .npy array": (write_npy, "is not an .npz file"),

@@ -15,6 +15,7 @@ MAX_PERIOD = 10.0  # s
 DISCRETE_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
 MAX_SLOPE_DEG = 30.0
 CONTACT_MODELS = ("point", "hydroelastic", "hydroelastic_with_fallback")
+CONTACT_SURFACES = ("triangle", "polygon")
 GYM_ACTION_MODES = ("setpoint", "raw")
 
 
@@ -65,6 +66,9 @@ def validate(s: Scenario):
     _require(p.discrete_contact_approximation in DISCRETE_APPROXIMATIONS,
              f"plant.discrete_contact_approximation must be one of {', '.join(DISCRETE_APPROXIMATIONS)}, "
              f"got {p.discrete_contact_approximation!r}")
+    _require(p.contact_surface_representation in CONTACT_SURFACES,
+             f"plant.contact_surface_representation must be one of {', '.join(CONTACT_SURFACES)}, "
+             f"got {p.contact_surface_representation!r}")
     _positive(p, "plant", "penetration_allowance", "stiction_tolerance")
     _non_negative(p, "plant", "sap_near_rigid_threshold")
     _require(

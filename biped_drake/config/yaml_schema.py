@@ -39,13 +39,16 @@ def _scalar_error(node, schema):
         return None
     if schema is bool:
         return None if node.tag == "tag:yaml.org,2002:bool" else "true or false"
+    if node.tag.endswith("int") and len(node.value.lstrip("+-0")) > 18:
+        return "an integer within ±2**62" if schema is int else "a number a double can hold"
     if node.tag in _NUMBER_TAGS and (schema is float or node.tag.endswith("int")):
         return None
     try:
-        (float if schema is float else int)(node.value)
-        return None
-    except ValueError:
+        value = (float if schema is float else int)(node.value)
+    except (ValueError, OverflowError):
         return "a number" if schema is float else "an integer"
+    # Drake reads integers as C longs and floats as doubles: a larger number is none.
+    return "an integer within ±2**62" if schema is int and abs(value) > 2**62 else None
 
 
 _CORE_TAGS = {f"tag:yaml.org,2002:{kind}" for kind in ("str", "int", "float", "bool", "null", "map", "seq")}
@@ -77,21 +80,30 @@ def _check_unique_keys(node, where, path):
         seen.add(key_node.value)
 
 
-def refuse_aliases(node, where, seen=None):
-    """A node reached twice is an alias (`*name`): refused, as a scenario has no need of
-    them and nested ones can expand to billions of items."""
-    seen = set() if seen is None else seen
-    if id(node) in seen:
-        raise ConfigError(f"{where}:{node.start_mark.line + 1}: YAML aliases (*name) are not supported; "
-                          "write the value out")
-    seen.add(id(node))
-    if isinstance(node, yaml.MappingNode):
-        for key_node, value_node in node.value:
-            refuse_aliases(key_node, where, seen)
-            refuse_aliases(value_node, where, seen)
-    elif isinstance(node, yaml.SequenceNode):
-        for item in node.value:
-            refuse_aliases(item, where, seen)
+MAX_DEPTH = 32  # a scenario nests a handful of levels; far deeper is no scenario
+
+
+def refuse_aliases(node, where):
+    """Walks the whole document once, refusing what no scenario needs and what would trip
+    the readers after it: a node reached twice (an alias, `*name`: nested ones can expand to
+    billions of items), a key that is not a plain scalar, nesting deeper than MAX_DEPTH."""
+    seen, stack = set(), [(node, 0)]
+    while stack:
+        node, depth = stack.pop()
+        at = f"{where}:{node.start_mark.line + 1}"
+        if id(node) in seen:
+            raise ConfigError(f"{at}: YAML aliases (*name) are not supported; write the value out")
+        if depth > MAX_DEPTH:
+            raise ConfigError(f"{at}: nested deeper than {MAX_DEPTH} levels")
+        seen.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            for key_node, value_node in node.value:
+                if not isinstance(key_node, yaml.ScalarNode):
+                    raise ConfigError(f"{where}:{key_node.start_mark.line + 1}: a key must be a plain name, "
+                                      "not a list or a mapping")
+                stack += [(key_node, depth + 1), (value_node, depth + 1)]
+        elif isinstance(node, yaml.SequenceNode):
+            stack += [(item, depth + 1) for item in node.value]
 
 
 def check_yaml(node, schema, where, path="", tag=None):
@@ -151,7 +163,10 @@ def compose(text, where):
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         line = f":{mark.line + 1}" if mark else ""
-        raise ConfigError(f"{where}{line}: not valid YAML: {getattr(e, 'problem', None) or e}") from None
+        problem = str(getattr(e, "problem", None) or e).strip().splitlines()[0]
+        raise ConfigError(f"{where}{line}: not valid YAML: {problem}") from None
+    except RecursionError:
+        raise ConfigError(f"{where}: nested too deep to read") from None
 
 
 def load_node(node, schema, defaults, where):
@@ -159,7 +174,7 @@ def load_node(node, schema, defaults, where):
     try:
         return yaml_load_typed(schema=schema, data=yaml.serialize(node), defaults=defaults,
                                allow_schema_with_no_yaml=True)
-    except (RuntimeError, ValueError, TypeError, AssertionError) as e:
+    except (RuntimeError, ValueError, TypeError, AssertionError, OverflowError) as e:
         lines = [line.strip() for line in str(e).splitlines() if line.strip()]
         raise ConfigError(f"{where}: {lines[0] if lines else type(e).__name__}") from None
 
