@@ -95,7 +95,10 @@ def open_executor(*, workers=1, scheduler=None):
 
 def _exit_reason(exitcode):
     if exitcode is not None and exitcode < 0:
-        name = signal.Signals(-exitcode).name
+        try:
+            name = signal.Signals(-exitcode).name
+        except ValueError:  # a real-time signal has no name
+            name = f"signal {-exitcode}"
         return f"killed by {name}" + (" (out of memory?)" if name == "SIGKILL" else "")
     return f"exited with status {exitcode} before it returned a result"
 
@@ -154,12 +157,13 @@ class ForkPool:
                     writer.close()
                     running[reader] = (i, process)
                 for reader in wait(list(running)):
-                    i, process = running.pop(reader)
+                    i, process = running[reader]
                     try:
                         result = reader.recv()
                     except (EOFError, OSError):  # it died before it sent its result
                         process.join()
                         result = {"ok": False, "error": f"worker crashed: {_exit_reason(process.exitcode)}"}
+                    del running[reader]  # only now: an interrupt in recv still finds it to stop
                     reader.close()
                     process.join()
                     yield i, result
@@ -233,7 +237,11 @@ def check_batch(executor, scenario):
     one fails once, not in every trial), and, on a Dask cluster, a worker can import it."""
     from biped_drake.diagram import build_diagram
 
-    build_diagram(scenario, log=False)
+    try:
+        build_diagram(scenario, log=False)
+    except RuntimeError as e:  # what Drake itself refuses
+        lines = str(e).strip().splitlines()
+        raise BatchError(f"the diagram could not be built: {lines[0] if lines else type(e).__name__}") from None
     if scenario.controller.factory and not isinstance(executor, ForkPool):
         (result,) = run_jobs(executor, probe_controller, [scenario.controller.factory])
         if not result["ok"]:

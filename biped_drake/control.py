@@ -116,6 +116,15 @@ def controller_factory(function=None, *, params=None):
         @controller_factory(params=MyParams)
         def make(walker, **params): ...
     """
+    if params is not None:
+        if not dataclasses.is_dataclass(params):
+            raise TypeError(f"controller_factory(params={params!r}): params must be a dataclass")
+        try:
+            params()
+        except TypeError as e:
+            raise TypeError(f"controller_factory(params={params!r}): a params dataclass needs a default for every "
+                            f"field ({e})") from None
+
     def mark(f):
         setattr(f, FACTORY_MARK, True)
         setattr(f, PARAMS_MARK, params)
@@ -134,7 +143,8 @@ def _source_marks_factory(tree, function_name):
     (decorated with, or assigned from, `controller_factory`), "unmarked", "imported" (by
     name from another module) or None."""
     def is_mark(node):
-        node = node.func if isinstance(node, ast.Call) else node
+        while isinstance(node, ast.Call):  # controller_factory(...)(f), controller_factory(params=P)
+            node = node.func
         return (isinstance(node, ast.Name) and node.id == "controller_factory") or (
             isinstance(node, ast.Attribute) and node.attr == "controller_factory")
 

@@ -63,11 +63,14 @@ class WalkingDiagram:
     hold: object = None  # the ZeroOrderHold of the controller's output (controller.update_period), or None
 
     def set_initial_state(self, root_context, x0=None):
-        """Puts the plant at `x0` (default: the scenario's initial state) in `root_context`
-        and fills the controller's hold with the controller's output there, so the first
-        plant step does not see an empty hold."""
-        self.plant.SetPositionsAndVelocities(self.plant.GetMyMutableContextFromRoot(root_context),
-                                             self.initial_state if x0 is None else x0)
+        """Puts the plant at `x0` (default: the scenario's initial state) in `root_context`,
+        fills a delayed state sensor with it, and the controller's hold with the
+        controller's output there, so the first plant step sees neither empty."""
+        x0 = self.initial_state if x0 is None else x0
+        self.plant.SetPositionsAndVelocities(self.plant.GetMyMutableContextFromRoot(root_context), x0)
+        if self.diagram.HasSubsystemNamed("state_sensor"):
+            sensor = self.diagram.GetSubsystemByName("state_sensor")
+            sensor.fill(sensor.GetMyMutableContextFromRoot(root_context), x0)
         if self.hold is not None:
             first = self.controller.GetOutputPort("activation").Eval(self.controller.GetMyContextFromRoot(root_context))
             self.hold.SetVectorState(self.hold.GetMyMutableContextFromRoot(root_context), first)

@@ -18,6 +18,7 @@ import os
 import shutil
 import signal
 import tempfile
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -100,10 +101,12 @@ def _signals_held():
     """Holds SIGINT and SIGTERM off for the two renames of a swap: their handlers only note
     them meanwhile (a mask would not do: a signal may reach another thread, Meshcat's, and
     Python runs its handler all the same). `pending` says whether one came."""
-    noted = []
+    noted, state = [], {"pending": False}
+    if threading.current_thread() is not threading.main_thread():  # only the main thread handles signals
+        yield state
+        return
     previous = {s: signal.signal(s, lambda signum, frame: noted.append(signum))
                 for s in (signal.SIGINT, signal.SIGTERM)}
-    state = {"pending": False}
     try:
         yield state
     finally:
@@ -113,12 +116,16 @@ def _signals_held():
 
 
 def _remove_tree(path: Path):
-    """Removes an earlier run's folder, read-only parts too (a user may have chmodded it)."""
+    """Removes an earlier run's folder, read-only parts too (a user may have chmodded it);
+    what cannot be removed stays, hidden, beside the new run."""
     def writable(function, name, _):
-        os.chmod(os.path.dirname(name), 0o755)
-        function(name)
+        parent = Path(os.path.dirname(name))
+        if parent == path or path in parent.parents:  # never the user's folders around it
+            os.chmod(parent, 0o755)
+            function(name)
 
-    shutil.rmtree(path, onerror=writable)
+    with contextlib.suppress(OSError):
+        shutil.rmtree(path, onerror=writable)
 
 
 @contextlib.contextmanager
@@ -186,22 +193,28 @@ class OutputFolder:
     def _lock(self):
         lock_path = self.path.with_name(f".{self.path.name}.biped-drake-lock")
         while True:
+            # Never through a symbolic link; a file found there must be a lock of a run's.
             try:
-                # Never through a symbolic link, and never a file that is not a lock of ours.
-                fd = os.open(lock_path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+                fd, found = os.open(lock_path, os.O_RDWR | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o644), False
+            except FileExistsError:
+                try:
+                    fd, found = os.open(lock_path, os.O_RDWR | os.O_NOFOLLOW), True
+                except FileNotFoundError:  # its run has just removed it
+                    continue
+                except OSError as e:
+                    raise OutputError(f"cannot lock output folder {self.path}: {lock_path} ({e.strerror})") from None
             except OSError as e:
-                raise OutputError(f"cannot lock output folder {self.path}: {lock_path} "
-                                  f"({e.strerror})") from None
-            held = os.pread(fd, 64, 0).decode(errors="replace").strip()
-            if held and not held.isdigit():
-                os.close(fd)
-                raise OutputError(f"cannot lock output folder {self.path}: {lock_path} is not a lock of biped-drake's")
+                raise OutputError(f"cannot lock output folder {self.path}: {lock_path} ({e.strerror})") from None
             try:
                 fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
             except BlockingIOError:
                 holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "?"
                 os.close(fd)
                 raise OutputError(f"output folder {self.path} is being written by another run (pid {holder})") from None
+            # A lock left by a run that died holds its pid; anything else there is a user's file.
+            if found and not os.pread(fd, 64, 0).decode(errors="replace").strip().isdigit():
+                os.close(fd)
+                raise OutputError(f"cannot lock output folder {self.path}: {lock_path} is not a lock of biped-drake's")
             # The lock file may have been unlinked by its last holder after we opened it.
             if os.path.exists(lock_path) and os.stat(lock_path).st_ino == os.fstat(fd).st_ino:
                 break
@@ -211,7 +224,8 @@ class OutputFolder:
         self._lock_fd, self._lock_path = fd, lock_path
 
     def __exit__(self, *exc):
-        with contextlib.suppress(FileNotFoundError):  # its folder may have gone meanwhile
+        # Its folder may have gone meanwhile; a lock left behind holds a pid, and the next run takes it.
+        with contextlib.suppress(OSError):
             os.unlink(self._lock_path)
         os.close(self._lock_fd)
 
@@ -227,7 +241,10 @@ class OutputFolder:
             write(staging)
             _write_manifest(staging)
             os.chmod(staging, 0o755)
-            foreign = first_foreign_file(self.path)  # a file added while the run went on is kept too
+            try:  # a file added while the run went on is kept too, and so are the outputs
+                foreign = first_foreign_file(self.path)
+            except OutputError as e:
+                foreign = str(e)
             if foreign is not None:
                 shutil.rmtree(staging, ignore_errors=True)
                 return self._rescue(write, f"it now holds {foreign}, which no run wrote")
@@ -237,8 +254,8 @@ class OutputFolder:
                     old = self.path.with_name(f".{self.path.name}.old-{os.getpid()}")
                     os.rename(self.path, old)
                 os.rename(staging, self.path)
-            if old is not None:
-                _remove_tree(old)
+                if old is not None:
+                    _remove_tree(old)  # the new run is in place: what fails here is no failed write
             if held["pending"]:
                 raise InterruptedAfterCommit(self.path)
             return self.path

@@ -105,7 +105,6 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         raise SimulationError(f"the diagram could not be built: {lines[0] if lines else type(e).__name__}") from None
     simulator = Simulator(w.diagram)
     root = simulator.get_mutable_context()
-    w.set_initial_state(root)
     fall = {}
     simulator.set_monitor(fall_monitor(w, scenario, fall))
     if meshcat is not None:
@@ -113,6 +112,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         meshcat.StartRecording(frames_per_second=scenario.log.replay_rate, set_visualizations_while_recording=live)
     start, cpu_start = time.perf_counter(), time.process_time()
     try:
+        w.set_initial_state(root)  # evaluates a held controller's first output: its faults are the run's
         simulator.Initialize()
         _advance(simulator, scenario.duration, progress)
     except RuntimeError as e:

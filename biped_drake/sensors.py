@@ -58,6 +58,12 @@ class StateSensor(LeafSystem):
         self.DeclareVectorOutputPort("sensed_state", nx, self._calc_delayed,
                                      prerequisites_of_calc={self.xd_ticket()})
 
+    def fill(self, context, x):
+        """Sets the delay's buffer to the state `x` (a reset: the walk starts at `x`)."""
+        if self._nx and hasattr(self, "_buffer"):
+            context.get_mutable_discrete_state(self._buffer).set_value(np.tile(x, len(
+                context.get_discrete_state(self._buffer).get_value()) // self._nx))
+
     def _noisy(self, x, t):
         if not self._sd.any():
             return x

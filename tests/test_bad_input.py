@@ -819,12 +819,59 @@ def test_another_tools_manifest_is_no_manifest(tmp_path):
     assert (app / "main.js").read_text() == "console.log(1)"
 
 
-def test_a_read_only_earlier_run_is_replaced_without_leftovers(run_folder):
-    (run_folder / "replay.html").chmod(0o444)
-    run_folder.chmod(0o555)
+def test_an_earlier_run_that_resists_removal(run_folder, monkeypatch):
+    """Its first removal fails as a read-only folder's would (the suite runs as root, for
+    whom no chmod stops it): the run's folder is opened up and removed, and a part that
+    still resists stays hidden beside the new run, which is no failed write."""
+    real, calls = outputs.os.unlink, []
+
+    def unlink_once_refused(path, *args, **kwargs):
+        calls.append(path)
+        if len(calls) == 1:
+            raise PermissionError(13, "Permission denied", path)
+        return real(path, *args, **kwargs)
+
+    monkeypatch.setattr(outputs.os, "unlink", unlink_once_refused)
     assert run_main([*WALK, "--out", str(run_folder)]).returncode == 0
-    assert not [p for p in run_folder.parent.iterdir() if p.name.startswith(".")]
-    assert not (run_folder / "replay.html").exists()
+    assert not [p for p in run_folder.parent.iterdir() if p.name.startswith(".")] and len(calls) > 1
+    def refused(path, *args, **kwargs):
+        raise PermissionError(13, "Permission denied", path)
+
+    monkeypatch.setattr(outputs.os, "unlink", refused)
+    assert run_main([*WALK, "--out", str(run_folder)]).returncode == 0
+    assert (run_folder / "log.npz").exists()  # the new run, though the old one stays hidden beside it
+
+
+def test_a_folder_check_that_fails_at_the_swap_keeps_the_outputs(run_folder, monkeypatch):
+    real, calls = outputs.first_foreign_file, []
+
+    def unreadable_at_the_swap(folder):  # as a folder made unreadable while the run went on
+        calls.append(folder)
+        if len(calls) > 1:
+            raise outputs.OutputError(f"cannot read {folder}/p")
+        return real(folder)
+
+    monkeypatch.setattr(outputs, "first_foreign_file", unreadable_at_the_swap)
+    result = run_main([*WALK, "--out", str(run_folder)])
+    assert_one_clean_line(result, "kept in")
+    kept = Path(result.stderr.strip().split("kept in ")[1])
+    assert (kept / "log.npz").is_file() and (kept / outputs.MANIFEST).is_file()
+
+
+def test_a_commit_off_the_main_thread(tmp_path):
+    """No signal handler can be set there: the swap goes on without one."""
+    import threading
+
+    done = {}
+
+    def commit():
+        with outputs.OutputFolder(tmp_path / "o") as folder:
+            done["path"] = folder.commit(lambda staging: (staging / "a.txt").write_text("a"))
+
+    thread = threading.Thread(target=commit)
+    thread.start()
+    thread.join()
+    assert (done["path"] / "a.txt").read_text() == "a"
 
 
 def test_an_interrupt_during_the_swap_says_the_outputs_are_complete(run_folder, monkeypatch):

@@ -335,3 +335,17 @@ def test_a_capped_actuator_is_reported(short):
     for name, fraction in reported.items():
         assert fraction == np.mean(log["activation"][:, names.index(name)] > 150.0) > 0.3
     assert run.simulate(dataclasses.replace(short, duration=0.2)).metrics["actuators_capped"] == {}
+
+
+def test_a_factory_marked_by_assignment_and_a_bad_params_schema(tmp_path, monkeypatch):
+    (tmp_path / "assigned_ctl.py").write_text(
+        "import dataclasses\nfrom biped_drake.control import controller_factory\n\n"
+        "@dataclasses.dataclass\nclass P:\n    gain: float = 1.0\n\n"
+        "def _make(walker, **params):\n    pass\n\n"
+        "make = controller_factory(params=P)(_make)\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    assert control.params_schema("assigned_ctl:make").__name__ == "P"
+    with pytest.raises(TypeError, match="must be a dataclass"):
+        control.controller_factory(params=dict)
+    with pytest.raises(TypeError, match="a default for every field"):
+        control.controller_factory(params=dataclasses.make_dataclass("Q", [("gain", float)]))

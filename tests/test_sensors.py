@@ -61,3 +61,29 @@ def test_the_center_of_mass_is_the_plants(plant):
     com.get_input_port().FixValue(system_context, plant.GetPositionsAndVelocities(context))
     np.testing.assert_allclose(com.get_output_port().Eval(system_context), np.concatenate([
         plant.CalcCenterOfMassPositionInWorld(context), plant.CalcCenterOfMassTranslationalVelocityInWorld(context)]))
+
+
+def test_a_reset_fills_the_delay_with_the_new_state(walker, scenario):
+    """A Gym reset puts the walk at a perturbed state: the delayed sensor must show it."""
+    import dataclasses
+
+    from biped_drake.diagram import build_diagram
+
+    s = dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller, sensor_delay=0.02))
+    w = build_diagram(s, controller=StateReader)
+    context = w.diagram.CreateDefaultContext()
+    x0 = walker.initial_state.copy()
+    x0[walker.q_index[walker.index("right_knee")]] += 0.1
+    w.set_initial_state(context, x0)
+    sensor = w.diagram.GetSubsystemByName("state_sensor")
+    np.testing.assert_array_equal(sensor.get_output_port().Eval(sensor.GetMyContextFromRoot(context)), x0)
+
+
+class StateReader(LeafSystem):
+    """Reads the (sensed) state; plays the schedule."""
+
+    def __init__(self, walker):
+        super().__init__()
+        self.DeclareVectorInputPort("state", walker.plant.num_positions() + walker.plant.num_velocities())
+        ff = self.DeclareVectorInputPort("feedforward_activation", 2 * walker.n)
+        self.DeclareVectorOutputPort("activation", 2 * walker.n, lambda c, o: o.SetFromVector(ff.Eval(c)))

@@ -141,3 +141,19 @@ def test_a_typed_controllers_params_are_fields_with_defaults():
     assert with_field(s, "controller.params.ki", 120).controller.params["ki"] == 120.0
     with pytest.raises(ConfigError, match="scenario text:3: controller.params.ki: expected a number"):
         load_scenario_text("controller:\n  factory: stride\n  params: {ki: fast}\n")
+
+
+@pytest.mark.parametrize("path, value, needle", [
+    ("controller.sensor_noise.seed", float("nan"), "takes an integer"),
+    ("controller.sensor_noise.seed", 1e30, "takes an integer"),
+    ("duration", 10**400, "takes a number"),
+    ("hat_controller.reference_rpy", ["a", "b", "c"], "is not what the field holds"),
+    ("duration", float("nan"), "duration must be finite"),
+])
+def test_a_value_the_saved_config_could_not_hold_is_refused(scenario, path, value, needle):
+    with pytest.raises(ConfigError, match=needle):
+        with_field(scenario, path, value)
+
+
+def test_an_exponent_is_a_number(scenario):
+    assert with_field(scenario, "plant.time_step", "1e-3").plant.time_step == 0.001  # YAML reads 1e-3 as text

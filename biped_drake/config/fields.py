@@ -3,6 +3,7 @@ mapping names joined by dots, list items by index (`actuation.dofs.knee.flexor[0
 
 import copy
 import dataclasses as dc
+import math
 import re
 
 import yaml
@@ -59,28 +60,51 @@ def set_field(obj, path, value):
         setattr(container, key, value)
 
 
+def _as_number(value, integer):
+    """`value` as the number a field of that kind holds, or None if it is none."""
+    if isinstance(value, str):  # YAML reads 1e-3 (no dot) as a string
+        try:
+            value = float(value)
+        except ValueError:
+            return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or abs(value) > 2**62:
+        return None  # larger, Drake's YAML reads no integer and no sane double
+    if integer:
+        return int(value) if math.isfinite(value) and value == int(value) else None
+    return float(value)
+
+
 def with_field(scenario: Scenario, path: str, value) -> Scenario:
     """A validated copy of `scenario` with the field at `path` set to `value`, which must be
     of the field's kind: a number for a number (an integer for an integer), true or false,
-    a string, a list."""
+    a string, a list. The copy goes through YAML as a saved config would, so what is set
+    here is what `walk --config DIR/config.yaml` reads back."""
+    from biped_drake.config import dump_scenario, load_scenario_text
+
     scenario = complete_params(scenario)  # a typed controller's every param has a field
     current = get_field(scenario, path)
-    number = (int, float)
     if isinstance(current, bool) or isinstance(value, bool):
         ok = isinstance(current, bool) and isinstance(value, bool)
-    elif isinstance(current, number):
-        ok = isinstance(value, number) and (not isinstance(current, int) or value == int(value))
-        value = type(current)(value) if ok else value
+    elif isinstance(current, (int, float)):
+        number = _as_number(value, isinstance(current, int))
+        ok, value = number is not None, (number if number is not None else value)
     else:
         ok = isinstance(value, type(current)) and not isinstance(current, (dict,)) and not dc.is_dataclass(current)
     if not ok:
-        kind = "an integer" if isinstance(current, int) and not isinstance(current, bool) else (
+        kind = "an integer within ±2**62" if isinstance(current, int) and not isinstance(current, bool) else (
             "a number" if isinstance(current, float) else type(current).__name__)
         raise ConfigError(f"parameter {path!r} takes {kind}, got {value!r}")
     out = copy.deepcopy(scenario)
     set_field(out, path, value)
     validate(out)
-    return out
+    try:
+        text = dump_scenario(out)
+    except (TypeError, ValueError) as e:  # a list of the wrong items, say
+        raise ConfigError(f"parameter {path!r}: {value!r} is not what the field holds ({e})") from None
+    try:
+        return load_scenario_text(text)
+    except ConfigError as e:
+        raise ConfigError(f"parameter {path!r}: {str(e).replace('scenario text', 'the value set')}") from None
 
 
 def parse_assignment(text):
