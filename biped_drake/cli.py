@@ -1,4 +1,4 @@
-"""Command line: `biped-drake walk | design | tune | sweep | evaluate | check` (see `biped-drake -h`).
+"""Command line: `biped-drake walk | design | tune | sweep | evaluate | optimize | check` (see `biped-drake -h`).
 
 Bad input, and any fault that stops a run, ends in one line on stderr naming what is
 wrong, and exit status 2; SIGINT and SIGTERM end a run cleanly with status 130, leaving
@@ -251,6 +251,67 @@ def _evaluate(args):
     return _crashed(results, "trials", out)
 
 
+def _optimize(args):
+    import time
+
+    from biped_drake import batch, evaluate, optimize
+
+    batch.check_workers(args.workers)
+    _at_least(args, "generations", 1)
+    _at_least(args, "popsize", 2)
+    if args.popsize is not None and args.popsize > MAX_POPSIZE:
+        raise UsageError(f"--popsize must be <= {MAX_POPSIZE}, got {args.popsize}")
+    if not 0 <= args.seed < 2**32:
+        raise UsageError(f"--seed must be in [0, 2**32), got {args.seed}")
+    _positive(args, "sigma", "duration")
+    if (args.objective is None) == (args.preset is None):
+        raise UsageError("give --objective FILE or --preset NAME, one of them")
+    scenario = _scenario(args)
+    space = optimize.load_space(args.space, scenario)
+    objective = optimize.load_objective(args.objective, args.preset)
+    suite = evaluate.load_suite(args.suite)
+    if args.duration is not None:
+        suite = dataclasses.replace(suite, duration=args.duration)
+    for trial in suite.trials:
+        evaluate.trial_scenario(scenario, trial, suite.duration)
+    if args.scheduler:
+        batch.check_scheduler(args.scheduler)
+    from biped_drake.config import dump_scenario
+
+    # What a resumed search must share with the one it continues.
+    inputs = "\n---\n".join([dump_scenario(scenario), repr(space), repr(objective), repr(suite),
+                              f"seed {args.seed} popsize {args.popsize} sigma {args.sigma}"])
+    state = optimize.new_state(space, seed=args.seed, popsize=args.popsize, sigma=args.sigma, inputs=inputs)
+    if args.resume:
+        state = optimize.resume(state, Path(args.out))
+    bar = None if args.quiet else _progress_bar(args.generations, "generation")
+    if bar is not None:
+        bar.update(state.generation)
+    start = time.perf_counter()
+    with OutputFolder(args.out) as folder:
+        try:
+            with batch.open_executor(workers=args.workers, scheduler=args.scheduler) as executor:
+                batch.check_batch(executor, scenario)
+                while state.generation < args.generations:
+                    optimize.run_generation(state, executor, scenario, space, objective, suite)
+                    folder.commit(lambda staging: optimize.write_outputs(state, scenario, space, staging))
+                    if bar is not None:
+                        bar.update(1)
+                        bar.set_postfix_str(f"best {state.best['score']:.4g}")
+        finally:
+            if bar is not None:
+                bar.close()
+    if not args.quiet:
+        values = ", ".join(f"{d.path} = {v:.4g}" for d, v in zip(space.parameters, state.best.get("values", [])))
+        print(f"best score {state.best['score']:.4g} after {state.generation} generations "
+              f"({len(state.history)} candidates, {time.perf_counter() - start:.0f} s): {values}; "
+              f"outputs in {args.out}")
+    crashed = [h for h in state.history if h["error"]]
+    if len(crashed) == len(state.history):
+        raise BatchError(f"every one of the {len(crashed)} candidates crashed; the first: {crashed[0]['error']}")
+    return 0
+
+
 def _crashed(results, what, out):
     """Exit status 1, and one line naming the first, when some runs of a batch crashed."""
     crashed = [r for r in results if not r["ok"]]
@@ -354,6 +415,23 @@ def parser():
     ev.add_argument("--replays", action="store_true", help="write TRIAL/replay.html for each trial")
     ev.add_argument("--out", default="out/evaluate")
     ev.set_defaults(func=_evaluate)
+
+    from biped_drake import optimize
+
+    opt = sub.add_parser("optimize", parents=[scenario, controller, workers, quiet],
+                         help="search parameters of the scenario (a controller's, say) by CMA-ES over a suite")
+    opt.add_argument("--space", type=Path, required=True, help="space YAML: the parameters, their bounds and steps")
+    opt.add_argument("--objective", type=Path, help="objective YAML: weighted terms over the scorecard's columns")
+    opt.add_argument("--preset", help=f"a shipped objective: {', '.join(optimize.preset_names())}")
+    opt.add_argument("--suite", type=Path, help="suite YAML (default: biped_drake/suite.yaml)")
+    opt.add_argument("--duration", type=float, help="simulated seconds per trial (overrides the suite's)")
+    opt.add_argument("--generations", type=int, default=10)
+    opt.add_argument("--popsize", type=int, help="candidates per generation (default: CMA-ES's own)")
+    opt.add_argument("--sigma", type=float, default=0.5, help="CMA-ES's initial step, in units of each step")
+    opt.add_argument("--seed", type=int, default=1)
+    opt.add_argument("--resume", action="store_true", help="continue the search whose checkpoint --out holds")
+    opt.add_argument("--out", default="out/optimize")
+    opt.set_defaults(func=_optimize)
 
     from biped_drake import walk_checks
 

@@ -142,6 +142,7 @@ BAD_CONFIGS = {
 }
 
 WALK = ["walk", "--duration", "0.3", "--no-replay", "--quiet"]
+OPTIMIZE = ["optimize", "--preset", "robust", "--quiet", "--space"]
 BAD_ARGUMENTS = {
     "missing config": (WALK + ["--config", "/nonexistent/scenario.yaml"], "config file not found"),
     "config is a folder": (WALK + ["--config", "/tmp"], "config file not found"),
@@ -266,6 +267,25 @@ BAD_ARGUMENTS = {
     "tune seed below zero": (["tune", "--seed", "-1", "--quiet"], "--seed must be in [0, 2**32)"),
     "tune a hundred million candidates": (["tune", "--popsize", "100000000", "--quiet"], "--popsize must be <="),
     "trial name ending in a newline": (["evaluate", "--suite", "{suite:newline}", "--quiet"], "trial name"),
+    # biped-drake optimize
+    "optimize a space of nothing": (OPTIMIZE + ["{space:empty}"], "the space has no parameters"),
+    "optimize an unknown path": (OPTIMIZE + ["{space:unknown}"], "no field 'hat_controller.gain'"),
+    "optimize a path into a list out of range": (OPTIMIZE + ["{space:out_of_range}"], "has no such item"),
+    "optimize inverted bounds": (OPTIMIZE + ["{space:inverted}"], "needs finite bounds lower < upper"),
+    "optimize a start outside": (OPTIMIZE + ["{space:outside}"], "start 5.0 is outside [0.5, 1.5]"),
+    "optimize a log scale through zero": (OPTIMIZE + ["{space:log_zero}"], "a log scale needs lower > 0"),
+    "optimize a text field": (OPTIMIZE + ["{space:text}"], "not a numeric field"),
+    "optimize a population of one": (OPTIMIZE + ["{space:friction}", "--popsize", "1"], "--popsize must be >= 2"),
+    "optimize no generations": (OPTIMIZE + ["{space:friction}", "--generations", "0"], "--generations must be >= 1"),
+    "optimize an objective of nothing": (["optimize", "--space", "{space:friction}", "--objective",
+                                          "{objective:empty}", "--quiet"], "the objective has no terms"),
+    "optimize an unknown metric": (["optimize", "--space", "{space:friction}", "--objective", "{objective:unknown}",
+                                    "--quiet"], "'happiness' is no scorecard column"),
+    "optimize an unknown preset": (["optimize", "--space", "{space:friction}", "--preset", "fast", "--quiet"],
+                                   "known presets are robust"),
+    "optimize no objective": (["optimize", "--space", "{space:friction}", "--quiet"], "give --objective FILE or"),
+    "optimize a resume of nothing": (OPTIMIZE + ["{space:friction}", "--resume"], "holds no checkpoint"),
+    "optimize a missing space": (OPTIMIZE + ["/nonexistent/space.yaml"], "space file not found"),
     # biped-drake check
     "check a missing log": (["check", "/nonexistent/log.npz"], "cannot read /nonexistent/log.npz"),
     "check a text file": (["check", "{text_file}"], "notes.txt is not an .npz file"),
@@ -274,6 +294,20 @@ BAD_ARGUMENTS = {
     "check a device": (["check", "/dev/zero"], "/dev/zero is not a file"),
 }
 
+SPACES = {
+    "empty": "parameters: []\n",
+    "unknown": "parameters:\n  - {path: hat_controller.gain, lower: 0, upper: 1}\n",
+    "out_of_range": 'parameters:\n  - {path: "actuation.dofs.knee.flexor[99].level", lower: 0, upper: 1}\n',
+    "inverted": "parameters:\n  - {path: contact.friction, lower: 2, upper: 1}\n",
+    "outside": "parameters:\n  - {path: contact.friction, lower: 0.5, upper: 1.5, start: 5}\n",
+    "log_zero": "parameters:\n  - {path: contact.friction, lower: 0, upper: 1.5, log: true}\n",
+    "text": "parameters:\n  - {path: plant.contact_model, lower: 0, upper: 1}\n",
+    "friction": "parameters:\n  - {path: contact.friction, lower: 0.5, upper: 1.5}\n",
+}
+OBJECTIVES = {
+    "empty": "terms: []\n",
+    "unknown": "terms:\n  - {metric: happiness}\n",
+}
 SUITES = {
     "up_and_out": "trials:\n  - {name: ../X}\n",
     "absolute": "trials:\n  - {name: /abs/path}\n",
@@ -489,10 +523,10 @@ def materialize(args, folder: Path):
     """The arguments with their {placeholders} written out as files in `folder`."""
     out = []
     for arg in args:
-        if arg.startswith("{suite:") or arg.startswith("{config:"):
+        if arg.startswith(("{suite:", "{config:", "{space:", "{objective:")):
             kind, name = arg[1:-1].split(":")
             path = folder / f"{kind}_{name}.yaml"
-            path.write_text((SUITES if kind == "suite" else CONFIGS)[name])
+            path.write_text({"suite": SUITES, "config": CONFIGS, "space": SPACES, "objective": OBJECTIVES}[kind][name])
             arg = str(path)
         elif arg == "{text_file}":
             arg = str(folder / "notes.txt")

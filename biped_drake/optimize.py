@@ -1,0 +1,406 @@
+"""`biped-drake optimize`: a controller's (or any scenario's) parameters searched by CMA-ES
+(the `cma` package) against an objective over a suite of trials.
+
+- The space (`Space`, YAML): parameters named by dotted path (`controller.params.kp`, a
+  block level, `initial_state.forward_speed`, ...), each with bounds, an optional log
+  scale, a start (default: the scenario's value) and a step. CMA-ES searches x in
+  normalised coordinates: a parameter is start + x·step, or start·exp(x·step) on a log
+  scale, and x is bounded where the parameter is.
+- The objective (`Objective`, YAML, or a preset of `optimize_presets.yaml`): weighted
+  terms over the scorecard's rows (`scorecard_metrics.METRICS`, and `time_walked_s`),
+  each aggregated over the suite's trials by mean, worst or a quantile, optionally as the
+  distance to a target, plus constraints that add a penalty when missed. Lower is better.
+  Every preset counts the HAT controller's effort, and a space names the HAT's gains only
+  if the user puts them there: no preset buys survival with the external hand.
+- A generation is one batch on the shared executor (`batch.py`): every candidate's every
+  trial is a job. A candidate with a crashed trial scores `CRASH_SCORE` and is recorded.
+  The same seed gives the same history on any executor: results come back in job order
+  and only the main process draws random numbers.
+- After every generation the output folder is committed whole (`outputs.OutputFolder`):
+  `checkpoint.json` (every candidate's point and score), `history.csv`, `best.yaml`,
+  `convergence.png`, `index.html`. An interrupted search keeps the last one, and
+  `--resume` continues it to the same result as an uninterrupted run: it replays the
+  search from its seed, telling CMA-ES the recorded scores (no pickle is ever read).
+"""
+
+import csv
+import dataclasses as dc
+import functools
+import io
+import json
+import math
+import time
+from pathlib import Path
+from typing import List, Optional
+
+import numpy as np
+import yaml
+
+from biped_drake import scorecard_metrics
+from biped_drake.batch import run_jobs
+from biped_drake.config import ConfigError, dump_scenario, get_field, overlay_yaml, read_text, with_field
+
+PRESETS_PATH = Path(__file__).with_name("optimize_presets.yaml")
+CRASH_SCORE = 1e6  # a candidate with a trial that crashed: below every walk
+AGGREGATES = ("mean", "worst", "quantile")
+EXTRA_METRICS = ("time_walked_s",)  # beside the scorecard's: how long each trial walked
+CHECKPOINT = "checkpoint.json"
+
+
+# ---------------------------------------------------------------- the space
+
+
+@dc.dataclass
+class Dimension:
+    path: str = ""  # dotted path into the scenario
+    lower: float = math.nan
+    upper: float = math.nan
+    start: Optional[float] = None  # default: the scenario's value
+    log: bool = False  # search log(value): for gains that span decades
+    step: Optional[float] = None  # the change one unit of x makes (log: of ln value); default (upper - lower) / 4
+
+
+@dc.dataclass
+class Space:
+    parameters: List[Dimension] = dc.field(default_factory=list)
+
+
+def load_space(path, scenario) -> Space:
+    """The space YAML at `path`, every parameter checked against `scenario`."""
+    space = overlay_yaml(read_text(path, "space file"), Space, Space(), str(path))
+    if not space.parameters:
+        raise ConfigError(f"{path}: the space has no parameters")
+    seen = set()
+    for i, d in enumerate(space.parameters):
+        where = f"{path}: parameters[{i}] ({d.path or 'no path'})"
+        if not d.path or d.path in seen:
+            raise ConfigError(f"{where}: every parameter needs a path of its own")
+        seen.add(d.path)
+        current = get_field(scenario, d.path)  # an unknown path is a one-line error here
+        if isinstance(current, bool) or not isinstance(current, (int, float)):
+            raise ConfigError(f"{where}: not a numeric field")
+        if not (math.isfinite(d.lower) and math.isfinite(d.upper) and d.lower < d.upper):
+            raise ConfigError(f"{where}: needs finite bounds lower < upper, got [{d.lower}, {d.upper}]")
+        if d.log and d.lower <= 0:
+            raise ConfigError(f"{where}: a log scale needs lower > 0, got {d.lower}")
+        if d.start is None:
+            d.start = float(current)
+        if not d.lower <= d.start <= d.upper:
+            raise ConfigError(f"{where}: start {d.start} is outside [{d.lower}, {d.upper}]")
+        if d.log and d.start <= 0:
+            raise ConfigError(f"{where}: a log scale needs start > 0, got {d.start}")
+        if d.step is None:
+            d.step = (math.log(d.upper / d.lower) if d.log else d.upper - d.lower) / 4.0
+        if not (math.isfinite(d.step) and d.step > 0):
+            raise ConfigError(f"{where}: step must be > 0, got {d.step}")
+        with_field(scenario, d.path, d.start)  # the start itself must make a valid scenario
+    return space
+
+
+def x_bounds(space: Space):
+    """(lower, upper) of x, per parameter, in the search's normalised coordinates."""
+    lo, hi = [], []
+    for d in space.parameters:
+        f = (lambda v: math.log(v / d.start) / d.step) if d.log else (lambda v: (v - d.start) / d.step)
+        lo.append(f(d.lower))
+        hi.append(f(d.upper))
+    return np.array(lo), np.array(hi)
+
+
+def values_of(x, space: Space):
+    """The parameters' values at normalised point x, within their bounds."""
+    out = []
+    for xi, d in zip(x, space.parameters):
+        value = d.start * math.exp(xi * d.step) if d.log else d.start + xi * d.step
+        out.append(min(max(value, d.lower), d.upper))
+    return out
+
+
+def candidate_scenario(scenario, space: Space, values):
+    out = scenario
+    for d, value in zip(space.parameters, values):
+        current = get_field(out, d.path)
+        out = with_field(out, d.path, round(value) if isinstance(current, int) else value)
+    return out
+
+
+# ---------------------------------------------------------------- the objective
+
+
+@dc.dataclass
+class Term:
+    metric: str = ""  # a scorecard column or time_walked_s
+    weight: float = 1.0  # negative rewards the metric
+    aggregate: str = "mean"  # over the trials: mean, worst (the largest weighted value) or quantile
+    quantile: float = 0.5  # with aggregate quantile
+    target: Optional[float] = None  # the term is |value - target| instead of the value
+    missing: float = 10.0  # a trial without the value (no stride, no work): taken as this
+
+
+@dc.dataclass
+class Constraint:
+    metric: str = ""
+    trial: str = ""  # one trial by name; "" is every trial
+    max: Optional[float] = None
+    min: Optional[float] = None
+    penalty: float = 100.0  # added to the score for each trial that misses it
+
+
+@dc.dataclass
+class Objective:
+    terms: List[Term] = dc.field(default_factory=list)
+    constraints: List[Constraint] = dc.field(default_factory=list)
+
+
+def known_metrics():
+    return (*scorecard_metrics.NAMES, *EXTRA_METRICS)
+
+
+def check_objective(objective: Objective, where):
+    if not objective.terms:
+        raise ConfigError(f"{where}: the objective has no terms")
+    known = known_metrics()
+    for i, term in enumerate(objective.terms):
+        if term.metric not in known:
+            raise ConfigError(f"{where}: terms[{i}].metric {term.metric!r} is no scorecard column; known: "
+                              f"{', '.join(known)}")
+        if term.aggregate not in AGGREGATES:
+            raise ConfigError(f"{where}: terms[{i}].aggregate must be one of {', '.join(AGGREGATES)}, "
+                              f"got {term.aggregate!r}")
+        if not 0 <= term.quantile <= 1:
+            raise ConfigError(f"{where}: terms[{i}].quantile must be in [0, 1], got {term.quantile}")
+    for i, c in enumerate(objective.constraints):
+        if c.metric not in known:
+            raise ConfigError(f"{where}: constraints[{i}].metric {c.metric!r} is no scorecard column")
+        if c.max is None and c.min is None:
+            raise ConfigError(f"{where}: constraints[{i}] needs a max or a min")
+    return objective
+
+
+@functools.cache
+def _presets_tree():
+    with open(PRESETS_PATH) as f:
+        return yaml.safe_load(f)
+
+
+def preset_names():
+    return tuple(_presets_tree())
+
+
+def load_objective(path=None, preset=None) -> Objective:
+    """The objective YAML at `path`, or the shipped preset named `preset`."""
+    if path is not None:
+        return check_objective(overlay_yaml(read_text(path, "objective file"), Objective, Objective(), str(path)),
+                               str(path))
+    if preset not in _presets_tree():
+        raise ConfigError(f"--preset {preset!r}: known presets are {', '.join(preset_names())}")
+    text = yaml.safe_dump(_presets_tree()[preset])
+    return check_objective(overlay_yaml(text, Objective, Objective(), f"preset {preset}"), f"preset {preset}")
+
+
+def trial_values(row, duration):
+    """A scorecard row with the extra metrics (time_walked_s) beside its columns."""
+    walked = duration if row["survived"] else (row["time_to_fall_s"] or 0.0)
+    return {**row, "time_walked_s": walked}
+
+
+def aggregate(values, term: Term):
+    """The term over the trials' values: weight · (mean | worst | quantile) of each value, or
+    of its distance to the target; a missing value is `term.missing`."""
+    v = np.array([term.missing if x is None else float(x) for x in values])
+    if term.target is not None:
+        v = np.abs(v - term.target)
+    if term.aggregate == "mean":
+        return term.weight * float(v.mean())
+    if term.aggregate == "worst":  # the largest contribution to the score
+        return float(np.max(term.weight * v))
+    return term.weight * float(np.quantile(v, term.quantile))
+
+
+def score(rows, objective: Objective, duration):
+    """(score, {term and constraint: value}) of a candidate's trial rows (scorecard rows,
+    each with "trial"); CRASH_SCORE if a trial crashed."""
+    if any(not r.get("ok", True) for r in rows):
+        return CRASH_SCORE, {}
+    values = [trial_values(r, duration) for r in rows]
+    parts = {}
+    for term in objective.terms:
+        parts[f"{term.metric}:{term.aggregate}"] = aggregate([v[term.metric] for v in values], term)
+    for c in objective.constraints:
+        missed = 0
+        for v in values:
+            if c.trial and v["trial"] != c.trial:
+                continue
+            x = v[c.metric]
+            if x is None or (c.max is not None and x > c.max) or (c.min is not None and x < c.min):
+                missed += 1
+        parts[f"constraint:{c.metric}"] = c.penalty * missed
+    return float(sum(parts.values())), parts
+
+
+# ---------------------------------------------------------------- the search
+
+
+@dc.dataclass
+class State:
+    """A search under way: CMA-ES and what it has done."""
+
+    es: object  # cma.CMAEvolutionStrategy
+    random_state: tuple  # numpy's global random state, which CMA-ES draws from
+    generation: int  # generations done
+    history: list  # one dict per candidate, its normalised point "x" among them
+    best: dict  # the best candidate so far: {"score", "values", "generation", "candidate"}
+    inputs: str  # the scenario's, space's, objective's and suite's YAML and the search's settings
+
+
+def new_state(space: Space, *, seed, popsize, sigma, inputs):
+    import cma
+
+    lo, hi = x_bounds(space)
+    options = {"seed": seed, "verbose": -9, "bounds": [list(lo), list(hi)]}
+    if popsize:
+        options["popsize"] = popsize
+    es = cma.CMAEvolutionStrategy(np.zeros(len(space.parameters)), sigma, options)
+    return State(es, np.random.get_state(), 0, [], {"score": math.inf}, inputs)
+
+
+def _ask(state: State):
+    np.random.set_state(state.random_state)
+    xs = state.es.ask()
+    state.random_state = np.random.get_state()
+    return xs
+
+
+def _tell(state: State, xs, scores):
+    np.random.set_state(state.random_state)
+    state.es.tell(xs, scores)
+    state.random_state = np.random.get_state()
+
+
+def run_generation(state: State, executor, scenario, space: Space, objective: Objective, suite, progress=None):
+    """One generation: every candidate's every trial on `executor`, told to CMA-ES; the
+    state is updated in place."""
+    from biped_drake import evaluate
+
+    xs = _ask(state)
+    candidates, jobs = [], []
+    for x in xs:
+        values = values_of(x, space)
+        try:
+            base = candidate_scenario(scenario, space, values)
+            cjobs = [(t.name, dump_scenario(evaluate.trial_scenario(base, t, suite.duration)), False)
+                     for t in suite.trials]
+        except ConfigError as e:  # a candidate the scenario's bounds refuse scores as a crash
+            candidates.append((values, None, str(e)))
+            continue
+        candidates.append((values, len(jobs), None))
+        jobs += cjobs
+    start = time.perf_counter()
+    results = run_jobs(executor, evaluate.run_trial, jobs, progress=progress)
+    wall = time.perf_counter() - start
+    n = len(suite.trials)
+    scores = []
+    for i, (values, first, error) in enumerate(candidates):
+        if first is None:
+            rows, value, parts = [], CRASH_SCORE, {}
+        else:
+            rows = [{"trial": t.name, "ok": r["ok"], **(r["row"] if r["ok"] else {"error": r["error"]})}
+                    for t, r in zip(suite.trials, results[first:first + n])]
+            value, parts = score(rows, objective, suite.duration)
+            error = next((r["error"] for r in rows if not r["ok"]), None)
+        scores.append(value)
+        entry = {"generation": state.generation, "candidate": i, "score": value, "x": [float(v) for v in xs[i]],
+                 **{d.path: v for d, v in zip(space.parameters, values)}, **parts,
+                 "survived": sum(bool(r.get("survived")) for r in rows), "trials": n,
+                 "wall_s": wall / max(len(candidates), 1), "error": error or ""}
+        state.history.append(entry)
+        if value < state.best["score"]:
+            state.best = {"score": value, "values": values, "generation": state.generation, "candidate": i}
+    _tell(state, xs, scores)
+    state.generation += 1
+
+
+def history_csv(history, space: Space):
+    names = ["generation", "candidate", "score", *(d.path for d in space.parameters)]
+    names += sorted({k for h in history for k in h} - set(names) - {"survived", "trials", "wall_s", "error", "x"})
+    names += ["survived", "trials", "wall_s", "error"]
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=names, lineterminator="\n")
+    writer.writeheader()
+    for h in history:
+        writer.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in h.items() if k != "x"})
+    return buffer.getvalue()
+
+
+def convergence(history):
+    """(generations, best score so far, median score) per generation."""
+    generations = sorted({h["generation"] for h in history})
+    best, running = [], math.inf
+    median = []
+    for g in generations:
+        scores = [h["score"] for h in history if h["generation"] == g]
+        running = min(running, min(scores))
+        best.append(running)
+        median.append(float(np.median(scores)))
+    return generations, best, median
+
+
+def write_outputs(state: State, scenario, space: Space, folder: Path):
+    """checkpoint.pkl, history.csv, best.yaml, convergence.png and index.html."""
+    import html
+
+    from matplotlib.figure import Figure
+
+    folder = Path(folder)
+    (folder / CHECKPOINT).write_text(json.dumps({"inputs": state.inputs, "generation": state.generation,
+                                                  "best": state.best, "history": state.history}, indent=1))
+    (folder / "history.csv").write_text(history_csv(state.history, space))
+    best = candidate_scenario(scenario, space, state.best["values"]) if "values" in state.best else scenario
+    (folder / "best.yaml").write_text(dump_scenario(best))
+    generations, best_scores, median = convergence(state.history)
+    fig = Figure(figsize=(6, 4))
+    ax = fig.subplots()
+    ax.plot(generations, best_scores, "o-", label="best so far")
+    ax.plot(generations, median, "s--", label="median of the generation")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("score (lower is better)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(folder / "convergence.png", dpi=100)
+    rows = "".join(f"<tr><td>{html.escape(d.path)}</td><td>{d.start:.4g}</td><td>{v:.4g}</td></tr>"
+                   for d, v in zip(space.parameters, state.best.get("values", [d.start for d in space.parameters])))
+    (folder / "index.html").write_text(
+        "<!doctype html><html><head><meta charset='utf-8'><title>biped-drake optimize</title></head><body>"
+        f"<h1>Search: {state.generation} generations, {len(state.history)} candidates</h1>"
+        f"<p>Best score {state.best['score']:.4g} (generation {state.best.get('generation', '-')}, candidate "
+        f"{state.best.get('candidate', '-')}); <a href='best.yaml'>best.yaml</a>, "
+        "<a href='history.csv'>history.csv</a>.</p><img src='convergence.png' alt='convergence'>"
+        f"<table border='1'><tr><th>parameter</th><th>start</th><th>best</th></tr>{rows}</table></body></html>")
+
+
+def resume(state: State, folder: Path):
+    """`state` (new, of this search's seed and settings) brought to where the search whose
+    checkpoint is in `folder` stopped: each recorded generation asked again and told its
+    recorded scores, which puts CMA-ES exactly where it was."""
+    path = Path(folder) / CHECKPOINT
+    if not path.is_file():
+        raise ConfigError(f"--resume: {folder} holds no checkpoint of a search ({CHECKPOINT})")
+    try:
+        saved = json.loads(path.read_text())
+        inputs, history = saved["inputs"], saved["history"]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise ConfigError(f"--resume: cannot read {path}: {e}") from None
+    if inputs != state.inputs:
+        raise ConfigError(f"--resume: {folder} holds a search of another scenario, space, objective, suite or "
+                          "settings")
+    for generation in range(saved["generation"]):
+        mine = [h for h in history if h["generation"] == generation]
+        xs = _ask(state)
+        if len(mine) != len(xs) or not np.allclose([h["x"] for h in mine], xs, rtol=0, atol=1e-12):
+            raise ConfigError(f"--resume: {path} does not replay from its seed (generation {generation})")
+        _tell(state, xs, [h["score"] for h in mine])
+        state.generation += 1
+    state.history, state.best = history, saved["best"]
+    if state.best.get("score") is None:
+        state.best["score"] = math.inf
+    return state
