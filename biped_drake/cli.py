@@ -1,4 +1,5 @@
-"""Command line: `biped-drake walk | design | tune | sweep | evaluate | optimize | check` (see `biped-drake -h`).
+"""Command line: `biped-drake walk | design | tune | sweep | evaluate | optimize | compare | check`
+(see `biped-drake -h`).
 
 Bad input, and any fault that stops a run, ends in one line on stderr naming what is
 wrong, and exit status 2; SIGINT and SIGTERM end a run cleanly with status 130, leaving
@@ -312,6 +313,27 @@ def _optimize(args):
     return 0
 
 
+def _compare(args):
+    from biped_drake import compare
+
+    cards = [compare.load_scorecard(folder) for folder in args.folders]
+    compare.check_names(cards)
+    with OutputFolder(args.out) as folder:
+        out = folder.commit(lambda staging: compare.write_comparison(cards, staging))
+    if not args.quiet:
+        for card in cards:
+            print(f"{card['name']}: {card['survived']}/{len(card['trials'])} survived; "
+                  f"{_headline(card)}")
+        print(f"comparison in {out}")
+    return 0
+
+
+def _headline(card):
+    from biped_drake import evaluate
+
+    return evaluate.headline_text({"pushes_not_applied": [], "largest_impulse_tried_N_s": {}, **card})
+
+
 def _crashed(results, what, out):
     """Exit status 1, and one line naming the first, when some runs of a batch crashed."""
     crashed = [r for r in results if not r["ok"]]
@@ -432,6 +454,11 @@ def parser():
     opt.add_argument("--resume", action="store_true", help="continue the search whose checkpoint --out holds")
     opt.add_argument("--out", default="out/optimize")
     opt.set_defaults(func=_optimize)
+
+    cmp = sub.add_parser("compare", parents=[quiet], help="several evaluate scorecards side by side on one page")
+    cmp.add_argument("folders", nargs="+", metavar="DIR", help="evaluate output folders")
+    cmp.add_argument("--out", default="out/compare")
+    cmp.set_defaults(func=_compare)
 
     from biped_drake import walk_checks
 

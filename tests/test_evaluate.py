@@ -149,3 +149,25 @@ def test_every_metric_is_a_column_with_a_unit_and_a_label():
     assert scorecard_metrics.format_value(1234.5678) == "1.23e+03"
     assert scorecard_metrics.format_value(0.71234) == "0.712"
     assert scorecard_metrics.format_value(True) == "yes" and scorecard_metrics.format_value(None) == ""
+
+
+def test_compare_puts_scorecards_side_by_side(two_trials, tmp_path):
+    import shutil
+
+    other = tmp_path / "other"
+    shutil.copytree(two_trials / "pool", other)
+    card = json.loads((other / "scorecard.json").read_text())
+    card["trials"][1]["survived"] = False  # as if another controller fell to the shove
+    (other / "scorecard.json").write_text(json.dumps(card))
+    out = tmp_path / "cmp"
+    assert main(["compare", str(two_trials / "pool"), str(other), "--quiet", "--out", str(out)]) == 0
+    page = (out / "index.html").read_text()
+    assert "<th>pool</th><th>other</th>" in page and page.count("<td class='fell'>fell</td>") == 1
+    assert "<td>2 of 2</td>" in page
+    rows = (out / "compare.csv").read_text().splitlines()
+    assert rows[0].startswith("trial,pool: survived,pool: fell at (s)") and rows[2].split(",")[7] == "fell"
+
+
+def test_compare_refuses_what_is_no_scorecard(tmp_path, capsys):
+    assert main(["compare", str(tmp_path), "--quiet", "--out", str(tmp_path / "c")]) == 2
+    assert "holds no scorecard.json" in capsys.readouterr().err
