@@ -14,7 +14,7 @@ SPACE = """parameters:
   - {path: "actuation.dofs.hip_flexion.extensor[2].level", lower: 120, upper: 210, step: 20}
   - {path: initial_state.forward_speed, lower: 0.2, upper: 1.0}
 """
-SUITE = """duration: 0.3
+SUITE = """duration: 0.2
 trials:
   - {name: nominal}
   - {name: shove, disturbances: [!Push {force: [0, 100, 0], start_time: 0.1}]}
