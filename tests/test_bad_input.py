@@ -935,3 +935,20 @@ def test_a_name_the_terminal_cannot_print_and_a_full_stdout(tmp_path):
     assert done.returncode == 2 and errors == ["biped-drake: error: No space left on device"]
     assert "Traceback" not in done.stderr
     assert (tmp_path / "o" / "log.npz").exists()
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_an_interrupt_while_pydrake_imports(sig, tmp_path):
+    """The second the command line spends importing pydrake is no window for a traceback
+    (an interrupt inside a compiled module's initialisation would be an ImportError)."""
+    p = subprocess.Popen([sys.executable, "-m", "biped_drake.cli", *WALK, "--out", str(tmp_path / "o")],
+                         stderr=subprocess.PIPE, text=True)
+    for _ in range(300):  # until pydrake's libraries are being loaded
+        if "pydrake" in Path(f"/proc/{p.pid}/maps").read_text():
+            break
+        time.sleep(0.01)
+    p.send_signal(sig)
+    _, stderr = p.communicate(timeout=30)
+    assert p.returncode == 130
+    assert stderr.strip().splitlines() == ["biped-drake: interrupted; no output folder was changed"]
+    assert not (tmp_path / "o").exists()

@@ -1,0 +1,507 @@
+"""The commands of `biped-drake walk | design | tune | sweep | evaluate | optimize | compare |
+check` (see `biped-drake -h`); `cli.main` is the entry point that runs them.
+
+Bad input, and any fault that stops a run, ends in one line on stderr naming what is
+wrong, and exit status 2; SIGINT and SIGTERM end a run cleanly with status 130, leaving
+every output folder as it was.
+"""
+
+import argparse
+import contextlib
+import dataclasses
+import logging
+import math
+import os
+import re
+import sys
+from pathlib import Path
+
+from biped_drake.batch import BatchError
+from biped_drake.cli import INTERRUPTED
+from biped_drake.config import ConfigError, load_scenario, validate
+from biped_drake.outputs import InterruptedAfterCommit, OutputError, OutputFolder
+from biped_drake.run import SimulationError
+
+
+class UsageError(Exception):
+    pass
+
+
+MAX_POPSIZE = 1000  # candidates of one CMA-ES generation, each a walk
+
+
+def _positive(args, *names):
+    for name in names:
+        value = getattr(args, name)
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise UsageError(f"--{name} must be a positive number, got {value}")
+
+
+def _at_least(args, name, low):
+    value = getattr(args, name)
+    if value is not None and value < low:
+        raise UsageError(f"--{name} must be >= {low}, got {value}")
+
+
+def _scenario(args):
+    """The scenario of --config, --controller (where the command has it) and every --set."""
+    from biped_drake.config import parse_assignment, with_field
+
+    scenario = _with_controller(load_scenario(args.config), getattr(args, "controller", None))
+    for assignment in args.set:
+        scenario = with_field(scenario, *parse_assignment(assignment))
+    return scenario
+
+
+def _with_controller(scenario, spec):
+    """`scenario` driven by the controller `spec` (module:function or a shipped name), checked
+    here so a bad name fails before any run; config.yaml then records it."""
+    if spec is None:
+        return scenario
+    from biped_drake.control import resolve_factory
+
+    from biped_drake.config import complete_params
+
+    resolve_factory(spec)
+    return complete_params(dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller,
+                                                                                         factory=spec)))
+
+
+def _progress_bar(total, unit):
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit=unit, file=sys.stderr)
+
+
+def _walk(args):
+    from biped_drake import outputs, run
+
+    _positive(args, "duration")
+    scenario = _scenario(args)
+    if args.duration is not None:
+        scenario = dataclasses.replace(scenario, duration=args.duration)
+        validate(scenario)
+    with OutputFolder(args.out) as folder:
+        result = run.simulate(scenario, replay=not args.no_replay, progress=not args.quiet)
+        out = folder.commit(lambda staging: outputs.write_walk(result, staging))
+    if not args.quiet:
+        m = result.metrics
+        status = f"fell at {m['fall_time_s']:.2f} s ({m['fall_reason']})" if m["fell"] else "no fall"
+        print(f"{m['simulated_s']:.2f} s simulated in {m['wall_s']:.1f} s ({m['realtime_factor']:.1f}x real time), "
+              f"{status}; outputs in {out}")
+    return 0
+
+
+def _design(args):
+    from biped_drake import design
+    from biped_drake.config import dump_scenario
+    from biped_drake.outputs import atomic_write
+
+    _at_least(args, "blocks", 1)
+    cfg = design.load_design_config(args.design)
+    if args.blocks is not None:
+        cfg.blocks = args.blocks
+    out = Path(args.out)
+    if not out.name or out.is_dir():
+        raise UsageError(f"--out must name a YAML file, got {args.out!r}")
+    base = _scenario(args)
+    scenario, designed = design.design_scenario(base, cfg, design.load_kinematics(args.kinematics))
+    validate(scenario)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise UsageError(f"cannot create folder {out.parent}: {e.strerror or e}") from None
+    table = out.with_name(out.stem + "_setpoints.csv")
+    atomic_write(out, dump_scenario(scenario))
+    atomic_write(table, design.designed_table(designed, cfg))
+    if not args.quiet:
+        print(f"wrote {out} and {table}")
+    return 0
+
+
+def _tune(args):
+    import time
+
+    from biped_drake import batch, design, tune
+    from biped_drake.config import dump_scenario
+
+    _at_least(args, "generations", 1)
+    batch.check_workers(args.workers)
+    _at_least(args, "popsize", 2)  # CMA-ES recombines at least two candidates
+    if args.popsize is not None and args.popsize > MAX_POPSIZE:
+        raise UsageError(f"--popsize must be <= {MAX_POPSIZE}, got {args.popsize}")
+    if not 0 <= args.seed < 2**32:
+        raise UsageError(f"--seed must be in [0, 2**32), got {args.seed}")
+    _positive(args, "duration")
+    base = _scenario(args)
+    cfg = design.load_design_config(args.design)
+    with OutputFolder(args.out) as folder, batch.open_executor(workers=args.workers, scheduler=args.scheduler) as ex:
+        batch.check_batch(ex, base)
+        start = time.perf_counter()
+        scenario, history = tune.tune(base, cfg, executor=ex, generations=args.generations, seed=args.seed,
+                                      duration=args.duration, popsize=args.popsize, extras=args.extras,
+                                      progress=(lambda _: None) if args.quiet else print)
+
+        def write(staging):
+            (staging / "best.yaml").write_text(dump_scenario(scenario))
+            (staging / "history.csv").write_text(tune.history_csv(history))
+
+        out = folder.commit(write)
+    if not args.quiet:
+        print(f"wrote {out / 'best.yaml'} and {out / 'history.csv'} in {time.perf_counter() - start:.0f} s")
+    return 0
+
+
+def _parse_levels(text):
+    parts = [x.strip() for x in text.split(",")]
+    if not text.strip() or any(not x for x in parts):
+        raise UsageError(f"--levels must be comma-separated numbers with none empty, got {text!r}")
+    try:
+        levels = [float(x) for x in parts]
+    except ValueError:
+        raise UsageError(f"--levels must be comma-separated numbers, got {text!r}") from None
+    if not all(math.isfinite(x) for x in levels):
+        raise UsageError(f"--levels must be finite numbers, got {text!r}")
+    return levels
+
+
+def _sweep(args):
+    from biped_drake import batch, outputs, sweep
+
+    batch.check_workers(args.workers)
+    _positive(args, "duration")
+    levels = _parse_levels(args.levels)
+    scenario = dataclasses.replace(_scenario(args), duration=args.duration)
+    validate(scenario)
+    sweep.check_levels(scenario, args.parameter, levels)  # before any run starts
+    if args.scheduler:
+        batch.check_scheduler(args.scheduler)
+    bar = None if args.quiet else _progress_bar(len(levels), "run")
+
+    def progress(_, result):
+        bar.update(1)
+        bar.set_postfix_str(f"level {result['level']:g}: " + ("ok" if result["ok"] else "crashed"))
+
+    with OutputFolder(args.out) as folder:
+        try:
+            with batch.open_executor(workers=args.workers, scheduler=args.scheduler) as executor:
+                batch.check_batch(executor, scenario)
+                results = sweep.sweep(scenario, executor, parameter=args.parameter, levels=levels,
+                                      replays=args.replays, progress=progress if bar else None)
+        finally:
+            if bar is not None:
+                bar.close()
+        batch.every_job_crashed(results)
+        summary = sweep.summarize(results, args.parameter, args.duration)
+        out = folder.commit(lambda staging: outputs.write_sweep(results, summary, sweep.sweep_csv(results), staging,
+                                                                parameter_label=sweep.PARAMETER_LABELS.get(
+                                                                    args.parameter, args.parameter)))
+    if not args.quiet:
+        for e in summary["levels"]:
+            if not e["ok"]:
+                print(f"level {e['level']:g}: crashed ({e['error']})")
+                continue
+            s = e["stride_length_m"]
+            fell = f", fell at {e['fall_time_s']:.1f} s" if e["fell"] else ""
+            mean = f"{s['mean']:.3f}" if s["mean"] is not None else "-"
+            print(f"level {e['level']:g}: stride {mean} m over {s['count']} strides{fell}")
+        print(f"slope {summary['stride_slope_m_per_unit']} m per unit; outputs in {out}")
+    return _crashed(results, "levels", out)
+
+
+def _evaluate(args):
+    from biped_drake import batch, evaluate
+
+    batch.check_workers(args.workers)
+    _positive(args, "duration")
+    scenario = _scenario(args)
+    suite = evaluate.load_suite(args.suite)
+    if args.duration is not None:
+        suite = dataclasses.replace(suite, duration=args.duration)
+    for trial in suite.trials:  # a bad trial fails here, before any run starts
+        evaluate.trial_scenario(scenario, trial, suite.duration)
+    if args.scheduler:
+        batch.check_scheduler(args.scheduler)
+    bar = None if args.quiet else _progress_bar(len(suite.trials), "trial")
+
+    def progress(_, result):
+        bar.update(1)
+
+    with OutputFolder(args.out) as folder:
+        try:
+            with batch.open_executor(workers=args.workers, scheduler=args.scheduler) as executor:
+                batch.check_batch(executor, scenario)
+                results = evaluate.evaluate(scenario, suite, executor, replays=args.replays,
+                                            progress=progress if bar else None)
+        finally:
+            if bar is not None:
+                bar.close()
+        batch.every_job_crashed(results)
+        card = evaluate.scorecard(suite, results, scenario.controller.factory)
+        out = folder.commit(lambda staging: evaluate.write_scorecard(card, suite, results, staging))
+    if not args.quiet:
+        for row in card["trials"]:
+            if not row["ok"]:
+                print(f"{row['trial']}: crashed ({row['error']})")
+        print(f"{card['survived']}/{len(card['trials'])} trials survived; largest push survived: "
+              f"{evaluate.headline_text(card)}; "
+              f"scorecard in {out}")
+        if card["pushes_not_applied"]:
+            print(f"pushes not applied (the trial ended or the walk fell before they acted): "
+                  f"{', '.join(card['pushes_not_applied'])}")
+    return _crashed(results, "trials", out)
+
+
+def _optimize(args):
+    import time
+
+    from biped_drake import batch, evaluate, optimize
+
+    batch.check_workers(args.workers)
+    _at_least(args, "generations", 1)
+    _at_least(args, "popsize", 2)
+    if args.popsize is not None and args.popsize > MAX_POPSIZE:
+        raise UsageError(f"--popsize must be <= {MAX_POPSIZE}, got {args.popsize}")
+    if not 0 <= args.seed < 2**32:
+        raise UsageError(f"--seed must be in [0, 2**32), got {args.seed}")
+    _positive(args, "sigma", "duration")
+    if (args.objective is None) == (args.preset is None):
+        raise UsageError("give --objective FILE or --preset NAME, one of them")
+    scenario = _scenario(args)
+    space = optimize.load_space(args.space, scenario)
+    objective = optimize.load_objective(args.objective, args.preset)
+    suite = evaluate.load_suite(args.suite)
+    if args.duration is not None:
+        suite = dataclasses.replace(suite, duration=args.duration)
+    for trial in suite.trials:
+        evaluate.trial_scenario(scenario, trial, suite.duration)
+    if args.scheduler:
+        batch.check_scheduler(args.scheduler)
+    from biped_drake.config import dump_scenario
+
+    # What a resumed search must share with the one it continues.
+    inputs = "\n---\n".join([dump_scenario(scenario), repr(space), repr(objective), repr(suite),
+                              f"seed {args.seed} popsize {args.popsize} sigma {args.sigma}"])
+    state = optimize.new_state(space, seed=args.seed, popsize=args.popsize, sigma=args.sigma, inputs=inputs)
+    if args.resume:
+        state = optimize.resume(state, Path(args.out))
+    bar = None if args.quiet else _progress_bar(args.generations, "generation")
+    if bar is not None:
+        bar.update(state.generation)
+    start = time.perf_counter()
+    with OutputFolder(args.out) as folder:
+        try:
+            with batch.open_executor(workers=args.workers, scheduler=args.scheduler) as executor:
+                batch.check_batch(executor, scenario)
+                while state.generation < args.generations:
+                    optimize.run_generation(state, executor, scenario, space, objective, suite)
+                    folder.commit(lambda staging: optimize.write_outputs(state, scenario, space, staging))
+                    if bar is not None:
+                        bar.update(1)
+                        bar.set_postfix_str(f"best {state.best['score']:.4g}")
+        finally:
+            if bar is not None:
+                bar.close()
+    if not args.quiet:
+        values = ", ".join(f"{d.path} = {v:.4g}" for d, v in zip(space.parameters, state.best.get("values", [])))
+        print(f"best score {state.best['score']:.4g} after {state.generation} generations "
+              f"({len(state.history)} candidates, {time.perf_counter() - start:.0f} s): {values}; "
+              f"outputs in {args.out}")
+    crashed = [h for h in state.history if h["error"]]
+    if len(crashed) == len(state.history):
+        raise BatchError(f"every one of the {len(crashed)} candidates crashed; the first: {crashed[0]['error']}")
+    return 0
+
+
+def _compare(args):
+    from biped_drake import compare
+
+    cards = [compare.load_scorecard(folder) for folder in args.folders]
+    compare.check_names(cards)
+    with OutputFolder(args.out) as folder:
+        out = folder.commit(lambda staging: compare.write_comparison(cards, staging))
+    if not args.quiet:
+        for card in cards:
+            print(f"{card['name']}: {card['survived']}/{len(card['trials'])} survived; "
+                  f"{_headline(card)}")
+        print(f"comparison in {out}")
+    return 0
+
+
+def _headline(card):
+    from biped_drake import evaluate
+
+    return evaluate.headline_text({"pushes_not_applied": [], "largest_impulse_tried_N_s": {}, **card})
+
+
+def _crashed(results, what, out):
+    """Exit status 1, and one line naming the first, when some runs of a batch crashed."""
+    crashed = [r for r in results if not r["ok"]]
+    if not crashed:
+        return 0
+    print(f"biped-drake: error: {len(crashed)} of {len(results)} {what} crashed (the first: {crashed[0]['error']}); "
+          f"the others are in {out}", file=sys.stderr)
+    return 1
+
+
+def _numbers_as_values(argv):
+    """`--levels -5,150` as `--levels=-5,150`: argparse reads a value that starts with '-'
+    and is not one plain number as an option."""
+    out = []
+    for arg in argv:
+        if out and out[-1] in VALUE_OPTIONS and arg.startswith("-") and _NUMBER_LIST.match(arg):
+            out[-1] = f"{out[-1]}={arg}"
+        else:
+            out.append(arg)
+    return out
+
+
+VALUE_OPTIONS = ("--levels", "--duration")
+_NUMBER_LIST = re.compile(r"^-[\d.]")
+
+
+def _parents():
+    """The options several commands share, declared once."""
+    from biped_drake.control import SHIPPED
+
+    scenario = argparse.ArgumentParser(add_help=False)
+    scenario.add_argument("--config", type=Path, help="scenario YAML (overrides the shipped defaults)")
+    scenario.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                          help="set one scenario field by its dotted path, after --config (repeatable): "
+                               "--set hat_controller.rotation_kp=500")
+    controller = argparse.ArgumentParser(add_help=False)
+    controller.add_argument("--controller", metavar="SPEC",
+                            help=f"a shipped controller ({', '.join(sorted(SHIPPED))}) or package.module:function of "
+                                 "a marked factory (overrides the scenario's)")
+    workers = argparse.ArgumentParser(add_help=False)
+    workers.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local processes (default: cores)")
+    workers.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler instead of local processes")
+    quiet = argparse.ArgumentParser(add_help=False)
+    quiet.add_argument("--quiet", action="store_true", help="no progress bar or summary")
+    return scenario, controller, workers, quiet
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with its errors as every other: one line, exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"biped-drake: error: {_one_line(message)} (see {self.prog} -h)\n")
+
+
+def parser():
+    p = _Parser(prog="biped-drake", description="3-D bipedal walking on Drake (Skelly & Chizeck 2001).")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    scenario, controller, workers, quiet = _parents()
+
+    walk = sub.add_parser("walk", parents=[scenario, controller, quiet],
+                          help="simulate one scenario and write log, metrics, config and replay")
+    walk.add_argument("--duration", type=float, help="simulated seconds (overrides the scenario)")
+    walk.add_argument("--out", default="out/walk", help="output folder (default: out/walk)")
+    walk.add_argument("--no-replay", action="store_true", help="skip the Meshcat replay.html")
+    walk.set_defaults(func=_walk)
+
+    des = sub.add_parser("design", parents=[scenario, quiet],
+                         help="block activations from target kinematics and a stiffness schedule")
+    des.add_argument("--kinematics", type=Path, help="target kinematics CSV (default: the shipped normal gait)")
+    des.add_argument("--design", type=Path, help="design YAML overriding biped_drake/design.yaml")
+    des.add_argument("--blocks", type=int, help="blocks per actuator (default: from the design YAML)")
+    des.add_argument("--out", default="out/designed.yaml", help="scenario YAML to write")
+    des.set_defaults(func=_design)
+
+    tun = sub.add_parser("tune", parents=[scenario, workers, quiet],
+                         help="refine a designed pattern with CMA-ES over its design targets")
+    tun.add_argument("--design", type=Path, help="design YAML to start from (default: biped_drake/design.yaml)")
+    tun.add_argument("--seed", type=int, default=1)
+    tun.add_argument("--generations", type=int, default=10)
+    tun.add_argument("--popsize", type=int, help="candidates per generation (default: CMA-ES's own)")
+    tun.add_argument("--duration", type=float, default=20.0, help="simulated seconds per evaluation")
+    tun.add_argument("--extras", action="store_true", help="also search the initial speed and HAT gains")
+    tun.add_argument("--out", default="out/tune")
+    tun.set_defaults(func=_tune)
+
+    from biped_drake.sweep import DEFAULT_LEVELS, DEFAULT_PARAMETER
+
+    swp = sub.add_parser("sweep", parents=[scenario, controller, workers, quiet],
+                         help="one walk per level of one scenario parameter (Figs. 6 and 7)")
+    swp.add_argument("--parameter", default=DEFAULT_PARAMETER, help=f"dotted path (default: {DEFAULT_PARAMETER})")
+    swp.add_argument("--levels", default=",".join(f"{x:g}" for x in DEFAULT_LEVELS))
+    swp.add_argument("--duration", type=float, default=40.0, help="simulated seconds per level")
+    swp.add_argument("--replays", action="store_true", help="write level_<L>/replay.html for each level")
+    swp.add_argument("--out", default="out/sweep")
+    swp.set_defaults(func=_sweep)
+
+    ev = sub.add_parser("evaluate", parents=[scenario, controller, workers, quiet],
+                        help="a controller's scorecard over a suite of disturbance trials")
+    ev.add_argument("--suite", type=Path, help="suite YAML (default: biped_drake/suite.yaml)")
+    ev.add_argument("--duration", type=float, help="simulated seconds per trial (overrides the suite's)")
+    ev.add_argument("--replays", action="store_true", help="write TRIAL/replay.html for each trial")
+    ev.add_argument("--out", default="out/evaluate")
+    ev.set_defaults(func=_evaluate)
+
+    from biped_drake import optimize
+
+    opt = sub.add_parser("optimize", parents=[scenario, controller, workers, quiet],
+                         help="search parameters of the scenario (a controller's, say) by CMA-ES over a suite")
+    opt.add_argument("--space", type=Path, required=True, help="space YAML: the parameters, their bounds and steps")
+    opt.add_argument("--objective", type=Path, help="objective YAML: weighted terms over the scorecard's columns")
+    opt.add_argument("--preset", help=f"a shipped objective: {', '.join(optimize.preset_names())}")
+    opt.add_argument("--suite", type=Path, help="suite YAML (default: biped_drake/suite.yaml)")
+    opt.add_argument("--duration", type=float, help="simulated seconds per trial (overrides the suite's)")
+    opt.add_argument("--generations", type=int, default=10)
+    opt.add_argument("--popsize", type=int, help="candidates per generation (default: CMA-ES's own)")
+    opt.add_argument("--sigma", type=float, default=0.5, help="CMA-ES's initial step, in units of each step")
+    opt.add_argument("--seed", type=int, default=1)
+    opt.add_argument("--resume", action="store_true", help="continue the search whose checkpoint --out holds")
+    opt.add_argument("--out", default="out/optimize")
+    opt.set_defaults(func=_optimize)
+
+    cmp = sub.add_parser("compare", parents=[quiet], help="several evaluate scorecards side by side on one page")
+    cmp.add_argument("folders", nargs="+", metavar="DIR", help="evaluate output folders")
+    cmp.add_argument("--out", default="out/compare")
+    cmp.set_defaults(func=_compare)
+
+    from biped_drake import walk_checks
+
+    chk = sub.add_parser("check", help="check a walk's log.npz against the walking criteria (no fall, no flight, ...)")
+    walk_checks.add_arguments(chk)
+    chk.set_defaults(func=walk_checks.run)
+    return p
+
+
+def _one_line(text):
+    """A message on one line: a path or a value with a newline in it cannot add a second."""
+    return " ".join(str(text).split("\n"))
+
+
+def run(argv):
+    """Parses `argv` and runs its command: its exit status. Every fault is one line on
+    stderr; an interrupt (KeyboardInterrupt, which SIGTERM raises too: `cli.main`) ends
+    in one line and 130."""
+    try:
+        args = parser().parse_args(_numbers_as_values(argv))
+        if getattr(args, "quiet", False):
+            logging.getLogger("drake").setLevel(logging.WARNING)  # Meshcat's address is no news to --quiet
+        status = args.func(args)
+        sys.stdout.flush()  # a full disk or a closed pipe is found here, not at exit
+        return status
+    except (ConfigError, UsageError, OutputError, BatchError, SimulationError) as e:
+        print(f"biped-drake: error: {_one_line(e)}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        # The reader of stdout went away (`| head`): the outputs are written, say so once.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        print("biped-drake: error: standard output was closed before the summary was printed", file=sys.stderr)
+        return 2
+    except InterruptedAfterCommit as e:
+        print(f"biped-drake: interrupted; the run had finished, its outputs are complete in {_one_line(e.path)}",
+              file=sys.stderr)
+        return 130
+    except KeyboardInterrupt:
+        print(INTERRUPTED, file=sys.stderr)
+        return 130
+    except OSError as e:  # the machine's, not the input's: a full disk, a folder gone
+        where = f" ({_one_line(e.filename)})" if e.filename else ""
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        print(f"biped-drake: error: {e.strerror or e}{where}", file=sys.stderr)
+        return 2
