@@ -7,10 +7,19 @@ own start, before this module runs, is out of its reach.)
 """
 
 import contextlib
+import os
 import signal
 import sys
 
 INTERRUPTED = "biped-drake: interrupted; no output folder was changed"
+
+
+def closed_stdout(what):
+    """The one line, and exit status 2, when the reader of stdout went away (`| head`)
+    before `what` was printed; stdout then points at /dev/null, so the flush at exit is quiet."""
+    os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    print(f"biped-drake: error: standard output was closed before {what} was printed", file=sys.stderr)
+    return 2
 
 
 def _interrupt(signum, frame):

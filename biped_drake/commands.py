@@ -17,7 +17,7 @@ import sys
 from pathlib import Path
 
 from biped_drake.batch import BatchError
-from biped_drake.cli import INTERRUPTED
+from biped_drake.cli import INTERRUPTED, closed_stdout
 from biped_drake.config import ConfigError, load_scenario, validate
 from biped_drake.outputs import InterruptedAfterCommit, OutputError, OutputFolder
 from biped_drake.run import SimulationError
@@ -487,11 +487,8 @@ def run(argv):
     except (ConfigError, UsageError, OutputError, BatchError, SimulationError) as e:
         print(f"biped-drake: error: {_one_line(e)}", file=sys.stderr)
         return 2
-    except BrokenPipeError:
-        # The reader of stdout went away (`| head`): the outputs are written, say so once.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        print("biped-drake: error: standard output was closed before the summary was printed", file=sys.stderr)
-        return 2
+    except BrokenPipeError:  # the outputs are written: say so once
+        return closed_stdout("the summary")
     except InterruptedAfterCommit as e:
         print(f"biped-drake: interrupted; the run had finished, its outputs are complete in {_one_line(e.path)}",
               file=sys.stderr)

@@ -23,6 +23,7 @@ import zlib
 import numpy as np
 
 from biped_drake import anthropometry, gait_metrics, model
+from biped_drake.cli import closed_stdout
 
 # The time series that `gait_metrics.analyze` and the checks read, with the shape of one
 # sample; q's sample is the model's positions, named by position_names.
@@ -217,10 +218,7 @@ def main(argv=None) -> int:
     try:
         return run(args)
     except BrokenPipeError:
-        # The reader of stdout went away (`| head`); point stdout at /dev/null so that the flush at exit is quiet.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        print("biped-drake: error: standard output was closed before every check was printed", file=sys.stderr)
-        return 2
+        return closed_stdout("every check")
     except KeyboardInterrupt:
         print("biped-drake: interrupted", file=sys.stderr)
         return 130

@@ -13,13 +13,13 @@ import argparse
 import dataclasses
 import json
 import math
-import os
 import signal
 import sys
 
 from biped_drake import figures, load_scenario, outputs, run
 from biped_drake.config import ConfigError, validate
 from biped_drake.walk_checks import WALKING_BARS, bar_fraction
+from biped_drake.cli import closed_stdout
 
 
 def measure(value, summary):
@@ -86,11 +86,7 @@ def main():
         print(f"biped-drake: error: {e}", file=sys.stderr)
         return 2
     except BrokenPipeError:
-        # The reader of stdout went away (`| head`); point stdout at /dev/null so that the flush at exit is quiet.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        print("biped-drake: error: standard output was closed before the report was printed; the outputs are written",
-              file=sys.stderr)
-        return 2
+        return closed_stdout("the report (the outputs are written)")
     except KeyboardInterrupt:
         print("biped-drake: interrupted; the output folder was not changed", file=sys.stderr)
         return 130

@@ -2,11 +2,11 @@
 layout (index, name, unit, and the action's bounds) for a scenario."""
 
 import argparse
-import os
 import sys
 
 from biped_drake.config import ConfigError, load_scenario
 from biped_drake.gym import action, observation
+from biped_drake.cli import closed_stdout
 
 
 def format_layout(scenario=None):
@@ -34,10 +34,7 @@ def main(argv=None):
         print(f"biped-drake: error: {e}", file=sys.stderr)
         return 2
     except BrokenPipeError:
-        # The reader of stdout went away (`| head`); point stdout at /dev/null so that the flush at exit is quiet.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        print("biped-drake: error: standard output was closed before the layout was printed", file=sys.stderr)
-        return 2
+        return closed_stdout("the layout")
     return 0
 
 
