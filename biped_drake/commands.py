@@ -255,7 +255,7 @@ def _evaluate(args):
 def _optimize(args):
     import time
 
-    from biped_drake import batch, evaluate, optimize
+    from biped_drake import batch, evaluate, objective, optimize
 
     batch.check_workers(args.workers)
     _at_least(args, "generations", 1)
@@ -269,7 +269,7 @@ def _optimize(args):
         raise UsageError("give --objective FILE or --preset NAME, one of them")
     scenario = _scenario(args)
     space = optimize.load_space(args.space, scenario)
-    objective = optimize.load_objective(args.objective, args.preset)
+    goal = objective.load_objective(args.objective, args.preset)
     suite = evaluate.load_suite(args.suite)
     if args.duration is not None:
         suite = dataclasses.replace(suite, duration=args.duration)
@@ -280,7 +280,7 @@ def _optimize(args):
     from biped_drake.config import dump_scenario
 
     # What a resumed search must share with the one it continues.
-    inputs = "\n---\n".join([dump_scenario(scenario), repr(space), repr(objective), repr(suite),
+    inputs = "\n---\n".join([dump_scenario(scenario), repr(space), repr(goal), repr(suite),
                               f"seed {args.seed} popsize {args.popsize} sigma {args.sigma}"])
     state = optimize.new_state(space, seed=args.seed, popsize=args.popsize, sigma=args.sigma, inputs=inputs)
     if args.resume:
@@ -294,7 +294,7 @@ def _optimize(args):
             with batch.open_executor(workers=args.workers, scheduler=args.scheduler) as executor:
                 batch.check_batch(executor, scenario)
                 while state.generation < args.generations:
-                    optimize.run_generation(state, executor, scenario, space, objective, suite)
+                    optimize.run_generation(state, executor, scenario, space, goal, suite)
                     folder.commit(lambda staging: optimize.write_outputs(state, scenario, space, staging))
                     if bar is not None:
                         bar.update(1)
@@ -438,13 +438,13 @@ def parser():
     ev.add_argument("--out", default="out/evaluate")
     ev.set_defaults(func=_evaluate)
 
-    from biped_drake import optimize
+    from biped_drake import objective
 
     opt = sub.add_parser("optimize", parents=[scenario, controller, workers, quiet],
                          help="search parameters of the scenario (a controller's, say) by CMA-ES over a suite")
     opt.add_argument("--space", type=Path, required=True, help="space YAML: the parameters, their bounds and steps")
     opt.add_argument("--objective", type=Path, help="objective YAML: weighted terms over the scorecard's columns")
-    opt.add_argument("--preset", help=f"a shipped objective: {', '.join(optimize.preset_names())}")
+    opt.add_argument("--preset", help=f"a shipped objective: {', '.join(objective.preset_names())}")
     opt.add_argument("--suite", type=Path, help="suite YAML (default: biped_drake/suite.yaml)")
     opt.add_argument("--duration", type=float, help="simulated seconds per trial (overrides the suite's)")
     opt.add_argument("--generations", type=int, default=10)

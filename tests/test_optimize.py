@@ -6,7 +6,7 @@ import csv
 import numpy as np
 import pytest
 
-from biped_drake import optimize
+from biped_drake import objective, optimize
 from biped_drake.cli import main
 from biped_drake.config import load_scenario
 
@@ -22,27 +22,27 @@ trials:
 
 
 def test_terms_aggregate_by_hand():
-    mean = optimize.Term(metric="x", weight=2.0)
-    assert optimize.aggregate([1.0, 2.0, 6.0], mean) == pytest.approx(2.0 * 3.0)
-    worst = optimize.Term(metric="x", weight=-1.0, aggregate="worst")  # the largest contribution: -1·1
-    assert optimize.aggregate([1.0, 2.0, 6.0], worst) == pytest.approx(-1.0)
-    median = optimize.Term(metric="x", aggregate="quantile", quantile=0.5, target=2.0)
-    assert optimize.aggregate([1.0, 2.0, 6.0], median) == pytest.approx(1.0)  # |x - 2| = 1, 0, 4
-    missing = optimize.Term(metric="x", missing=9.0)
-    assert optimize.aggregate([None, 1.0], missing) == pytest.approx(5.0)
+    mean = objective.Term(metric="x", weight=2.0)
+    assert objective.aggregate([1.0, 2.0, 6.0], mean) == pytest.approx(2.0 * 3.0)
+    worst = objective.Term(metric="x", weight=-1.0, aggregate="worst")  # the largest contribution: -1·1
+    assert objective.aggregate([1.0, 2.0, 6.0], worst) == pytest.approx(-1.0)
+    median = objective.Term(metric="x", aggregate="quantile", quantile=0.5, target=2.0)
+    assert objective.aggregate([1.0, 2.0, 6.0], median) == pytest.approx(1.0)  # |x - 2| = 1, 0, 4
+    missing = objective.Term(metric="x", missing=9.0)
+    assert objective.aggregate([None, 1.0], missing) == pytest.approx(5.0)
 
 
 def test_a_score_sums_its_terms_and_penalties():
-    objective = optimize.Objective(
-        terms=[optimize.Term(metric="survived", weight=-10.0), optimize.Term(metric="time_walked_s", weight=-1.0)],
-        constraints=[optimize.Constraint(metric="hat_moment_y_rms", max=20.0, penalty=100.0)])
+    goal = objective.Objective(
+        terms=[objective.Term(metric="survived", weight=-10.0), objective.Term(metric="time_walked_s", weight=-1.0)],
+        constraints=[objective.Constraint(metric="hat_moment_y_rms", max=20.0, penalty=100.0)])
     rows = [{"trial": "a", "ok": True, "survived": True, "time_to_fall_s": None, "hat_moment_y_rms": 10.0},
             {"trial": "b", "ok": True, "survived": False, "time_to_fall_s": 2.0, "hat_moment_y_rms": 30.0}]
-    value, parts = optimize.score(rows, objective, duration=5.0)
+    value, parts = objective.score(rows, goal, duration=5.0)
     # survived mean 0.5, walked (5 + 2) / 2, one trial over its 20 N·m.
     assert value == pytest.approx(-10 * 0.5 - 3.5 + 100.0)
     assert parts == {"survived:mean": -5.0, "time_walked_s:mean": -3.5, "constraint:hat_moment_y_rms": 100.0}
-    assert optimize.score([{"trial": "a", "ok": False, "error": "x"}], objective, 5.0)[0] == optimize.CRASH_SCORE
+    assert objective.score([{"trial": "a", "ok": False, "error": "x"}], goal, 5.0)[0] == objective.CRASH_SCORE
 
 
 def test_the_space_maps_both_ways(tmp_path):
@@ -121,7 +121,7 @@ def test_the_pages_space_and_objective_load(tmp_path):
     (tmp_path / "objective.yaml").write_text(objective_text)
     space = optimize.load_space(tmp_path / "space.yaml", load_scenario_text("controller: {factory: balance}\n"))
     assert [d.path for d in space.parameters][0] == "controller.params.pitch_kp" and space.parameters[0].log
-    objective = optimize.load_objective(tmp_path / "objective.yaml")
-    assert [t.metric for t in objective.terms] == ["survived", "hat_moment_y_rms", "speed_m_per_s"]
-    for name in optimize.preset_names():  # every preset loads, and counts the hand's effort
-        assert any(t.metric.startswith("hat_") for t in optimize.load_objective(preset=name).terms)
+    goal = objective.load_objective(tmp_path / "objective.yaml")
+    assert [t.metric for t in goal.terms] == ["survived", "hat_moment_y_rms", "speed_m_per_s"]
+    for name in objective.preset_names():  # every preset loads, and counts the hand's effort
+        assert any(t.metric.startswith("hat_") for t in objective.load_objective(preset=name).terms)
