@@ -22,7 +22,8 @@ def closed_stdout(what):
     return 2
 
 
-def _interrupt(signum, frame):
+def interrupt(signum, frame):
+    """A SIGTERM handler that ends a run as Ctrl-C does (scripts use it too)."""
     raise KeyboardInterrupt
 
 
@@ -46,7 +47,7 @@ def main(argv=None):
     for stream in (sys.stdout, sys.stderr):
         if hasattr(stream, "reconfigure"):  # a terminal's or a pipe's; not a capture's StringIO
             stream.reconfigure(errors="backslashreplace")
-    previous = signal.signal(signal.SIGTERM, _interrupt)  # staging folders removed, workers stopped
+    previous = signal.signal(signal.SIGTERM, interrupt)  # staging folders removed, workers stopped
     try:
         commands, interrupted = _import_commands()
         if interrupted:

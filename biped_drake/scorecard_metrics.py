@@ -91,10 +91,9 @@ class Metric:
     on_page: bool = False  # a column of index.html's table
 
 
-def _hat(axis, kind):
+def _hat(kind, axis, on_page=False):
     return Metric(f"hat_{kind}_{axis}_rms", "N·m" if kind == "moment" else "N", f"HAT {kind} {axis} RMS",
-                  lambda run: run.summary["hat_effort_rms"][f"{kind}_{axis}"]["mean"], on_page=(kind, axis) in (
-                      ("moment", "y"),))
+                  lambda run: run.summary["hat_effort_rms"][f"{kind}_{axis}"]["mean"], on_page)
 
 
 def _rms_to_normal(joint):
@@ -113,8 +112,11 @@ METRICS = (
     Metric("push_applied", "", "push applied", _push_applied, on_page=True),
     Metric("push_recovery_cycles", "cycles", "recovered in",
            lambda run: recovery_cycles(run.log, run.metrics["gait"]), on_page=True),
-    *(_hat(axis, "moment") for axis in "xyz"),
-    *(_hat(axis, "force") for axis in "xy"),
+    _hat("moment", "x"),
+    _hat("moment", "y", on_page=True),  # the hand's sagittal moment: what holds the trunk up
+    _hat("moment", "z"),
+    _hat("force", "x"),
+    _hat("force", "y"),
     Metric("hat_force_x_percent_bw", "% BW", "HAT force x RMS",
            lambda run: run.summary["hat_force_rms_percent_body_weight"]["x"]),
     Metric("hat_force_y_percent_bw", "% BW", "HAT force y RMS",

@@ -19,7 +19,7 @@ import sys
 from biped_drake import figures, load_scenario, outputs, run
 from biped_drake.config import ConfigError, validate
 from biped_drake.walk_checks import WALKING_BARS, bar_fraction
-from biped_drake.cli import closed_stdout
+from biped_drake.cli import closed_stdout, interrupt
 
 
 def measure(value, summary):
@@ -70,16 +70,12 @@ def report(args):
     return 0 if all(row["pass"] for row in rows) and not fell["balance"] else 1
 
 
-def _interrupt(signum, frame):
-    raise KeyboardInterrupt
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--duration", type=float, default=100.0, help="s of each walk")
     parser.add_argument("--out", default="out/balance")
     args = parser.parse_args()
-    signal.signal(signal.SIGTERM, _interrupt)  # as Ctrl-C: the staging folder removed, --out untouched
+    signal.signal(signal.SIGTERM, interrupt)  # as Ctrl-C: the staging folder removed, --out untouched
     try:
         return report(args)
     except (ConfigError, outputs.OutputError, run.SimulationError) as e:
