@@ -16,6 +16,7 @@ joint damping D whose +D·ω third Adder input cancels it in continuous time
 """
 
 import dataclasses
+import functools
 
 import numpy as np
 from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, SceneGraphConfig
@@ -34,7 +35,7 @@ from biped_drake.disturbances import add_disturbances, add_payloads, ground_axes
 from biped_drake.gait_phase import GaitPhaseEstimator
 from biped_drake.hat_control import HatPdController
 from biped_drake.passive import PassiveJointMoments, PassiveParams
-from biped_drake.sensors import CenterOfMass, StateSensor, noise_sd
+from biped_drake.sensors import Kinematics, StateSensor, noise_sd
 from biped_drake.walker import Walker
 
 # Log names beside the state: config.LOG_OUTPUTS, which log.outputs chooses from, then the
@@ -189,6 +190,7 @@ def _connect_controller(builder, walker, user, schedule, gait_phase, export_port
     ports named in `export_ports`."""
     plant, scenario = walker.plant, walker.scenario
 
+    @functools.cache  # each source is made at most once, however many inputs read it
     def sensed_state():
         spec = scenario.controller
         steps = round(spec.sensor_delay / plant.time_step())
@@ -201,18 +203,18 @@ def _connect_controller(builder, walker, user, schedule, gait_phase, export_port
         builder.Connect(plant.get_state_output_port(), sensor.get_input_port())
         return sensor.get_output_port()
 
-    def center_of_mass():
-        com = builder.AddNamedSystem("center_of_mass", CenterOfMass(plant))
-        builder.Connect(plant.get_state_output_port(), com.get_input_port())
-        return com.get_output_port()
+    @functools.cache
+    def kinematics():  # of the sensed state: late and noisy as it is
+        system = builder.AddNamedSystem("kinematics", Kinematics(plant))
+        builder.Connect(sensed_state(), system.get_input_port())
+        return system
 
     sources = {  # made only when asked for
         "state": sensed_state,
         "feedforward_activation": lambda: schedule.GetOutputPort("activation"),
         "schedule_phase": lambda: schedule.GetOutputPort("phase"),
-        "body_poses": plant.get_body_poses_output_port,
-        "body_spatial_velocities": plant.get_body_spatial_velocities_output_port,
-        "center_of_mass": center_of_mass,
+        **{name: (lambda name=name: kinematics().GetOutputPort(name))
+           for name in ("body_poses", "body_spatial_velocities", "center_of_mass")},
         **{name: (lambda name=name: gait_phase.GetOutputPort(name)) for name in control.CONTROLLER_INPUTS
            if gait_phase.HasOutputPort(name)},
     }

@@ -1,5 +1,5 @@
 """What a controller senses: the state, late and noisy if the scenario says so, and the
-whole-body centre of mass.
+kinematics of that state (body poses and velocities, the whole-body centre of mass).
 
 A controller's `state` input comes through a `StateSensor`: `controller.sensor_delay`
 (a whole number of plant steps; reflex models use 5-20 ms neural delays) and
@@ -9,6 +9,7 @@ drawn from a generator seeded by (seed, k), so the same scenario senses the same
 """
 
 import numpy as np
+from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import BasicVector, EventStatus, LeafSystem
 
 
@@ -82,30 +83,59 @@ class StateSensor(LeafSystem):
         output.SetFromVector(context.get_discrete_state(self._buffer).get_value()[: self._nx])
 
 
-class CenterOfMass(LeafSystem):
-    """The whole body's centre of mass, for controllers (the capture point, say).
+class Kinematics(LeafSystem):
+    """The body's kinematics from a state, for controllers: what they would otherwise get
+    from a plant context of their own, computed from the state they sense (so a delayed or
+    noisy state gives delayed, noisy poses).
 
     .. pydrake_system::
 
-        name: CenterOfMass
+        name: Kinematics
         input_ports:
         - state
         output_ports:
+        - body_poses
+        - body_spatial_velocities
         - center_of_mass
 
-    ``center_of_mass``: [position (m); velocity (m/s)], world, payloads included.
+    ``body_poses``, ``body_spatial_velocities``: as the plant's ports of those names
+    (lists by BodyIndex, world). ``center_of_mass``: [position (m); velocity (m/s)],
+    world, payloads included.
     """
 
     def __init__(self, plant):
         super().__init__()
         self._plant = plant
         self._context = plant.CreateDefaultContext()  # this system's own: a controller needs none
+        self._bodies = [plant.get_body(BodyIndex(i)) for i in range(plant.num_bodies())]
+        self._x = None  # the state the context holds now
         self._state = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
-        self.DeclareVectorOutputPort("center_of_mass", 6, self._calc, prerequisites_of_calc={self._state.ticket()})
+        depends = {self._state.ticket()}
+        poses = plant.get_body_poses_output_port().Allocate()
+        velocities = plant.get_body_spatial_velocities_output_port().Allocate()
+        self.DeclareAbstractOutputPort("body_poses", poses.Clone, self._calc_poses, prerequisites_of_calc=depends)
+        self.DeclareAbstractOutputPort("body_spatial_velocities", velocities.Clone, self._calc_velocities,
+                                       prerequisites_of_calc=depends)
+        self.DeclareVectorOutputPort("center_of_mass", 6, self._calc_com, prerequisites_of_calc=depends)
 
-    def _calc(self, context, output):
-        self._plant.SetPositionsAndVelocities(self._context, self._state.Eval(context))
+    def _plant_context(self, context):
+        x = self._state.Eval(context)
+        if self._x is None or not np.array_equal(x, self._x):
+            self._plant.SetPositionsAndVelocities(self._context, x)
+            self._x = x.copy()
+        return self._context
+
+    def _calc_poses(self, context, output):
+        ctx = self._plant_context(context)
+        output.set_value([body.EvalPoseInWorld(ctx) for body in self._bodies])
+
+    def _calc_velocities(self, context, output):
+        ctx = self._plant_context(context)
+        output.set_value([body.EvalSpatialVelocityInWorld(ctx) for body in self._bodies])
+
+    def _calc_com(self, context, output):
+        ctx = self._plant_context(context)
         output.SetFromVector(np.concatenate([
-            self._plant.CalcCenterOfMassPositionInWorld(self._context),
-            self._plant.CalcCenterOfMassTranslationalVelocityInWorld(self._context),
+            self._plant.CalcCenterOfMassPositionInWorld(ctx),
+            self._plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx),
         ]))

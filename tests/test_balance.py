@@ -17,6 +17,7 @@ from biped_drake.controllers import balance
 from biped_drake.diagram import actuated_joints, initial_state
 from biped_drake.hat_control import rotation_vector
 from biped_drake.passive import MeanPassiveInverse, PassiveParams
+from biped_drake.sensors import Kinematics
 
 P = balance.BalanceParams()
 # Hip joint axes (world) of a body standing straight, as columns: flexion, adduction,
@@ -264,7 +265,7 @@ def test_ports(system, scenario):
     sizes = {system.get_input_port(i).get_name(): system.get_input_port(i).size()
              for i in range(system.num_input_ports())}
     assert sizes == {"state": 39, "contact": 2, "phase": 2, "stride_length": 2, "cycle_time": 2, "heel_strikes": 2,
-                     "schedule_phase": 1}
+                     "schedule_phase": 1, "body_poses": 0, "body_spatial_velocities": 0, "center_of_mass": 6}
     feedforward = balance.make(system._walker, base_pattern="feedforward")
     assert feedforward.GetInputPort("feedforward_activation").size() == n
 
@@ -273,6 +274,11 @@ def update(system, x, *, contact, phase, heel_strikes=(0, 0)):
     context = system.CreateDefaultContext()
     system.GetInputPort("heel_strikes").FixValue(context, np.asarray(heel_strikes, float))
     system.GetInputPort("state").FixValue(context, x)
+    kinematics = Kinematics(system._walker.plant)  # the kinematics of x, as the diagram's
+    kinematics_context = kinematics.CreateDefaultContext()
+    kinematics.get_input_port().FixValue(kinematics_context, x)
+    for name in ("body_poses", "body_spatial_velocities", "center_of_mass"):
+        system.GetInputPort(name).FixValue(context, kinematics.GetOutputPort(name).Eval(kinematics_context))
     system.GetInputPort("contact").FixValue(context, np.asarray(contact, float))
     system.GetInputPort("phase").FixValue(context, np.asarray(phase, float))
     system.GetInputPort("stride_length").FixValue(context, np.zeros(2))

@@ -4,7 +4,7 @@ import numpy as np
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
-from biped_drake.sensors import CenterOfMass, StateSensor, noise_sd, step_noise
+from biped_drake.sensors import Kinematics, StateSensor, noise_sd, step_noise
 
 
 class Clock(LeafSystem):
@@ -52,15 +52,42 @@ def test_noise_is_the_same_for_the_same_seed_and_none_on_the_quaternion(plant):
     np.testing.assert_allclose(noise.std(axis=0), 1.0, atol=0.05)  # unit normal
 
 
-def test_the_center_of_mass_is_the_plants(plant):
+def test_the_kinematics_are_the_plants_at_the_given_state(plant):
     context = plant.CreateDefaultContext()
     plant.GetJointByName("right_knee").set_angle(context, 0.4)
     plant.GetJointByName("right_knee").set_angular_rate(context, 1.2)
-    com = CenterOfMass(plant)
-    system_context = com.CreateDefaultContext()
-    com.get_input_port().FixValue(system_context, plant.GetPositionsAndVelocities(context))
-    np.testing.assert_allclose(com.get_output_port().Eval(system_context), np.concatenate([
+    kinematics = Kinematics(plant)
+    system_context = kinematics.CreateDefaultContext()
+    kinematics.get_input_port().FixValue(system_context, plant.GetPositionsAndVelocities(context))
+    np.testing.assert_allclose(kinematics.GetOutputPort("center_of_mass").Eval(system_context), np.concatenate([
         plant.CalcCenterOfMassPositionInWorld(context), plant.CalcCenterOfMassTranslationalVelocityInWorld(context)]))
+    shank = plant.GetBodyByName("right_shank")
+    X = kinematics.GetOutputPort("body_poses").Eval(system_context)[shank.index()]
+    np.testing.assert_array_equal(X.GetAsMatrix4(), shank.EvalPoseInWorld(context).GetAsMatrix4())
+    V = kinematics.GetOutputPort("body_spatial_velocities").Eval(system_context)[shank.index()]
+    np.testing.assert_array_equal(V.get_coeffs(), shank.EvalSpatialVelocityInWorld(context).get_coeffs())
+    assert np.linalg.norm(V.rotational()) > 1.0  # the knee's 1.2 rad/s, not a stale zero
+    # A new state on the same system context is seen, not the last one's poses.
+    plant.GetJointByName("right_knee").set_angle(context, 0.0)
+    kinematics.get_input_port().FixValue(system_context, plant.GetPositionsAndVelocities(context))
+    X0 = kinematics.GetOutputPort("body_poses").Eval(system_context)[shank.index()]
+    np.testing.assert_array_equal(X0.GetAsMatrix4(), shank.EvalPoseInWorld(context).GetAsMatrix4())
+
+
+def test_a_controllers_kinematics_come_from_the_delayed_state(walker, scenario):
+    """With a sensor delay the body poses a controller reads are as late as its state."""
+    import dataclasses
+
+    from biped_drake.diagram import build_diagram
+
+    s = dataclasses.replace(scenario, controller=dataclasses.replace(scenario.controller, sensor_delay=0.02))
+    w = build_diagram(s, controller=PoseReader)
+    kinematics = w.diagram.GetSubsystemByName("kinematics")
+    sensor = w.diagram.GetSubsystemByName("state_sensor")
+    assert kinematics.get_input_port().get_name() == "state"
+    connected = {(w.diagram.connection_map()[k]) for k in w.diagram.connection_map()
+                 if k[0] is kinematics}
+    assert connected == {(sensor, sensor.get_output_port().get_index())}
 
 
 def test_a_reset_fills_the_delay_with_the_new_state(walker, scenario):
@@ -87,3 +114,11 @@ class StateReader(LeafSystem):
         self.DeclareVectorInputPort("state", walker.plant.num_positions() + walker.plant.num_velocities())
         ff = self.DeclareVectorInputPort("feedforward_activation", 2 * walker.n)
         self.DeclareVectorOutputPort("activation", 2 * walker.n, lambda c, o: o.SetFromVector(ff.Eval(c)))
+
+
+class PoseReader(StateReader):
+    """StateReader that also reads the body poses."""
+
+    def __init__(self, walker):
+        super().__init__(walker)
+        self.DeclareAbstractInputPort("body_poses", walker.plant.get_body_poses_output_port().Allocate())

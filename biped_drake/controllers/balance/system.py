@@ -29,13 +29,17 @@ class BalanceController(LeafSystem):
         - stride_length
         - cycle_time
         - heel_strikes
+        - body_poses
+        - body_spatial_velocities
+        - center_of_mass
         - feedforward_activation (with base_pattern: feedforward only)
         output_ports:
         - activation
 
     ``state``: the plant's [q; v]. ``contact``, ``phase``: the GaitPhaseEstimator's, (2,)
     right then left (1/0; %). ``stride_length``, ``cycle_time``: the estimator's (m, s).
-    ``heel_strikes``: the estimator's count per leg.
+    ``heel_strikes``: the estimator's count per leg. ``body_poses``,
+    ``body_spatial_velocities``, ``center_of_mass``: the sensed state's kinematics.
     ``feedforward_activation``: the schedule's 2n moments (N·m).
     ``activation``: 2n moments (N·m, >= 0), the n flexors then the n extensors of
     `diagram.actuated_joints(scenario)`, held between updates every `update_period` s.
@@ -45,8 +49,7 @@ class BalanceController(LeafSystem):
         super().__init__()
         self._p = params
         self._walker = walker
-        self._plant = plant = walker.plant
-        self._ctx = plant.CreateDefaultContext()  # scratch, overwritten at every update
+        plant = walker.plant
         joints = walker.joints
         self._n = n = walker.n
         self._hips = HipIndices.of(joints)
@@ -64,14 +67,14 @@ class BalanceController(LeafSystem):
             self._table = None
             self._feedforward = self.DeclareVectorInputPort("feedforward_activation", 2 * n)
 
-        self._hat = plant.GetBodyByName("hat")
-        self._pelvis = plant.GetBodyByName("pelvis")
+        self._hat = plant.GetBodyByName("hat").index()
+        self._pelvis = plant.GetBodyByName("pelvis").index()
         self._hip_frames = [plant.GetJointByName(f"{side}_hip_flexion").frame_on_parent() for side in SIDES]
         # Per leg: the hip joints' frames on their parents and their axes there.
         hip_joints = [[plant.GetJointByName(f"{side}_hip_{dof}") for dof in ("flexion", "adduction", "rotation")]
                       for side in SIDES]
         # Per leg: (body, mass, centre of mass in the body frame) of its segments.
-        self._leg_bodies = [[(b, b.default_mass(), b.default_com()) for b in
+        self._leg_bodies = [[(b.index(), b.default_mass(), b.default_com()) for b in
                              (plant.GetBodyByName(f"{side}_{seg}") for seg in ("thigh", "shank", "foot"))]
                             for side in SIDES]
         self._leg_mass = sum(m for _, m, _ in self._leg_bodies[0])
@@ -89,6 +92,10 @@ class BalanceController(LeafSystem):
         self._stride_port = self.DeclareVectorInputPort("stride_length", 2)
         self._cycle_port = self.DeclareVectorInputPort("cycle_time", 2)
         self._strikes_port = self.DeclareVectorInputPort("heel_strikes", 2)
+        self._poses_port = self.DeclareAbstractInputPort("body_poses", plant.get_body_poses_output_port().Allocate())
+        self._velocities_port = self.DeclareAbstractInputPort(
+            "body_spatial_velocities", plant.get_body_spatial_velocities_output_port().Allocate())
+        self._com_port = self.DeclareVectorInputPort("center_of_mass", 6)
         if self._table is not None:  # the designed base pattern plays on the schedule's clock
             self._phase_port = self.DeclareVectorInputPort("schedule_phase", 1)
         self._activation = self.DeclareDiscreteState(self._initial_activation())
@@ -116,29 +123,32 @@ class BalanceController(LeafSystem):
         return self._theta_rows[row], self._k_rows[row]
 
     def _update(self, context, discrete_state):
-        p, plant, ctx = self._p, self._plant, self._ctx
+        p = self._p
         x = self._state_port.Eval(context)
         contact = self._contact_port.Eval(context)
         phase = self._gait_phase_port.Eval(context)
-        plant.SetPositionsAndVelocities(ctx, x)
+        poses = self._poses_port.Eval(context)
+        com = self._com_port.Eval(context)
+        p_com, v_com = com[:3], com[3:]
+
+        def pose(frame):  # X_WF of a frame fixed on a body
+            return poses[frame.body().index()] @ frame.GetFixedPoseInBodyFrame()
+
         theta_base, stiffness = self._base(context)
         theta, omega = x[self._walker.q_index], x[self._walker.rate_index]
 
-        X_WH = self._hat.EvalPoseInWorld(ctx)
-        error = np.array(rotation_vector(X_WH.rotation().matrix() @ self._R_WRef.T))
-        rate = self._hat.EvalSpatialVelocityInWorld(ctx).rotational()
+        error = np.array(rotation_vector(poses[self._hat].rotation().matrix() @ self._R_WRef.T))
+        rate = self._velocities_port.Eval(context)[self._hat].rotational()
         integral = context.get_discrete_state(self._integral).get_value()
         weights = stance_weights(contact, phase, ramp_in_percent=p.ramp_in_percent,
                                  stance_end_percent=p.stance_end_percent, ramp_out_percent=p.ramp_out_percent)
 
-        v_com = plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx)
         swing_adduction = np.zeros(2)
         if p.lateral_weight > 0:
-            p_com = plant.CalcCenterOfMassPositionInWorld(ctx)
             target = lateral_foot_target(y_com=p_com[1], vy_com=v_com[1], y_ref=self._y_ref, omega0=self._omega0,
                                          offset=p.lateral_offset, gain=p.lateral_gain)
-            p_hip = np.array([f.CalcPoseInWorld(ctx).translation() for f in self._hip_frames])
-            roll = RollPitchYaw(self._pelvis.EvalPoseInWorld(ctx).rotation()).roll_angle()
+            p_hip = np.array([pose(f).translation() for f in self._hip_frames])
+            roll = RollPitchYaw(poses[self._pelvis].rotation()).roll_angle()
             swing_adduction = swing_hip_adduction(y_target=target, p_hip=p_hip, pelvis_roll=roll,
                                                   max_adduction=p.max_adduction, up=self._up)
         speed_integral = context.get_discrete_state(self._speed_integral).get_value()[0]
@@ -159,14 +169,13 @@ class BalanceController(LeafSystem):
             _, damping = actuator_gains(m_f, m_e, self._walker.actuator)
             swing_moments = hip_actuator_moments(theta_ref=theta_ref, stiffness=stiffness, damping=damping,
                                                  theta=theta, omega=omega, hips=self._hips)
-        axes = np.array([[X.rotation() @ a for X, a in zip((f.CalcPoseInWorld(ctx) for f in frames), leg_axes)]
+        axes = np.array([[X.rotation() @ a for X, a in zip((pose(f) for f in frames), leg_axes)]
                          for frames, leg_axes in self._hip_axes]).transpose(0, 2, 1)
         gravity = np.zeros((2, 3))
         if p.gravity_roll > 0 or p.gravity_pitch > 0:
-            p_com = plant.CalcCenterOfMassPositionInWorld(ctx)
-            for i, (legs, p_hip) in enumerate(zip(self._leg_bodies, (f.CalcPoseInWorld(ctx).translation()
+            for i, (legs, p_hip) in enumerate(zip(self._leg_bodies, (pose(f).translation()
                                                                       for f in self._hip_frames))):
-                leg_moment = sum(m * (b.EvalPoseInWorld(ctx) @ c) for b, m, c in legs)
+                leg_moment = sum(m * (poses[b] @ c) for b, m, c in legs)
                 rest = self._mass - self._leg_mass
                 gravity[i] = gravity_moment(p_com_rest=(self._mass * p_com - leg_moment) / rest, mass_rest=rest,
                                             p_hip=p_hip, gravity=self._gravity)
