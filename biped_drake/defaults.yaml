@@ -1,5 +1,5 @@
 # Default scenario of biped-drake. Every constant carries its unit and its source;
-# "estimated" marks the ones no source gives. docs/MODEL.md tables them all.
+# "estimated" marks the ones no source gives. docs/constants.md tables them all.
 duration: 10.0  # s
 
 plant:  # Drake's MultibodyPlantConfig

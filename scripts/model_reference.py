@@ -1,4 +1,4 @@
-"""Writes docs/MODEL.md: every constant of the model with its unit and source.
+"""Writes docs/constants.md: every constant of the model with its unit and source.
 
 The tables are generated from the shipped defaults and the plant itself, and a test
 regenerates them, so the reference cannot drift from the code.
@@ -124,7 +124,7 @@ def text():
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--out", type=Path, default=ROOT / "docs" / "MODEL.md")
+    parser.add_argument("--out", type=Path, default=ROOT / "docs" / "constants.md")
     args = parser.parse_args()
     args.out.write_text(text())
     print(f"wrote {args.out}")

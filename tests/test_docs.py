@@ -15,14 +15,14 @@ EXAMPLE_DURATION = 2.0  # s: every controller example runs this long
 
 
 def test_model_reference_matches_the_shipped_defaults(tmp_path):
-    out = tmp_path / "MODEL.md"
+    out = tmp_path / "constants.md"
     subprocess.run([sys.executable, str(ROOT / "scripts" / "model_reference.py"), "--out", str(out)], check=True,
                    capture_output=True)
-    assert out.read_text() == (ROOT / "docs" / "MODEL.md").read_text(), "run scripts/model_reference.py"
+    assert out.read_text() == (ROOT / "docs" / "constants.md").read_text(), "run scripts/model_reference.py"
 
 
 def test_model_reference_names_every_constant_group():
-    text = (ROOT / "docs" / "MODEL.md").read_text()
+    text = (ROOT / "docs" / "constants.md").read_text()
     for heading in ("## Segments", "## Passive joint moments", "## Actuators", "### Activation blocks",
                     "## HAT controller", "## Contact"):
         assert heading in text
