@@ -275,6 +275,11 @@ def _optimize(args):
         suite = dataclasses.replace(suite, duration=args.duration)
     for trial in suite.trials:
         evaluate.trial_scenario(scenario, trial, suite.duration)
+    held_out = None
+    if args.validate:
+        held_out = evaluate.load_suite(args.validate)  # at its own duration: --duration is the search's
+        for trial in held_out.trials:
+            evaluate.trial_scenario(scenario, trial, held_out.duration)
     if args.scheduler:
         batch.check_scheduler(args.scheduler)
     from biped_drake.config import dump_scenario
@@ -299,6 +304,14 @@ def _optimize(args):
                     if bar is not None:
                         bar.update(1)
                         bar.set_postfix_str(f"best {state.best['score']:.4g}")
+                if held_out is not None:
+                    validation = optimize.validate(executor, scenario, state, space, held_out)
+
+                    def write_all(staging):
+                        optimize.write_outputs(state, scenario, space, staging)
+                        optimize.write_validation(validation, held_out, staging)
+
+                    folder.commit(write_all)
         finally:
             if bar is not None:
                 bar.close()
@@ -307,6 +320,10 @@ def _optimize(args):
         print(f"best score {state.best['score']:.4g} after {state.generation} generations "
               f"({len(state.history)} candidates, {time.perf_counter() - start:.0f} s): {values}; "
               f"outputs in {args.out}")
+        if held_out is not None:
+            for name, (card, _) in validation.items():
+                print(f"held out ({args.validate}), {name}: {card['survived']}/{len(card['trials'])} trials survived; "
+                      f"largest push survived: {evaluate.headline_text(card)}")
     crashed = [h for h in state.history if h["error"]]
     if len(crashed) == len(state.history):
         raise BatchError(f"every one of the {len(crashed)} candidates crashed; the first: {crashed[0]['error']}")
@@ -447,6 +464,8 @@ def parser():
     opt.add_argument("--preset", help=f"a shipped objective: {', '.join(objective.preset_names())}")
     opt.add_argument("--suite", type=Path, help="suite YAML (default: biped_drake/suite.yaml)")
     opt.add_argument("--duration", type=float, help="simulated seconds per trial (overrides the suite's)")
+    opt.add_argument("--validate", type=Path, metavar="SUITE",
+                     help="a held-out suite: the start and the best are evaluated on it at the end, side by side")
     opt.add_argument("--generations", type=int, default=10)
     opt.add_argument("--popsize", type=int, help="candidates per generation (default: CMA-ES's own)")
     opt.add_argument("--sigma", type=float, default=0.5, help="CMA-ES's initial step, in units of each step")

@@ -16,7 +16,8 @@
   and only the main process draws random numbers.
 - After every generation the output folder is committed whole (`outputs.OutputFolder`):
   `checkpoint.json` (every candidate's point and score), `history.csv`, `best.yaml`,
-  `convergence.png`, `index.html`. An interrupted search keeps the last one, and
+  `convergence.png`, `index.html`; at the end, with a held-out suite, `validation/`: the
+  start's and the best's scorecards on it, side by side. An interrupted search keeps the last one, and
   `--resume` continues it to the same result as an uninterrupted run: it replays the
   search from its seed, telling CMA-ES the recorded scores (no pickle is ever read).
 """
@@ -233,8 +234,7 @@ def write_outputs(state: State, scenario, space: Space, folder: Path):
     (folder / CHECKPOINT).write_text(json.dumps({"inputs": state.inputs, "generation": state.generation,
                                                   "best": state.best, "history": state.history}, indent=1))
     (folder / "history.csv").write_text(history_csv(state.history, space))
-    best = candidate_scenario(scenario, space, state.best["values"]) if "values" in state.best else scenario
-    (folder / "best.yaml").write_text(dump_scenario(best))
+    (folder / "best.yaml").write_text(dump_scenario(best_scenario(state, scenario, space)))
     generations, best_scores, median = convergence(state.history)
     fig = Figure(figsize=(6, 4))
     ax = fig.subplots()
@@ -254,6 +254,38 @@ def write_outputs(state: State, scenario, space: Space, folder: Path):
         f"{state.best.get('candidate', '-')}); <a href='best.yaml'>best.yaml</a>, "
         "<a href='history.csv'>history.csv</a>.</p><img src='convergence.png' alt='convergence'>"
         f"<table border='1'><tr><th>parameter</th><th>start</th><th>best</th></tr>{rows}</table></body></html>")
+
+
+def best_scenario(state: State, scenario, space: Space):
+    """The best candidate's complete scenario (the start's before any generation)."""
+    return candidate_scenario(scenario, space, state.best["values"]) if "values" in state.best else scenario
+
+
+def validate(executor, scenario, state: State, space: Space, suite, progress=None):
+    """{"start": (card, results), "best": (card, results)}: the start's and the best
+    candidate's scorecards on `suite`, a held-out suite no candidate was scored on."""
+    from biped_drake import evaluate
+
+    start = candidate_scenario(scenario, space, [d.start for d in space.parameters])
+    out = {}
+    for name, s in (("start", start), ("best", best_scenario(state, scenario, space))):
+        results = evaluate.evaluate(s, suite, executor, progress=progress)
+        out[name] = (evaluate.scorecard(suite, results, f"{s.controller.factory or 'open loop'} ({name})"), results)
+    return out
+
+
+def write_validation(validation, suite, folder: Path):
+    """validation/start/ and validation/best/ (each an `evaluate` scorecard folder) and
+    validation/index.html, compare.csv: the two side by side."""
+    from biped_drake import compare, evaluate
+
+    root = Path(folder) / "validation"
+    cards = []
+    for name, (card, results) in validation.items():
+        (root / name).mkdir(parents=True)
+        evaluate.write_scorecard(card, suite, results, root / name)
+        cards.append({**card, "name": name})
+    compare.write_comparison(cards, root)
 
 
 def resume(state: State, folder: Path):

@@ -153,10 +153,15 @@ def _cycle_check(name, value, passes, detail):
     return name, bool(passes(value)), detail(value)
 
 
+def whole_gait(log):
+    """The gait metrics of every cycle of a log that `validate_log` accepts, none skipped:
+    what the checks judge."""
+    return gait_metrics.analyze(_unit_quaternion(log), anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
+
+
 def checks(log, min_strides, duration):
     """[(check, passed, detail)] of a log that `validate_log` accepts."""
-    log = _unit_quaternion(log)
-    g = gait_metrics.analyze(log, anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
+    g = whole_gait(log)
     s = g["summary"]
     t = log["t"]
     names = list(log["position_names"])

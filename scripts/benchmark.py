@@ -1,8 +1,9 @@
 """Speed of biped-drake, each figure a ratio of runs interleaved in the same minutes:
 
   mujoco    the default walk (simulate(): point contact, the four LeafSystems, logging on,
-            no replay) against gymnasium's MuJoCo humanoid stepped from Python at 1 ms with
-            a PD law computed each step (needs `pip install -e .[benchmark]`);
+            no replay) against gymnasium's MuJoCo humanoid stepped from Python and held
+            near its start pose by a PD law each step, at 1 ms and at the walk's own step
+            (needs `pip install -e .[benchmark]`);
   accuracy  the default settings' 30 s walk against the same walk at a 1 ms step: stride,
             cycle time and HAT effort, each with its tolerance and PASS or FAIL;
   hydro     hydroelastic contact variants against point contact;
@@ -90,13 +91,15 @@ CLOCKS = ("wall", "CPU")
 # --- mujoco -----------------------------------------------------------------------------
 
 
-def mujoco_humanoid_factors(duration, time_step=0.001, kp=100.0, kd=10.0):
-    """Simulated s per wall s and per CPU s of gymnasium's humanoid (Humanoid-v5's humanoid.xml: 23 DOF, 17
-    motors, its own RK4 integrator and PGS solver) stepped by mujoco.mj_step from Python
-    at `time_step`, with a PD law toward the initial pose (kp N·m/rad, kd N·m·s/rad,
-    divided by each motor's gear and clipped to its range) computed before each step.
-    Held by motors this weak it falls within a second and lies on the floor, in 10 or so
-    contacts; the time per step hardly changes after that."""
+def mujoco_humanoid(duration, time_step):
+    """(simulated s per wall s, per CPU s, mean contacts per step, lowest torso height m)
+    of gymnasium's humanoid (Humanoid-v5's humanoid.xml: 23 DOF, 17 motors, its own
+    integrator and solver) stepped by mujoco.mj_step from Python at `time_step`, held
+    toward its start pose by ctrl = clip(-2·Δq - 0.1·q̇, -1, 1) computed before each step.
+    The time a step takes grows with the contacts, so they are printed beside it, and the
+    torso's lowest height says whether it stood: held this way (its motors are too weak to
+    hold it up) it sinks to the floor within 2 s at either step and lies there, in about 4
+    contacts at 5 ms and 6 at 1 ms; a walker has 1 to 4."""
     import mujoco
 
     path = importlib.resources.files("gymnasium") / "envs/mujoco/assets/humanoid.xml"
@@ -106,48 +109,74 @@ def mujoco_humanoid_factors(duration, time_step=0.001, kp=100.0, kd=10.0):
     mujoco.mj_resetDataKeyframe(model, data, 0)
     joints = model.actuator_trnid[:, 0]
     q_index, v_index = model.jnt_qposadr[joints], model.jnt_dofadr[joints]
-    gear = model.actuator_gear[:, 0]
-    low, high = model.actuator_ctrlrange.T
     q_ref = data.qpos[q_index].copy()
     steps = round(duration / time_step)
+    contacts, lowest = 0, np.inf
     start, cpu_start = time.perf_counter(), time.process_time()
     for _ in range(steps):
-        data.ctrl[:] = np.clip((kp * (q_ref - data.qpos[q_index]) - kd * data.qvel[v_index]) / gear, low, high)
+        data.ctrl[:] = np.clip(-2.0 * (data.qpos[q_index] - q_ref) - 0.1 * data.qvel[v_index], -1.0, 1.0)
         mujoco.mj_step(model, data)
+        contacts += data.ncon
+        lowest = min(lowest, data.qpos[2])
     simulated = steps * time_step
-    return simulated / (time.perf_counter() - start), simulated / (time.process_time() - cpu_start)
+    return (simulated / (time.perf_counter() - start), simulated / (time.process_time() - cpu_start),
+            contacts / steps, float(lowest))
 
 
 def walk_factors(duration):
-    """Simulated s per wall s and per CPU s of the default walk, as `biped-drake walk
-    --no-replay` runs it."""
+    """(simulated s per wall s, per CPU s, plant step s) of the default walk, as
+    `biped-drake walk --no-replay` runs it."""
     scenario = load_scenario()
     scenario.duration = duration
     metrics = simulate(scenario).metrics
-    return metrics["realtime_factor"], metrics["simulated_s"] / metrics["cpu_s"]
+    return metrics["realtime_factor"], metrics["simulated_s"] / metrics["cpu_s"], scenario.plant.time_step
 
 
 def against_mujoco(duration, repeats):
+    """Two ratios: realtime factors against the humanoid at MuJoCo's 1 ms, and the time
+    per step against the humanoid at the walk's own step (the harder one: the walk takes
+    fewer, longer steps)."""
     try:
         import gymnasium  # noqa: F401
         import mujoco  # noqa: F401
     except ImportError:
         return "mujoco: not installed (pip install -e .[benchmark])"
-    runs = {"walk": [], "humanoid": []}
+    step = load_scenario().plant.time_step
+    anchors = {"humanoid at 1 ms": 0.001, f"humanoid at {1e3 * step:g} ms": step}
+    runs = {name: [] for name in ("walk", *anchors)}
+    contacts = {name: [] for name in anchors}
+    lowest = {name: [] for name in anchors}
     for i in range(repeats):
         # ABBA order, so a drift of the machine's speed within a round cancels.
-        for which in (("humanoid", "walk") if i % 2 == 0 else ("walk", "humanoid")):
-            runs[which].append(walk_factors(duration) if which == "walk" else mujoco_humanoid_factors(duration))
-    lines = []
+        order = ("walk", *anchors) if i % 2 else (*anchors, "walk")
+        for which in order:
+            if which == "walk":
+                runs[which].append(walk_factors(duration)[:2])
+            else:
+                wall, cpu, ncon, low = mujoco_humanoid(duration, anchors[which])
+                runs[which].append((wall, cpu))
+                contacts[which].append(ncon)
+                lowest[which].append(low)
+    lines = [f"MuJoCo humanoid held toward its start pose: {name}, {statistics.mean(c):.1f} contacts a step, "
+             f"torso as low as {min(lowest[name]):.2f} m (it starts at 1.40 m)" for name, c in contacts.items()]
     for k, clock in enumerate(CLOCKS):
-        walk, humanoid = ([r[k] for r in runs[name]] for name in ("walk", "humanoid"))
-        ratios = [w / h for w, h in zip(walk, humanoid)]
-        lines += [
-            f"simulated s per {clock} s, MuJoCo humanoid ({duration:g} s at 1 ms): {_runs(humanoid)}",
-            f"simulated s per {clock} s, biped-drake default walk ({duration:g} s): {_runs(walk)}",
-            (f"  ratio biped-drake / MuJoCo by {clock} time: {statistics.median(ratios):.2f} "
-             f"(rounds: {', '.join(f'{r:.2f}' for r in ratios)}; goal >= 1.0, stretch 2.0)"),
-        ]
+        walk = [r[k] for r in runs["walk"]]
+        lines.append(f"simulated s per {clock} s, biped-drake default walk ({duration:g} s, {1e3 * step:g} ms step): "
+                     f"{_runs(walk)}")
+        for name, h in anchors.items():
+            humanoid = [r[k] for r in runs[name]]
+            ratios = [w / a for w, a in zip(walk, humanoid)]
+            lines.append(f"simulated s per {clock} s, MuJoCo {name}: {_runs(humanoid)}")
+            if anchors[name] == step:
+                per_step = [1e6 * step / a for a in humanoid]
+                walk_step = [1e6 * step / w for w in walk]
+                lines.append(f"  µs a step by {clock} time: MuJoCo {statistics.median(per_step):.0f}, "
+                             f"biped-drake {statistics.median(walk_step):.0f}; same-step ratio "
+                             f"{statistics.median(ratios):.2f} (rounds: {', '.join(f'{r:.2f}' for r in ratios)}; "
+                             "goal >= 0.5, moonshot 1.0)")
+            else:
+                lines.append(f"  ratio biped-drake / MuJoCo {name} by {clock} time: {statistics.median(ratios):.2f} "
+                             f"(rounds: {', '.join(f'{r:.2f}' for r in ratios)}; goal >= 1.0, stretch 2.0)")
     return "\n".join(lines)
 
 

@@ -125,3 +125,29 @@ def test_the_pages_space_and_objective_load(tmp_path):
     assert [t.metric for t in goal.terms] == ["survived", "hat_moment_y_rms", "speed_m_per_s"]
     for name in objective.preset_names():  # every preset loads, and counts the hand's effort
         assert any(t.metric.startswith("hat_") for t in objective.load_objective(preset=name).terms)
+
+
+def test_validation_scores_the_start_and_the_best_on_the_held_out_suite(searches, capsys):
+    """--validate: the start's and the best's scorecards on a held-out suite are those
+    `evaluate` gives their scenarios, side by side on one page, and printed."""
+    import json
+
+    folder, args = searches
+    held_out = folder / "held_out.yaml"
+    held_out.write_text("duration: 0.3\ntrials:\n  - {name: nominal}\n"
+                        "  - {name: backward, disturbances: [!Push {force: [-100, 0, 0], start_time: 0.1}]}\n")
+    out = folder / "validated"
+    assert main([a for a in args if a != "--quiet"] + ["--generations", "1", "--workers", "1", "--validate",
+                                                        str(held_out), "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "held out" in printed and ", start: 2/2 trials survived" in printed and ", best: 2/2" in printed
+    for name, config in (("start", None), ("best", out / "best.yaml")):
+        card = json.loads((out / "validation" / name / "scorecard.json").read_text())
+        assert [row["trial"] for row in card["trials"]] == ["nominal", "backward"]
+        plain = folder / f"plain_{name}"
+        assert main(["evaluate", "--suite", str(held_out), "--quiet", "--workers", "1", "--out", str(plain)]
+                    + (["--config", str(config)] if config else [])) == 0
+        expected = json.loads((plain / "scorecard.json").read_text())
+        assert card["trials"] == expected["trials"], name
+    page = (out / "validation" / "index.html").read_text()
+    assert "start" in page and "best" in page and (out / "best.yaml").is_file()
