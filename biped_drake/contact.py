@@ -6,6 +6,9 @@ Hunt-Crossley spring-damper; with `hydroelastic` the ellipsoids (or the ground) 
 compliant volumes. Only the feet should touch the ground while walking; every segment
 has collision geometry so that a fall is physical. Collisions among the body's own
 segments are filtered out.
+
+The ground is a half space through the origin, sloped as the scenario's `ground` says
+(`ground_pose`); its friction, if given, replaces `contact.friction`.
 """
 
 import dataclasses
@@ -24,13 +27,26 @@ from pydrake.geometry import (
     Role,
     RoleAssign,
 )
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.plant import CoulombFriction
 from pydrake.systems.framework import LeafSystem
 
 from biped_drake import model
 from biped_drake.config import Ground
-from biped_drake.disturbances import ground_pose
+
+
+def ground_pose(ground: Ground) -> RigidTransform:
+    """X_WG of the ground half space G (its surface is G's z = 0, its normal G's +z). It
+    passes through the world origin, where the body starts. G is turned by -pitch about
+    world y, then by -roll about its own x axis (RollPitchYaw(-roll, -pitch, 0)): the
+    surface rises along +x at pitch_deg, and toward -y across the slope at roll_deg."""
+    return RigidTransform(RollPitchYaw(np.radians([-ground.roll_deg, -ground.pitch_deg, 0.0])).ToRotationMatrix())
+
+
+def ground_axes(ground: Ground) -> np.ndarray:
+    """R_WG of `ground`: its columns are the slope's forward direction, its cross
+    direction and the ground normal, in world."""
+    return ground_pose(ground).rotation().matrix()
 
 
 def _material(config):

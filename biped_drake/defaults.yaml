@@ -48,6 +48,13 @@ contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm
   hydroelastic_slab_thickness: 0.05  # m
   hydroelastic_compliant_side: segments
 
+# The ground: a half space through the origin where the body starts, flat by default
+# (docs/scenario.md, "The ground"). A suite's trial may change it (its `ground:` field).
+ground:
+  pitch_deg: 0.0  # deg, uphill +: the ground rises along +x
+  roll_deg: 0.0  # deg, cross slope +: the ground rises toward -y
+  friction: null  # Coulomb coefficient on both sides of every contact; null keeps contact.friction
+
 passive:
   # Anderson & Pandy 1999 (CMBBE 2:201-231; Anderson PhD thesis Table G.2), as tabulated
   # in antoinefalisse/3dpredictsim PassiveMoments/PassiveMomentsData.m, rewritten in
@@ -188,6 +195,6 @@ controller:
   sensor_delay: 0.0  # s, on the controller's state input
   sensor_noise: {position: 0.0, velocity: 0.0, seed: 0}  # SD: rad or m, rad/s or m/s
 
-# Pushes, payloads and the ground's slope and friction: a list of !Push, !Payload,
-# !Ground items (docs/scenario.md, "Disturbances").
+# Pushes and payloads: a list of !Push and !Payload items, one tag per kind of
+# biped_drake.disturbances.KINDS (docs/scenario.md, "Disturbances").
 disturbances: []

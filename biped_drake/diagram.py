@@ -26,12 +26,11 @@ from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder, MatrixGain, VectorLogSink, ZeroOrderHold
 
-from biped_drake import control, implicit_damping, model
+from biped_drake import control, disturbances, implicit_damping, model
 from biped_drake.activation import ActivationSchedule, block_table
 from biped_drake.actuators import ActuatorParams, StiffnessFromMomentActuator
 from biped_drake.config import LOG_OUTPUTS, ConfigError, Scenario
-from biped_drake.contact import FootContactForces, add_ground_and_contact
-from biped_drake.disturbances import add_disturbances, add_payloads, ground_axes, scenario_ground
+from biped_drake.contact import FootContactForces, add_ground_and_contact, ground_axes
 from biped_drake.gait_phase import GaitPhaseEstimator
 from biped_drake.hat_control import HatPdController
 from biped_drake.passive import PassiveJointMoments, PassiveParams
@@ -87,8 +86,8 @@ def make_plant(scenario: Scenario, builder, joint_damping=None):
     plant, scene_graph = AddMultibodyPlant(scenario.plant, scene_graph_config, builder)
     instance = model.add_biped(plant)
     add_ground_and_contact(plant, scene_graph, instance, scenario.contact, scenario.plant.contact_model,
-                           scenario_ground(scenario))
-    add_payloads(plant, instance, scenario.disturbances)
+                           scenario.ground)
+    disturbances.add_to_plant(plant, instance, scenario.disturbances)
     passive = PassiveParams.from_config(scenario.passive)
     lower, upper = passive.saturation_angles
     for name, lo, hi in zip(passive.joint_names, lower, upper):
@@ -109,7 +108,7 @@ def initial_state(plant, scenario: Scenario):
         plant.GetJointByName(name).set_angle(context, angle)
     pelvis = plant.GetBodyByName("pelvis")
     plant.SetFreeBodyPose(context, pelvis, RigidTransform())
-    R_WG = ground_axes(scenario)  # the plane passes through the origin
+    R_WG = ground_axes(scenario.ground)  # the plane passes through the origin
     up = R_WG[:, 2]
     lowest = min(
         up @ model.ellipsoid_lowest_point(plant.GetBodyByName(foot).EvalPoseInWorld(context) @ X_FG, axes, up)
@@ -181,7 +180,7 @@ def make_walker(scenario: Scenario, builder) -> Walker:
     plant, _, _ = make_plant(scenario, builder, _plant_damping(scenario, actuators, table))
     x0, _ = initial_state(plant, scenario)
     return Walker(scenario, plant, joints, actuators, PassiveParams.from_config(scenario.passive, joint_names=joints),
-                  table, x0, ground_axes(scenario))
+                  table, x0, ground_axes(scenario.ground))
 
 
 def _connect_controller(builder, walker, user, schedule, gait_phase, export_ports):
@@ -209,11 +208,17 @@ def _connect_controller(builder, walker, user, schedule, gait_phase, export_port
         builder.Connect(sensed_state(), system.get_input_port())
         return system
 
+    def kinematic_source(name):
+        # The plant's own ports, where the sensed state is the plant's: the same values, no second computation.
+        if name != "center_of_mass" and sensed_state() is plant.get_state_output_port():
+            return plant.GetOutputPort(name)
+        return kinematics().GetOutputPort(name)
+
     sources = {  # made only when asked for
         "state": sensed_state,
         "feedforward_activation": lambda: schedule.GetOutputPort("activation"),
         "schedule_phase": lambda: schedule.GetOutputPort("phase"),
-        **{name: (lambda name=name: kinematics().GetOutputPort(name))
+        **{name: (lambda name=name: kinematic_source(name))
            for name in ("body_poses", "body_spatial_velocities", "center_of_mass")},
         **{name: (lambda name=name: gait_phase.GetOutputPort(name)) for name in control.CONTROLLER_INPUTS
            if gait_phase.HasOutputPort(name)},
@@ -297,9 +302,10 @@ def build_diagram(scenario: Scenario, controller=None, meshcat=None, export_port
         builder, plant, [actuator.GetOutputPort("generalized_force"), passive.GetOutputPort("generalized_force")],
         damping,
     )
-    push = add_disturbances(builder, plant, scenario, spatial_forces=[hat.GetOutputPort("spatial_forces")],
-                            heel_strikes=gait_phase.GetOutputPort("heel_strikes"),
-                            phase=gait_phase.GetOutputPort("phase"))
+    push = disturbances.add_to_diagram(
+        builder, plant, scenario.disturbances, spatial_forces=[hat.GetOutputPort("spatial_forces")],
+        ports={name: gait_phase.GetOutputPort(name) for name in ("heel_strikes", "phase")},
+    ).get("push")
 
     period = 1.0 / scenario.log.sample_rate
     ports = {"activation": activation, "passive_moment": passive.GetOutputPort("generalized_force"),

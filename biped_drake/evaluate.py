@@ -1,13 +1,14 @@
 """A controller's scorecard: the scenario walked through a suite of disturbance trials.
 
-A suite (`suite.yaml` ships the default) is a duration and a list of trials, each a name
-and the disturbances it adds to the scenario. The trials run as a batch (`batch.py`: a
-process pool or a Dask cluster, the same results); a trial that crashes is reported and
-never loses the others. Per trial: survived, time to fall, distance, speed, stride mean
-and CV, step asymmetry, HAT effort, positive actuator work per metre and cost of
-transport, RMS difference from normal gait, and after a push the cycles until a stride is
-back within ±3 % of the walk's own before it. The headline is the largest push impulse
-survived in each direction, at every phase tried.
+A suite (`suite.yaml` ships the default) is a duration and a list of trials, each a name,
+the disturbances it adds to the scenario and the changes it makes to the scenario's
+ground. The trials run as a batch (`batch.py`: a process pool or a Dask cluster, the same
+results); a trial that crashes is reported and never loses the others. Per trial:
+survived, time to fall, distance, speed, stride mean and CV, step asymmetry, HAT effort,
+positive actuator work per metre and cost of transport, RMS difference from normal gait,
+and after a push the cycles until a stride is back within ±3 % of the walk's own before
+it. The headline is the largest push impulse survived in each direction, at every phase
+tried.
 """
 
 import csv
@@ -15,23 +16,32 @@ import dataclasses as dc
 import io
 import math
 import re
+import typing
 from pathlib import Path
-from typing import List, Union
+from typing import List, Optional
 
 
 from biped_drake import scorecard_metrics
 from biped_drake.batch import run_jobs
 from biped_drake.outputs import MANIFEST
-from biped_drake.config import (ConfigError, Ground, Payload, Push, dump_scenario, load_scenario_text, overlay_yaml,
-                                read_text, validate)
+from biped_drake.config import (ConfigError, Ground, Push, dump_scenario, load_scenario_text, overlay_yaml, read_text,
+                                validate)
+from biped_drake.disturbances import DisturbanceList
 
 DEFAULT_SUITE = Path(__file__).with_name("suite.yaml")
+
+
+# A trial's ground: config.Ground's fields, each None (keep the scenario's) unless given. So
+# a trial cannot set ground.friction back to None (contact.friction) on a scenario that sets it.
+GroundChange = dc.make_dataclass("GroundChange", [
+    (name, Optional[kind], dc.field(default=None)) for name, kind in typing.get_type_hints(Ground).items()])
 
 
 @dc.dataclass
 class Trial:
     name: str = ""
-    disturbances: List[Union[Push, Payload, Ground]] = dc.field(default_factory=list)  # added to the scenario's
+    disturbances: DisturbanceList = dc.field(default_factory=list)  # added to the scenario's
+    ground: GroundChange = dc.field(default_factory=GroundChange)  # overlaid on the scenario's
 
 
 @dc.dataclass
@@ -71,8 +81,11 @@ def check_trial_name(name, where):
 
 
 def trial_scenario(scenario, trial: Trial, duration):
-    """`scenario` with the trial's disturbances added, for `duration` s, validated."""
-    out = dc.replace(scenario, duration=duration, disturbances=[*scenario.disturbances, *trial.disturbances])
+    """`scenario` with the trial's disturbances added and its ground overlaid, for
+    `duration` s, validated."""
+    given = {name: value for name, value in dc.asdict(trial.ground).items() if value is not None}
+    out = dc.replace(scenario, duration=duration, ground=dc.replace(scenario.ground, **given),
+                     disturbances=[*scenario.disturbances, *trial.disturbances])
     try:
         validate(out)
     except ConfigError as e:

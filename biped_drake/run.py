@@ -18,7 +18,8 @@ from pydrake.systems.framework import EventStatus
 from biped_drake import gait_metrics
 from biped_drake.diagram import build_diagram
 from biped_drake.config import Push, Scenario
-from biped_drake.disturbances import draw_push_arrows, ground_axes, push_arrows
+from biped_drake.contact import ground_axes
+from biped_drake.disturbances.push import draw_push_arrows, push_arrows
 from biped_drake.replay import follow_walker
 
 
@@ -68,7 +69,7 @@ def fall_monitor(w, scenario, fall):
     drives the diagram's Simulator itself (the Gym env does)."""
     plant = w.plant
     pelvis, hat = plant.GetBodyByName("pelvis"), plant.GetBodyByName("hat")
-    up = ground_axes(scenario)[:, 2]  # heights above the ground plane
+    up = ground_axes(scenario.ground)[:, 2]  # heights above the ground plane
     start = pelvis.floating_positions_start() + 4  # after the quaternion
     min_height = scenario.fall.pelvis_height_fraction * (up @ w.initial_state[start:start + 3])
     cos_max_tilt = np.cos(np.radians(scenario.fall.max_hat_tilt))

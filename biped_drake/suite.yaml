@@ -42,9 +42,9 @@ trials:
   - {name: push_left_80Ns_at_50pct, disturbances: [!Push {body: pelvis, force: [0, 800, 0], duration: 0.1, cycle: 4, percent: 50}]}
   - {name: payload_10kg, disturbances: [!Payload {body: hat, mass: 10, offset: [-0.15, 0, 0.1]}]}
   - {name: payload_20kg, disturbances: [!Payload {body: hat, mass: 20, offset: [-0.15, 0, 0.1]}]}
-  - {name: slope_up_2deg, disturbances: [!Ground {pitch_deg: 2}]}
-  - {name: slope_down_2deg, disturbances: [!Ground {pitch_deg: -2}]}
-  - {name: slope_up_4deg, disturbances: [!Ground {pitch_deg: 4}]}
-  - {name: slope_down_4deg, disturbances: [!Ground {pitch_deg: -4}]}
-  - {name: friction_0.6, disturbances: [!Ground {friction: 0.6}]}
-  - {name: friction_0.4, disturbances: [!Ground {friction: 0.4}]}
+  - {name: slope_up_2deg, ground: {pitch_deg: 2}}
+  - {name: slope_down_2deg, ground: {pitch_deg: -2}}
+  - {name: slope_up_4deg, ground: {pitch_deg: 4}}
+  - {name: slope_down_4deg, ground: {pitch_deg: -4}}
+  - {name: friction_0.6, ground: {friction: 0.6}}
+  - {name: friction_0.4, ground: {friction: 0.4}}

@@ -43,7 +43,7 @@ trials:
   - {name: push_left_80Ns_at_70pct, disturbances: [!Push {body: pelvis, force: [0, 800, 0], duration: 0.1, cycle: 4, percent: 70}]}
   - {name: payload_5kg, disturbances: [!Payload {body: hat, mass: 5, offset: [-0.15, 0, 0.1]}]}
   - {name: payload_15kg, disturbances: [!Payload {body: hat, mass: 15, offset: [-0.15, 0, 0.1]}]}
-  - {name: slope_up_1deg, disturbances: [!Ground {pitch_deg: 1}]}
-  - {name: slope_down_1deg, disturbances: [!Ground {pitch_deg: -1}]}
-  - {name: slope_up_3deg, disturbances: [!Ground {pitch_deg: 3}]}
-  - {name: slope_down_3deg, disturbances: [!Ground {pitch_deg: -3}]}
+  - {name: slope_up_1deg, ground: {pitch_deg: 1}}
+  - {name: slope_down_1deg, ground: {pitch_deg: -1}}
+  - {name: slope_up_3deg, ground: {pitch_deg: 3}}
+  - {name: slope_down_3deg, ground: {pitch_deg: -3}}

@@ -2,6 +2,7 @@ import copy
 import dataclasses
 import subprocess
 import sys
+import typing
 
 import numpy as np
 import pytest
@@ -9,9 +10,10 @@ from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
-from biped_drake import disturbances as dist
-from biped_drake import model, run
-from biped_drake.config import Ground, Payload, Push, dump_scenario, load_scenario_text
+from biped_drake import disturbances, model, run
+from biped_drake.config import Ground, Payload, Push, Scenario, dump_scenario, load_scenario_text
+from biped_drake.contact import ground_pose
+from biped_drake.disturbances import push as dist
 from biped_drake.diagram import build_diagram, initial_state, make_plant
 
 BODY_MASS = 75.0  # kg: anthropometry.BODY_MASS_KG, Winter's adult
@@ -132,8 +134,8 @@ def test_gait_push_from_contact_results_builds_without_algebraic_loop(scenario):
     plant, _, _ = make_plant(s, builder)
     phase = builder.AddSystem(ContactPhase(plant))
     builder.Connect(plant.get_contact_results_output_port(), phase.GetInputPort("contact_results"))
-    push = dist.add_disturbances(builder, plant, s, heel_strikes=phase.GetOutputPort("heel_strikes"),
-                                 phase=phase.GetOutputPort("phase"))
+    ports = {name: phase.GetOutputPort(name) for name in ("heel_strikes", "phase")}
+    push = disturbances.add_to_diagram(builder, plant, s.disturbances, ports=ports)["push"]
     simulator = Simulator(builder.Build())
     simulator.AdvanceTo(0.01)
     context = push.GetMyContextFromRoot(simulator.get_context())
@@ -162,10 +164,10 @@ def test_gait_push_in_the_walk_starts_at_its_gait_event(scenario):
 
 def air_com_velocity(scenario, *, duration):
     """The centre-of-mass velocity (m/s) after `duration` of free flight (joints unactuated)
-    from the scenario's initial posture lifted 2 m, with its pushes wired by add_disturbances."""
+    from the scenario's initial posture lifted 2 m, with its pushes wired by add_to_diagram."""
     builder = DiagramBuilder()
     plant, _, _ = make_plant(scenario, builder)
-    dist.add_disturbances(builder, plant, scenario)
+    disturbances.add_to_diagram(builder, plant, scenario.disturbances)
     diagram = builder.Build()
     x0, _ = initial_state(plant, scenario)
     x0[plant.GetBodyByName("pelvis").floating_positions_start() + 6] += 2.0  # no contact within 0.2 s
@@ -234,7 +236,7 @@ def test_payload_adds_its_mass_at_its_offset(scenario):
     ],
 )
 def test_ground_pose(pitch, roll, normal):
-    R = dist.ground_pose(Ground(pitch_deg=pitch, roll_deg=roll)).rotation().matrix()
+    R = ground_pose(Ground(pitch_deg=pitch, roll_deg=roll)).rotation().matrix()
     np.testing.assert_allclose(R[:, 2], normal, atol=1e-12)
     # A point one metre along the ground's x axis is tan(pitch) higher.
     assert R[2, 0] / R[0, 0] == pytest.approx(np.tan(np.radians(pitch)))
@@ -242,7 +244,7 @@ def test_ground_pose(pitch, roll, normal):
 
 def test_sloped_ground_geometry_friction_and_initial_contact(scenario):
     ground = Ground(pitch_deg=8.0, roll_deg=-5.0, friction=0.5)
-    s = with_disturbances(scenario, ground)
+    s = dataclasses.replace(scenario, ground=ground)
     builder = DiagramBuilder()
     plant, scene_graph, _ = make_plant(s, builder)
     diagram = builder.Build()
@@ -251,7 +253,7 @@ def test_sloped_ground_geometry_friction_and_initial_contact(scenario):
     plant.SetPositionsAndVelocities(plant.GetMyMutableContextFromRoot(context), x0)
     inspector = scene_graph.model_inspector()
     (ground_id,) = plant.GetCollisionGeometriesForBody(plant.world_body())
-    X_WG = dist.ground_pose(ground)
+    X_WG = ground_pose(ground)
     assert inspector.GetPoseInFrame(ground_id).IsNearlyEqualTo(X_WG, 1e-12)
     foot_id = plant.GetCollisionGeometriesForBody(plant.GetBodyByName("right_foot"))[0]
     for geometry in (ground_id, foot_id):
@@ -272,13 +274,13 @@ def test_sloped_ground_geometry_friction_and_initial_contact(scenario):
 def test_fall_rule_measures_height_above_the_slope(scenario):
     """3 m down a 10° slope the pelvis is 0.52 m lower, under 60 % of its start height
     (0.92 m), yet just as high above the ground: no fall."""
-    s = with_disturbances(scenario, Ground(pitch_deg=-10.0))
+    s = dataclasses.replace(scenario, ground=Ground(pitch_deg=-10.0))
     w = build_diagram(s)
     root = w.diagram.CreateDefaultContext()
     context = w.plant.GetMyMutableContextFromRoot(root)
     x = w.initial_state.copy()
     start = w.plant.GetBodyByName("pelvis").floating_positions_start() + 4
-    x[start:start + 3] += 3.0 * dist.ground_pose(Ground(pitch_deg=-10.0)).rotation().matrix()[:, 0]
+    x[start:start + 3] += 3.0 * ground_pose(Ground(pitch_deg=-10.0)).rotation().matrix()[:, 0]
     assert x[start + 2] < 0.6 * w.initial_state[start + 2]
     w.plant.SetPositionsAndVelocities(context, x)
     fall = {}
@@ -294,23 +296,23 @@ def test_fall_rule_measures_height_above_the_slope(scenario):
 
 
 @pytest.mark.parametrize(
-    "item",
+    "changes",
     [
-        Push(body="pelvis", force=[0.0, 150.0, 0.0], start_time=1.0, duration=0.1),
-        Payload(body="hat", mass=10.0, offset=[-0.15, 0.0, 0.2]),
-        Ground(pitch_deg=3.0, friction=0.7),
+        {"disturbances": [Push(body="pelvis", force=[0.0, 150.0, 0.0], start_time=1.0, duration=0.1)]},
+        {"disturbances": [Payload(body="hat", mass=10.0, offset=[-0.15, 0.0, 0.2])]},
+        {"ground": Ground(pitch_deg=3.0, friction=0.7)},
     ],
     ids=["push", "payload", "ground"],
 )
-def test_walks_two_seconds(scenario, item):
-    result = run.simulate(with_disturbances(scenario, item, duration=2.0))
+def test_walks_two_seconds(scenario, changes):
+    result = run.simulate(dataclasses.replace(scenario, duration=2.0, **changes))
     log = result.log
     for key, value in log.items():
         if value.dtype.kind == "f":
             assert np.all(np.isfinite(value)), key
-    print(type(item).__name__, result.metrics["fell"], result.metrics["fall_reason"])
+    print(changes, result.metrics["fell"], result.metrics["fall_reason"])
     assert result.metrics["simulated_s"] == pytest.approx(2.0) and not result.metrics["fell"]
-    if isinstance(item, Push):
+    if any(isinstance(d, Push) for d in changes.get("disturbances", [])):
         acting = np.flatnonzero(log["push_force"][:, 1])
         assert len(acting) == 20 and log["t"][acting[0]] == pytest.approx(1.0)  # 0.1 s at 200 Hz
         np.testing.assert_allclose(log["push_force"][acting], [[0, 150, 0]] * 20)
@@ -322,9 +324,9 @@ def test_gait_metrics_measure_heights_above_the_slope(scenario):
     """5 s up a 4° slope the feet are 0.2 m above z = 0: measured along world z the walk
     would fly, measured along the logged ground normal it walks on its feet."""
     ground = Ground(pitch_deg=4.0)
-    result = run.simulate(with_disturbances(scenario, ground, duration=5.0))
+    result = run.simulate(dataclasses.replace(scenario, ground=ground, duration=5.0))
     log, s = result.log, result.metrics["gait"]["summary"]
-    normal = dist.ground_pose(ground).rotation().matrix()[:, 2]
+    normal = ground_pose(ground).rotation().matrix()[:, 2]
     np.testing.assert_allclose(log["ground_normal"], normal)
     low, _ = model.replay_points(log["q"], up=normal)
     assert np.min(np.minimum(low["right_foot"][:, 2], low["left_foot"][:, 2])[log["t"] > 4.0]) > 0.05
@@ -333,17 +335,35 @@ def test_gait_metrics_measure_heights_above_the_slope(scenario):
     assert -0.005 < s["lowest_non_foot_point_m"] < 0.3
 
 
-def test_disturbances_round_trip_through_yaml(scenario):
+def test_disturbances_and_ground_round_trip_through_yaml(scenario):
     text = """
+ground: {pitch_deg: -4, roll_deg: 2, friction: 0.6}
 disturbances:
-  - !Push {body: hat, force: [0, 120, 0], duration: 0.2, cycle: 3, percent: 25, leg: left}
   - !Payload {body: pelvis, mass: 5, offset: [0, 0, 0.1]}
-  - !Ground {pitch_deg: -4, roll_deg: 2, friction: 0.6}
+  - !Push {body: hat, force: [0, 120, 0], duration: 0.2, cycle: 3, percent: 25, leg: left}
 """
     s = load_scenario_text(text)
-    assert [type(d) for d in s.disturbances] == [Push, Payload, Ground]
-    assert s.disturbances[0].leg == "left" and s.disturbances[2].friction == 0.6
-    assert load_scenario_text(dump_scenario(s)).disturbances == s.disturbances
+    assert [type(d) for d in s.disturbances] == [Payload, Push]
+    assert s.disturbances[1].leg == "left" and s.ground == Ground(pitch_deg=-4.0, roll_deg=2.0, friction=0.6)
+    again = load_scenario_text(dump_scenario(s))
+    assert again.disturbances == s.disturbances and again.ground == s.ground
+
+
+def test_the_ground_defaults_flat_keeping_contact_friction():
+    assert Scenario().ground == Ground() == Ground(pitch_deg=0.0, roll_deg=0.0, friction=None)
+
+
+def test_every_kind_is_registered_once_for_scenarios_and_trials():
+    """The registry is the one list of kinds: the scenario's and a suite trial's
+    `disturbances` take exactly its tags, and each kind checks its own items."""
+    from biped_drake import evaluate
+
+    for schema in (Scenario, evaluate.Trial):
+        (union,) = typing.get_args(typing.get_type_hints(schema)["disturbances"])
+        assert typing.get_args(union) == disturbances.KINDS
+    for kind in disturbances.KINDS:
+        assert dataclasses.is_dataclass(kind) and callable(kind.check)
+        assert hasattr(kind, "add_to_plant") or hasattr(kind, "add_to_diagram")
 
 
 # ---------------------------------------------------------------- bad input
@@ -353,7 +373,7 @@ BAD = {
     "unknown body": ("- !Push {body: head, force: [100, 0, 0], start_time: 1}", "unknown body 'head'"),
     "zero force": ("- !Push {body: pelvis, force: [0, 0, 0], start_time: 1}", "force is zero"),
     "negative payload": ("- !Payload {body: hat, mass: -5}", "mass must be > 0"),
-    "steep slope": ("- !Ground {pitch_deg: 31}", "pitch_deg must be within"),
+    "a !Ground item": ("- !Ground {pitch_deg: 3}", "bad.yaml:2: disturbances[0]: !Ground is no longer a disturbance"),
 }
 
 

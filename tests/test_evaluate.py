@@ -128,9 +128,10 @@ def test_an_empty_suite_is_one_line(tmp_path, capsys):
 
 def test_a_bad_trial_fails_before_any_run(tmp_path, capsys):
     path = tmp_path / "suite.yaml"
-    path.write_text("trials:\n  - {name: steep, disturbances: [!Ground {pitch_deg: 40}]}\n")
+    path.write_text("trials:\n  - {name: steep, ground: {pitch_deg: 40}}\n")
     assert main(["evaluate", "--suite", str(path), "--quiet", "--out", str(tmp_path / "o")]) == 2
-    assert "trial 'steep'" in capsys.readouterr().err and not (tmp_path / "o").exists()
+    err = capsys.readouterr().err
+    assert "trial 'steep': ground.pitch_deg must be within" in err and not (tmp_path / "o").exists()
 
 
 def test_shipped_suite_covers_every_kind_of_trial():

@@ -6,7 +6,8 @@ it. Loading checks the YAML against the schema first (`yaml_schema`), so a missp
 a wrong type or a parser error is one line naming the file, the line and the field; a
 controller's params are typed by its factory (`params`); `validate` then bounds every
 value that makes no physical or numerical sense (`validation`). `fields` names any field
-by a dotted path.
+by a dotted path. The `disturbances` items' dataclasses (`Push`, `Payload`) are the kinds
+of `biped_drake.disturbances`, re-exported here.
 """
 
 import dataclasses as dc
@@ -23,6 +24,7 @@ from biped_drake.config.validation import *  # noqa: F401,F403 - validate and th
 from biped_drake.config.validation import validate
 from biped_drake.config.yaml_schema import (ConfigError, check_yaml, compose, load_node, overlay_yaml,  # noqa: F401
                                             read_text, refuse_aliases)
+from biped_drake.disturbances import KINDS, Payload, Push  # noqa: F401 - the disturbance kinds' dataclasses
 
 
 def _overlay_scenario(text, where):
@@ -82,7 +84,7 @@ def _tag_first_variant(text, section, tag):
 
 def dump_scenario(scenario: Scenario) -> str:
     """YAML that `load_scenario_text` turns back into `scenario`."""
-    text = _tag_first_variant(yaml_dump_typed(scenario, schema=_DUMP_SCHEMA), "disturbances", "!Push")
+    text = _tag_first_variant(yaml_dump_typed(scenario, schema=_DUMP_SCHEMA), "disturbances", f"!{KINDS[0].__name__}")
     params = yaml.safe_dump(scenario.controller.params, default_flow_style=True, width=10**6).strip()
     head, sep, tail = text.partition("\ncontroller:\n")
     factory_line, _, rest = tail.partition("\n")

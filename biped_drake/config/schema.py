@@ -6,11 +6,13 @@ import copy
 import dataclasses as dc
 import functools
 from pathlib import Path
-from typing import Dict, List, Optional, Union
+from typing import Dict, List, Optional
 
 import yaml
 from pydrake.common.yaml import yaml_load_typed
 from pydrake.multibody.plant import MultibodyPlantConfig
+
+from biped_drake.disturbances import DisturbanceList
 
 DEFAULTS_PATH = Path(__file__).parent.parent / "defaults.yaml"
 
@@ -163,34 +165,12 @@ class NumericsConfig:
 
 
 @dc.dataclass
-class Push:
-    """A force on a body for a while, started at a time or at a gait event."""
-
-    body: str = "pelvis"  # segment name
-    force: List[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])  # N, world, at the body origin
-    duration: float = 0.1  # s
-    start_time: Optional[float] = None  # s; or, instead, a gait event:
-    cycle: Optional[int] = None  # the leg's heel strike that starts its cycle, counted from 1
-    percent: float = 0.0  # % of that cycle, by the leg's gait phase
-    leg: str = "right"
-
-
-@dc.dataclass
-class Payload:
-    """A point mass carried by a body (a backpack on the HAT, say)."""
-
-    body: str = "hat"  # segment name
-    mass: float = 0.0  # kg
-    offset: List[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])  # m, body frame
-
-
-@dc.dataclass
 class Ground:
-    """The ground's slope and friction (replaces the flat ground of `contact`)."""
+    """The ground: a half space through the origin, its slope and friction (contact.ground_pose)."""
 
-    pitch_deg: float = 0.0  # uphill +: the ground rises along +x
-    roll_deg: float = 0.0  # cross slope +: the ground rises toward -y
-    friction: Optional[float] = None  # Coulomb coefficient; None keeps contact.friction
+    pitch_deg: float = _default("ground.pitch_deg")  # deg, uphill +: the ground rises along +x
+    roll_deg: float = _default("ground.roll_deg")  # deg, cross slope +: the ground rises toward -y
+    friction: Optional[float] = _default("ground.friction")  # Coulomb coefficient; None keeps contact.friction
 
 
 @dc.dataclass
@@ -241,6 +221,7 @@ class Scenario:
     duration: float = _default("duration")  # s
     plant: MultibodyPlantConfig = _section("plant", MultibodyPlantConfig)
     contact: ContactConfig = _section("contact", ContactConfig)
+    ground: Ground = _section("ground", Ground)
     passive: PassiveConfig = _section("passive", PassiveConfig)
     actuation: ActuationConfig = _section("actuation", ActuationConfig)
     hat_controller: HatControllerConfig = _section("hat_controller", HatControllerConfig)
@@ -250,4 +231,5 @@ class Scenario:
     numerics: NumericsConfig = _section("numerics", NumericsConfig)
     controller: ControllerSpec = dc.field(default_factory=ControllerSpec)
     gym: GymConfig = _section("gym", GymConfig)
-    disturbances: List[Union[Push, Payload, Ground]] = dc.field(default_factory=list)  # YAML tags !Push ...
+    # YAML tags !Push, !Payload: one per kind of biped_drake.disturbances.KINDS.
+    disturbances: DisturbanceList = dc.field(default_factory=list)

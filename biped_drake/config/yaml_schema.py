@@ -11,9 +11,14 @@ from typing import Union
 import yaml
 from pydrake.common.yaml import yaml_load_typed
 
+from biped_drake.errors import ConfigError
 
-class ConfigError(ValueError):
-    """A scenario that cannot be run; the message names the offending field."""
+# Tags that were once list items and now mean something else: the advice replaces
+# "needs a tag", so that an old scenario says how to port it.
+MOVED_TAGS = {
+    "!Ground": "!Ground is no longer a disturbance: give the ground as the `ground:` section "
+               "(in a suite, the trial's `ground:` field) beside `disturbances`, e.g. ground: {pitch_deg: 2}",
+}
 
 
 def fields_of(schema):
@@ -125,6 +130,8 @@ def check_yaml(node, schema, where, path="", tag=None):
         for option in options:
             if node.tag == f"!{option.__name__}":
                 return check_yaml(node, option, where, path, tag=node.tag)
+        if node.tag in MOVED_TAGS:
+            fail(MOVED_TAGS[node.tag])
         # Drake would read an untagged item as the first type: a typo'd tag or a
         # forgotten one must not become a push.
         fail(f"needs a tag, one of {', '.join('!' + o.__name__ for o in options)}")

@@ -1,93 +1,72 @@
-"""Disturbances of the walk: pushes, payloads, and the ground's slope and friction.
+"""The push: a force on a body for a while, started at a time or at a gait event.
 
-The scenario's `disturbances` (config.py: `!Push`, `!Payload`, `!Ground`) act through
-three hooks:
-
-- `add_payloads(plant, instance, disturbances)`, before `Finalize`: each payload is a
-  point-mass body welded to its segment at the offset, with no collision geometry;
-- `scenario_ground(scenario)` and `ground_pose(ground)`: `contact.add_ground_and_contact`
-  tilts the ground half space and sets its friction; `diagram.initial_state` and the
-  fall rule measure heights along its normal;
-- `add_disturbances(builder, plant, scenario, ...)`: the `PushDisturbance` system, its
-  spatial forces multiplexed with the others' into the plant.
-
-`push_arrows` and `draw_push_arrows` show the pushes in a Meshcat replay.
+`Push` is the scenario's `!Push` item and its checks; `Push.add_to_diagram` adds all the
+scenario's pushes as one `PushDisturbance` system named "push", whose spatial forces the
+package's `add_to_diagram` multiplexes into the plant. `push_arrows` and
+`draw_push_arrows` show the pushes in a Meshcat replay.
 """
 
 import dataclasses
+from typing import List, Optional
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.geometry import Cylinder, MeshcatCone, Rgba, Sphere
-from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+from pydrake.geometry import Cylinder, MeshcatCone, Rgba
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.math import SpatialForce
-from pydrake.multibody.plant import ExternallyAppliedSpatialForce, ExternallyAppliedSpatialForceMultiplexer
-from pydrake.multibody.tree import SpatialInertia, UnitInertia
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.framework import EventStatus, LeafSystem
 
 from biped_drake import model
-from biped_drake.config import ConfigError, Ground, Payload, Push
+from biped_drake.errors import ConfigError, require
 
 # s: a push acts on the plant steps at t with start <= t < start + duration; plant step
 # times k·h carry rounding errors, so both edges are moved back by far less than a step
 # and far more than the rounding, and a 0.1 s push acts on exactly 0.1/h steps.
 TIME_TOLERANCE = 1e-9
-PAYLOAD_DENSITY = 1000.0  # kg/m³, of the sphere that shows a payload in the replay (water)
 ARROW_SCALE = 0.002  # m/N: a 300 N push is drawn 0.6 m long
 ARROW_RGBA = Rgba(0.9, 0.1, 0.1, 1.0)
 
 
-# ---------------------------------------------------------------- payloads
+@dataclasses.dataclass
+class Push:
+    """A force on a body for a while, started at a time or at a gait event."""
 
+    body: str = "pelvis"  # segment name
+    force: List[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])  # N, world, at the body origin
+    duration: float = 0.1  # s
+    start_time: Optional[float] = None  # s; or, instead, a gait event:
+    cycle: Optional[int] = None  # the leg's heel strike that starts its cycle, counted from 1
+    percent: float = 0.0  # % of that cycle, by the leg's gait phase
+    leg: str = "right"
 
-def add_payloads(plant, instance, disturbances):
-    """Adds each `!Payload` of `disturbances` to `plant` (not yet finalized, registered
-    with a SceneGraph): a body of the payload's mass (kg) concentrated at its origin,
-    welded to the named segment at `offset` (m, segment frame). Returns the new bodies.
+    def check(self, where):
+        """Raises ConfigError naming the first field of this push (at `where`) out of bounds."""
+        require(self.body in model.SEGMENT_NAMES,
+                f"{where}.body: unknown body {self.body!r}; known: {', '.join(model.SEGMENT_NAMES)}")
+        require(len(self.force) == 3, f"{where}.force needs 3 components (N, world), got {len(self.force)}")
+        require(any(self.force), f"{where}.force is zero: a push needs a force (N, world)")
+        require(self.duration > 0, f"{where}.duration must be > 0 s, got {self.duration}")
+        require((self.start_time is None) != (self.cycle is None),
+                f"{where}: give either start_time (s) or cycle and percent (a gait event), not both or neither")
+        require(self.start_time is None or self.start_time >= 0,
+                f"{where}.start_time must be >= 0 s, got {self.start_time}")
+        require(self.cycle is None or self.cycle >= 1, f"{where}.cycle must be >= 1, got {self.cycle}")
+        require(0 <= self.percent < 100, f"{where}.percent must be in [0, 100), got {self.percent}")
+        require(self.leg in model.SIDES, f"{where}.leg must be 'right' or 'left', got {self.leg!r}")
 
-    A welded body rather than a changed segment inertia: the segments keep the SDF's
-    (Winter's) inertias, which the segment table, the actuators' J0 and the tests read;
-    a weld adds no degree of freedom, so q, v and the log keep their shapes. The plant's
-    totals (CalcTotalMass, the centre of mass the HAT controller reads) include it.
-    """
-    bodies = []
-    for payload in (d for d in disturbances if isinstance(d, Payload)):
-        segment = plant.GetBodyByName(payload.body, instance)
-        body = plant.AddRigidBody(
-            f"{payload.body}_payload_{len(bodies)}", instance,
-            SpatialInertia(payload.mass, np.zeros(3), UnitInertia(0.0, 0.0, 0.0)),
-        )
-        plant.WeldFrames(segment.body_frame(), body.body_frame(), RigidTransform(payload.offset))
-        radius = (3.0 * payload.mass / (4.0 * np.pi * PAYLOAD_DENSITY)) ** (1.0 / 3.0)
-        plant.RegisterVisualGeometry(body, RigidTransform(), Sphere(radius), body.name(),
-                                     np.array([0.85, 0.45, 0.1, 1.0]))
-        bodies.append(body)
-    return bodies
-
-
-# ---------------------------------------------------------------- ground
-
-
-def scenario_ground(scenario) -> Ground:
-    """The scenario's `!Ground`, or a flat one that keeps `contact.friction`."""
-    return next((d for d in scenario.disturbances if isinstance(d, Ground)), Ground())
-
-
-def ground_pose(ground: Ground) -> RigidTransform:
-    """X_WG of the ground half space G (its surface is G's z = 0, its normal G's +z). It
-    passes through the world origin, where the body starts. G is turned by -pitch about
-    world y, then by -roll about its own x axis (RollPitchYaw(-roll, -pitch, 0)): the
-    surface rises along +x at pitch_deg, and toward -y across the slope at roll_deg."""
-    return RigidTransform(RollPitchYaw(np.radians([-ground.roll_deg, -ground.pitch_deg, 0.0])).ToRotationMatrix())
-
-
-def ground_axes(scenario) -> np.ndarray:
-    """R_WG of the scenario's ground: its columns are the slope's forward direction, its
-    cross direction and the ground normal, in world."""
-    return ground_pose(scenario_ground(scenario)).rotation().matrix()
-
-
-# ---------------------------------------------------------------- pushes
+    @staticmethod
+    def add_to_diagram(builder, plant, pushes, ports):
+        """Adds `pushes` to `builder` as one PushDisturbance named "push" and returns it;
+        a push at a gait event reads `ports`' "heel_strikes" and "phase"."""
+        push = builder.AddNamedSystem("push", PushDisturbance(plant, pushes))
+        if push.needs_gait_phase:
+            if "heel_strikes" not in ports or "phase" not in ports:
+                raise ConfigError("disturbances: a push at a gait event (cycle, percent) needs the gait phase "
+                                  "estimator's heel_strikes and phase outputs")
+            builder.Connect(ports["heel_strikes"], push.GetInputPort("heel_strikes"))
+            builder.Connect(ports["phase"], push.GetInputPort("phase"))
+        return push
 
 
 @dataclasses.dataclass(frozen=True)
@@ -217,34 +196,6 @@ class PushDisturbance(LeafSystem):
     def _calc_push_force(self, context, output):
         starts = context.get_discrete_state(self._starts).get_value()
         output.SetFromVector(push_force_at(context.get_time(), starts, self._table))
-
-
-def add_disturbances(builder, plant, scenario, *, spatial_forces=(), heel_strikes=None, phase=None):
-    """Adds the scenario's pushes (a PushDisturbance named "push") to `builder` and feeds
-    the plant's applied_spatial_force input from `spatial_forces` (the other systems'
-    spatial-force output ports, the HAT controller's say) and the pushes', through a
-    multiplexer when there are several. `heel_strikes` and `phase`: the output ports that
-    gait-event pushes read. Returns the PushDisturbance, or None without pushes."""
-    pushes = [d for d in scenario.disturbances if isinstance(d, Push)]
-    sources = list(spatial_forces)
-    push = None
-    if pushes:
-        push = builder.AddNamedSystem("push", PushDisturbance(plant, pushes))
-        if push.needs_gait_phase:
-            if heel_strikes is None or phase is None:
-                raise ConfigError("disturbances: a push at a gait event (cycle, percent) needs the gait phase "
-                                  "estimator's heel_strikes and phase outputs")
-            builder.Connect(heel_strikes, push.GetInputPort("heel_strikes"))
-            builder.Connect(phase, push.GetInputPort("phase"))
-        sources.append(push.GetOutputPort("spatial_forces"))
-    if len(sources) == 1:
-        builder.Connect(sources[0], plant.get_applied_spatial_force_input_port())
-    elif sources:
-        mux = builder.AddSystem(ExternallyAppliedSpatialForceMultiplexer(len(sources)))
-        for i, source in enumerate(sources):
-            builder.Connect(source, mux.get_input_port(i))
-        builder.Connect(mux.get_output_port(), plant.get_applied_spatial_force_input_port())
-    return push
 
 
 # ---------------------------------------------------------------- replay
