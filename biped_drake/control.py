@@ -8,7 +8,8 @@ what is derived from the scenario), so it looks its indices up by name
 (`walker.StateView`, `walker.ActivationView`), never by counting. A factory is
 named in the scenario (`controller.factory`) as "package.module:function" or by the
 short name of a shipped controller (`SHIPPED`), so sweeps and Dask workers rebuild it
-from YAML; a named factory must be marked `@controller_factory`.
+from YAML; a named factory must be marked `@controller_factory`, and a Gym policy that
+the `gym_policy` controller names, `@gym_policy`.
 
 `equilibrium_point_moments` turns a set-point and a stiffness per joint into the two
 moments of the paper's actuator, so a controller can command joint terms.
@@ -27,7 +28,9 @@ from biped_drake.config import ConfigError
 from biped_drake.passive import PassiveParams, mean_passive_moment
 
 # Shipped controllers by short name (biped_drake/controllers/).
-SHIPPED = {"balance": "biped_drake.controllers.balance.system:make", "stride": "biped_drake.controllers.stride:make"}
+SHIPPED = {"balance": "biped_drake.controllers.balance.system:make", "stride": "biped_drake.controllers.stride:make",
+           "linear_policy": "biped_drake.controllers.linear_policy:make",
+           "gym_policy": "biped_drake.controllers.gym_policy:make"}
 
 # Optional controller inputs -> what the builder connects to them.
 CONTROLLER_INPUTS = {
@@ -96,8 +99,22 @@ def equilibrium_point_moments(*, theta_ref, stiffness, flexor_c, extensor_c, pas
 
 
 FACTORY_MARK = "__biped_drake_controller_factory__"
-_UNMARKED = ("controller {name!r}: {where} is not a controller factory; mark it with "
-             "@biped_drake.control.controller_factory")
+POLICY_MARK = "__biped_drake_gym_policy__"
+
+
+@dataclasses.dataclass(frozen=True)
+class _Marked:
+    """A kind of callable that a name in a file may reach, and how errors say it."""
+
+    noun: str  # the name's kind in errors: controller 'module:function'
+    what: str  # what the callable is
+    decorator: str  # the mark, a function of this module
+    attribute: str  # what the mark sets on the callable
+
+
+_FACTORY = _Marked("controller", "a controller factory", "controller_factory", FACTORY_MARK)
+_POLICY = _Marked("policy", "a Gym policy", "gym_policy", POLICY_MARK)
+_UNMARKED = "{kind.noun} {name!r}: {where} is not {kind.what}; mark it with @biped_drake.control.{kind.decorator}"
 
 
 PARAMS_MARK = "__biped_drake_controller_params__"
@@ -138,15 +155,15 @@ def params_schema(name):
     return getattr(resolve_factory(name), PARAMS_MARK, None)
 
 
-def _source_marks_factory(tree, function_name):
+def _source_marks(tree, function_name, decorator):
     """How the module's syntax tree defines `function_name` at its top level: "marked"
-    (decorated with, or assigned from, `controller_factory`), "unmarked", "imported" (by
-    name from another module) or None."""
+    (decorated with, or assigned from, `decorator`), "unmarked", "imported" (by name from
+    another module) or None."""
     def is_mark(node):
         while isinstance(node, ast.Call):  # controller_factory(...)(f), controller_factory(params=P)
             node = node.func
-        return (isinstance(node, ast.Name) and node.id == "controller_factory") or (
-            isinstance(node, ast.Attribute) and node.attr == "controller_factory")
+        return (isinstance(node, ast.Name) and node.id == decorator) or (
+            isinstance(node, ast.Attribute) and node.attr == decorator)
 
     found = None
     for node in tree.body:
@@ -160,16 +177,16 @@ def _source_marks_factory(tree, function_name):
     return found
 
 
-def _check_source(name, module_name, function_name):
-    """Reads the module's source before importing it, so that a module whose factory is
-    not marked never runs: its import side effects included. (A dotted module's parent
-    packages are imported to find it.)"""
+def _check_source(name, module_name, function_name, kind=_FACTORY):
+    """Reads the module's source before importing it, so that a module whose factory (or
+    policy) is not marked never runs: its import side effects included. (A dotted module's
+    parent packages are imported to find it.)"""
     try:
         spec = importlib.util.find_spec(module_name)
     except Exception as e:  # a parent package that fails to import
-        raise ConfigError(f"controller {name!r}: cannot import {module_name!r} ({type(e).__name__}: {e})") from None
+        raise ConfigError(f"{kind.noun} {name!r}: cannot import {module_name!r} ({type(e).__name__}: {e})") from None
     if spec is None:
-        raise ConfigError(f"controller {name!r}: cannot import {module_name!r} (no module of that name on the "
+        raise ConfigError(f"{kind.noun} {name!r}: cannot import {module_name!r} (no module of that name on the "
                           "Python path)")
     source = None
     try:
@@ -180,20 +197,39 @@ def _check_source(name, module_name, function_name):
     except (ImportError, OSError, UnicodeDecodeError):
         pass
     if source is None:
-        raise ConfigError(f"controller {name!r}: {module_name} has no Python source to hold a controller factory")
+        raise ConfigError(f"{kind.noun} {name!r}: {module_name} has no Python source to hold {kind.what}")
     try:
         tree = ast.parse(source, filename=spec.origin or module_name)
     except SyntaxError as e:
-        raise ConfigError(f"controller {name!r}: {e.filename}:{e.lineno}: {e.msg}") from None
-    found = _source_marks_factory(tree, function_name)
+        raise ConfigError(f"{kind.noun} {name!r}: {e.filename}:{e.lineno}: {e.msg}") from None
+    found = _source_marks(tree, function_name, kind.decorator)
     if found is None:
-        raise ConfigError(f"controller {name!r}: {module_name} defines no function {function_name!r} (a controller "
-                          "factory is a function marked @biped_drake.control.controller_factory)")
+        raise ConfigError(f"{kind.noun} {name!r}: {module_name} defines no function {function_name!r} ({kind.what} "
+                          f"is a function marked @biped_drake.control.{kind.decorator})")
     if found == "unmarked":
-        raise ConfigError(_UNMARKED.format(name=name, where=f"{module_name}.{function_name}"))
+        raise ConfigError(_UNMARKED.format(kind=kind, name=name, where=f"{module_name}.{function_name}"))
     if found == "imported":  # its mark cannot be read without running another module
-        raise ConfigError(f"controller {name!r}: {module_name} imports {function_name!r} from another module; name "
+        raise ConfigError(f"{kind.noun} {name!r}: {module_name} imports {function_name!r} from another module; name "
                           "the module that defines it")
+
+
+def _import_marked(name, kind):
+    """The callable that `name` ("package.module:function") names, its source checked for
+    `kind`'s mark before its module is imported, and the mark checked after."""
+    module_name, _, function_name = name.partition(":")
+    _check_source(name, module_name, function_name, kind)
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as e:  # a SyntaxError, or anything the module raises as it imports
+        first = str(e).strip().splitlines()
+        raise ConfigError(f"{kind.noun} {name!r}: importing {module_name!r} failed: {type(e).__name__}"
+                          + (f": {first[0]}" if first else "")) from None
+    function = getattr(module, function_name, None)
+    if not callable(function):
+        raise ConfigError(f"{kind.noun} {name!r}: {module_name} has no function {function_name!r}")
+    if not getattr(function, kind.attribute, False):
+        raise ConfigError(_UNMARKED.format(kind=kind, name=name, where=f"{module_name}.{function_name}"))
+    return function
 
 
 def resolve_factory(name):
@@ -205,19 +241,30 @@ def resolve_factory(name):
     if not sep or not module_name or not function_name:
         known = ", ".join(sorted(SHIPPED)) or "none"
         raise ConfigError(f"controller {name!r}: give package.module:function or a shipped name ({known})")
-    _check_source(name, module_name, function_name)
-    try:
-        module = importlib.import_module(module_name)
-    except Exception as e:  # a SyntaxError, or anything the module raises as it imports
-        first = str(e).strip().splitlines()
-        raise ConfigError(f"controller {name!r}: importing {module_name!r} failed: {type(e).__name__}"
-                          + (f": {first[0]}" if first else "")) from None
-    function = getattr(module, function_name, None)
-    if not callable(function):
-        raise ConfigError(f"controller {name!r}: {module_name} has no function {function_name!r}")
-    if not getattr(function, FACTORY_MARK, False):
-        raise ConfigError(_UNMARKED.format(name=name, where=f"{module_name}.{function_name}"))
-    return function
+    return _import_marked(name, _FACTORY)
+
+
+def gym_policy(policy):
+    """Marks `policy`, a callable observation -> action (np.ndarray each, as the Gym
+    environment's), as one that the `gym_policy` controller may name in YAML
+    (`params: {policy: "package.module:function"}`). As for factories, only marked
+    callables are called, and the module's source is read for the mark before it is
+    imported. Mark a function, or assign a callable object: `policy = gym_policy(Policy())`."""
+    setattr(policy, POLICY_MARK, True)
+    return policy
+
+
+def resolve_policy(name):
+    """The policy that `name` ("package.module:function") names, marked with `gym_policy`."""
+    module_name, sep, function_name = name.partition(":")
+    if not sep or not module_name or not function_name:
+        raise ConfigError(f"policy {name!r}: give package.module:function, a callable marked "
+                          "@biped_drake.control.gym_policy")
+    policy = _import_marked(name, _POLICY)
+    if isinstance(policy, type):  # calling it would make an instance, not an action
+        raise ConfigError(f"policy {name!r}: {module_name}.{function_name} is a class; mark a function or an "
+                          "instance (policy = gym_policy(MyPolicy()))")
+    return policy
 
 
 def build_controller(controller, walker):

@@ -146,12 +146,18 @@ class Walker:
         c_e = self.actuator.extensor_c if extensor_c is None else extensor_c
         return self.inverse(m_e - m_f), c_f * m_f + c_e * m_e
 
-    def modulate(self, activation, *, setpoint_shift=0.0, stiffness_change=0.0):
+    def modulate(self, activation, *, setpoint_shift=0.0, stiffness_change=0.0, setpoint_range=(-np.inf, np.inf),
+                 max_stiffness=np.inf, setpoints=None):
         """`activation` with each joint's set-point moved by `setpoint_shift` (rad) and its
         stiffness by `stiffness_change` (N·m/rad): activation + EP(θ + δθ, K + δK) - EP(θ, K),
-        each moment clipped at 0. Exact at no change, whatever the activation."""
-        theta, stiffness = self.setpoints(activation)
-        moved = self.activation(theta + setpoint_shift, np.maximum(stiffness + stiffness_change, 0.0))
+        each moment clipped at 0. Exact at no change, whatever the activation.
+
+        setpoint_range: (lower, upper) rad, per joint or for all, and max_stiffness (N·m/rad):
+        the bounds that θ + δθ and K + δK are clipped to (K + δK is always clipped at 0).
+        setpoints: `setpoints(activation)`, if already known (it costs the inverse's solve)."""
+        theta, stiffness = self.setpoints(activation) if setpoints is None else setpoints
+        moved = self.activation(np.clip(theta + setpoint_shift, *setpoint_range),
+                                np.clip(stiffness + stiffness_change, 0.0, max_stiffness))
         change = moved - self.activation(theta, stiffness)
         # A joint asked for no change keeps its moments bit for bit (x + y - y is not x in floats).
         still = np.broadcast_to((np.asarray(setpoint_shift) == 0) & (np.asarray(stiffness_change) == 0), (self.n,))

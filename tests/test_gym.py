@@ -21,6 +21,7 @@ from biped_drake.gym.action import (  # noqa: E402
 from biped_drake.gym.observation import WalkerObservation, observation_names, observation_view  # noqa: E402
 from biped_drake.gym.reward import reward_terms  # noqa: E402
 from biped_drake.run import simulate  # noqa: E402
+from biped_drake.sensors import Kinematics  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -75,10 +76,10 @@ def test_a_set_point_and_stiffness_become_the_command_the_actuator_reads(walker,
     theta = np.linspace(-0.2, 0.3, n)
     stiffness = np.full(n, 300.0)
     activation = activation_from_action(np.concatenate([theta, stiffness]), np.zeros(2 * n), p)
-    flexor, extensor = activation[:n], activation[n:]
     assert np.all(activation >= 0)
-    np.testing.assert_allclose(p.inverse(extensor - flexor), theta, atol=1e-9)
-    np.testing.assert_allclose(p.flexor_c * flexor + p.extensor_c * extensor, stiffness, rtol=1e-12)
+    back_theta, back_stiffness = walker.setpoints(activation)
+    np.testing.assert_allclose(back_theta, theta, atol=1e-9)
+    np.testing.assert_allclose(back_stiffness, stiffness, rtol=1e-12)
 
 
 def test_a_set_point_offset_moves_the_reference_by_that_much(walker, scenario, schedule_rows):
@@ -89,11 +90,8 @@ def test_a_set_point_offset_moves_the_reference_by_that_much(walker, scenario, s
     action = np.zeros(2 * n)
     action[knee], action[n + knee] = 0.1, 50.0  # rad, N·m/rad
     moved = activation_from_action(action, row, p)
-    theta = p.inverse(moved[n:] - moved[:n])
-    theta_ff = p.inverse(row[n:] - row[:n])
+    (theta, stiffness), (theta_ff, stiffness_ff) = walker.setpoints(moved), walker.setpoints(row)
     assert theta[knee] == pytest.approx(theta_ff[knee] + 0.1, abs=1e-9)
-    stiffness = p.flexor_c * moved[:n] + p.extensor_c * moved[n:]
-    stiffness_ff = p.flexor_c * row[:n] + p.extensor_c * row[n:]
     assert stiffness[knee] == pytest.approx(stiffness_ff[knee] + 50.0)
     others = np.arange(n) != knee
     np.testing.assert_array_equal(moved[:n][others], row[:n][others])
@@ -117,8 +115,8 @@ def test_action_bounds_come_from_the_actuators_ranges(walker, scenario, mode, re
         np.testing.assert_array_equal(low, -high if relative else 0.0)
         assert action_names(p)[n] == f"{p.joint_names[0]}_extensor"
         return
-    lower, upper = p.passive.saturation_angles
-    np.testing.assert_array_equal(high[n:], (p.flexor_c + p.extensor_c) * p.max_moment)
+    lower, upper = walker.passive.saturation_angles
+    np.testing.assert_array_equal(high[n:], (walker.actuator.flexor_c + walker.actuator.extensor_c) * p.max_moment)
     np.testing.assert_array_equal(high[:n], upper - lower if relative else upper)
     assert action_names(p)[:2] == ["lumbar_extension_setpoint", "lumbar_lateral_bending_setpoint"]
 
@@ -150,6 +148,11 @@ def test_observation_of_a_posed_body(walker, scenario, plant):
     plant.GetJointByName("left_ankle").set_angular_rate(plant_context, 0.7)
     x = plant.GetPositionsAndVelocities(plant_context)
     system.GetInputPort("state").FixValue(context, x)
+    kinematics = Kinematics(walker.plant)  # what the builder connects to a controller's kinematic inputs
+    kinematics_context = kinematics.CreateDefaultContext()
+    kinematics.GetInputPort("state").FixValue(kinematics_context, x)
+    for name in ("body_poses", "center_of_mass"):
+        system.GetInputPort(name).FixValue(context, kinematics.GetOutputPort(name).EvalAbstract(kinematics_context))
     system.GetInputPort("contact").FixValue(context, [1.0, 0.0])
     system.GetInputPort("phase").FixValue(context, [30.0, 80.0])
     context.SetTime(1.5 * scenario.actuation.period)

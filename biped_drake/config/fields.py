@@ -1,5 +1,6 @@
 """One way to name a field, for `sweep --parameter`, `--set` and `tune`: attribute or
-mapping names joined by dots, list items by index (`actuation.dofs.knee.flexor[0].level`)."""
+mapping names joined by dots, list items by index (`actuation.dofs.knee.flexor[0].level`,
+`controller.params.weights[3][7]`)."""
 
 import copy
 import dataclasses as dc
@@ -13,7 +14,7 @@ from biped_drake.config.schema import Scenario
 from biped_drake.config.validation import validate
 from biped_drake.config.yaml_schema import ConfigError
 
-_PART = re.compile(r"^([A-Za-z_]\w*)(?:\[(\d+)\])?$")
+_PART = re.compile(r"^([A-Za-z_]\w*)((?:\[\d+\])*)$")  # a name, then any number of [i]
 
 
 def _get(container, key):
@@ -28,7 +29,7 @@ def field_location(obj, path):
         match = _PART.match(part)
         if not match:
             raise ConfigError(f"parameter {path!r}: cannot parse {part!r}")
-        name, index = match.group(1), match.group(2)
+        name, indices = match.group(1), [int(i) for i in re.findall(r"\d+", match.group(2))]
         where = ".".join(parts[: depth + 1])
         if isinstance(obj, dict):
             if name not in obj:
@@ -36,11 +37,11 @@ def field_location(obj, path):
         elif name.startswith("_") or not hasattr(obj, name) or callable(getattr(obj, name)):
             raise ConfigError(f"parameter {path!r}: no field {where!r}")
         container, key = obj, name
-        if index is not None:
+        for index in indices:
             seq = _get(container, key)
-            if not isinstance(seq, list) or int(index) >= len(seq):
+            if not isinstance(seq, list) or index >= len(seq):
                 raise ConfigError(f"parameter {path!r}: {where!r} has no such item")
-            container, key = seq, int(index)
+            container, key = seq, index
         if depth == len(parts) - 1:
             return container, key
         obj = _get(container, key)

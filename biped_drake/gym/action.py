@@ -1,16 +1,17 @@
-"""The Gym action -> the actuators' activation.
+"""The Gym action -> the actuators' activation, on the Walker's equilibrium-point map.
 
 Two action modes (`gym.action_mode`), each n entries per half for the n actuated DOFs in
-`diagram.actuated_joints` order:
+`walker.joints` order:
 
 - ``setpoint``: n set-points θ_ref (rad), then n stiffnesses K (N·m/rad), the
-  equilibrium-point command that `control.equilibrium_point_moments` turns into flexor and
-  extensor moments (M_f - M_e = -P_mean(θ_ref), c_f·M_f + c_e·M_e = K).
+  equilibrium-point command that `walker.activation` turns into flexor and extensor
+  moments (M_f - M_e = -P_mean(θ_ref), c_f·M_f + c_e·M_e = K).
 - ``raw``: n flexor moments, then n extensor moments (N·m).
 
 With `gym.relative` (the default) an action is an offset from the open-loop pattern, so a
-zero action gives the schedule's activation exactly. For set-points the schedule's
-moments are read as the command they give (θ_ff, K_ff), and the activation is
+zero action gives the schedule's activation exactly. For set-points that is
+`walker.modulate` of the schedule's activation: its moments read as the command they give
+(θ_ff, K_ff), and the activation is
 
     feedforward + EP(θ_ff + δθ, K_ff + δK) - EP(θ_ff, K_ff),
 
@@ -28,41 +29,42 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from biped_drake import control
-from biped_drake.passive import PassiveParams
-
 
 @dataclasses.dataclass(frozen=True)
 class ActionParams:
-    """Per actuated DOF (in `joint_names` order), and the action's mode."""
+    """The action's mode on the walker's actuators."""
 
-    joint_names: tuple
+    walker: object  # walker.Walker: the joints and the equilibrium-point map
     mode: str  # "setpoint" | "raw"
     relative: bool
-    flexor_c: np.ndarray  # 1/rad
-    extensor_c: np.ndarray  # 1/rad
-    passive: PassiveParams  # the actuated joints' passive curves
     max_moment: float  # N·m
-    inverse: object  # θ(M), the passive curves' mean inverse (walker.inverse)
 
     @staticmethod
     def from_walker(walker):
-        """The action of `walker.scenario`'s gym section, on the walker's actuators."""
+        """The action of `walker.scenario`'s gym section."""
         g = walker.scenario.gym
-        return ActionParams(walker.joints, g.action_mode, g.relative, walker.actuator.flexor_c,
-                            walker.actuator.extensor_c, walker.passive, float(g.max_moment), walker.inverse)
+        return ActionParams(walker, g.action_mode, g.relative, float(g.max_moment))
+
+    @property
+    def joint_names(self):
+        return self.walker.joints
+
+    @property
+    def setpoint_range(self):
+        """(lower, upper) rad per joint: the passive range, where the position limits sit."""
+        return self.walker.passive.saturation_angles
 
     @functools.cached_property
     def max_stiffness(self):
         """N·m/rad: both actuators at max_moment."""
-        return (self.flexor_c + self.extensor_c) * self.max_moment
+        return (self.walker.actuator.flexor_c + self.walker.actuator.extensor_c) * self.max_moment
 
 
 def action_names(p: ActionParams):
     """The action's entries by name: `right_knee_setpoint`, ..., `right_knee_stiffness`, ...
     or, raw, `right_knee_flexor`, ..., `right_knee_extensor`, ..."""
     if p.mode == "raw":
-        return list(control.activation_view(p.joint_names).get_fields())
+        return list(p.walker.ActivationView.get_fields())
     return [f"{j}_setpoint" for j in p.joint_names] + [f"{j}_stiffness" for j in p.joint_names]
 
 
@@ -89,47 +91,42 @@ def action_bounds(p: ActionParams):
     if p.mode == "raw":
         high = np.full(2 * len(p.joint_names), p.max_moment)
         return (-high if p.relative else np.zeros_like(high)), high
-    lower, upper = p.passive.saturation_angles
+    lower, upper = p.setpoint_range
     if p.relative:
         high = np.concatenate([upper - lower, p.max_stiffness])
         return -high, high
     return np.concatenate([lower, np.zeros_like(lower)]), np.concatenate([upper, p.max_stiffness])
 
 
-def _equilibrium_point(theta_ref, stiffness, p: ActionParams):
-    ep = control.equilibrium_point_moments(theta_ref=theta_ref, stiffness=stiffness, flexor_c=p.flexor_c,
-                                           extensor_c=p.extensor_c, passive=p.passive)
-    return np.concatenate([ep.flexor_moment, ep.extensor_moment])
+def checked_action(action, names, what="action"):
+    """`action` as floats, or a ValueError saying what is wrong with it; `names`: the
+    action's entries (`action_names`), `what`: how the message names the action."""
+    try:
+        array = np.asarray(action, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} must be {len(names)} numbers, got {action!r:.80}") from None
+    if array.shape != (len(names),):
+        raise ValueError(f"{what} must have shape ({len(names)},), got {array.shape}")
+    bad = np.flatnonzero(~np.isfinite(array))
+    if len(bad):
+        raise ValueError(f"{what} must be finite, got {array[bad[0]]} for {names[bad[0]]}")
+    return array
 
 
-def feedforward_command(feedforward, p: ActionParams):
-    """(θ_ff, K_ff, EP(θ_ff, K_ff)): the command that the schedule's activation gives (rad,
-    N·m/rad), as the actuator solves it (P_mean(θ_ff) = -(M_f - M_e)), and the moments that
-    command gives back (2n, N·m). They change only with the feedforward."""
-    n = len(p.joint_names)
-    flexor, extensor = feedforward[:n], feedforward[n:]
-    theta = p.inverse(extensor - flexor)
-    stiffness = p.flexor_c * flexor + p.extensor_c * extensor
-    return theta, stiffness, _equilibrium_point(theta, stiffness, p)
-
-
-def activation_from_action(action, feedforward, p: ActionParams, command=None):
+def activation_from_action(action, feedforward, p: ActionParams, setpoints=None):
     """The 2n flexor then extensor moments (N·m) that `action` commands, given the open-loop
-    schedule's `feedforward` activation (module docstring). command: the feedforward's
-    `feedforward_command`, if already known."""
-    n = len(p.joint_names)
+    schedule's `feedforward` activation (module docstring). setpoints: the feedforward's
+    `walker.setpoints`, if already known."""
+    n, walker = len(p.joint_names), p.walker
     if p.mode == "raw":
         activation = feedforward + action if p.relative else action
-        return np.clip(activation, 0.0, p.max_moment)
-    lower, upper = p.passive.saturation_angles
-    theta, stiffness = action[:n], action[n:]
-    if p.relative:
-        theta_ff, stiffness_ff, base = command or feedforward_command(feedforward, p)
-        moved = _equilibrium_point(np.clip(theta_ff + theta, lower, upper),
-                                   np.clip(stiffness_ff + stiffness, 0.0, p.max_stiffness), p)
-        activation = feedforward + (moved - base)
+    elif p.relative:
+        activation = walker.modulate(feedforward, setpoint_shift=action[:n], stiffness_change=action[n:],
+                                     setpoint_range=p.setpoint_range, max_stiffness=p.max_stiffness,
+                                     setpoints=setpoints)
     else:
-        activation = _equilibrium_point(np.clip(theta, lower, upper), np.clip(stiffness, 0.0, p.max_stiffness), p)
+        activation = walker.activation(np.clip(action[:n], *p.setpoint_range),
+                                       np.clip(action[n:], 0.0, p.max_stiffness))
     return np.clip(activation, 0.0, p.max_moment)
 
 
@@ -153,7 +150,7 @@ class ActionToActivation(LeafSystem):
     def __init__(self, walker):
         super().__init__()
         self._params = ActionParams.from_walker(walker)
-        n = 2 * len(self._params.joint_names)
+        n = 2 * walker.n
         self._feedforward_port = self.DeclareVectorInputPort("feedforward_activation", n)
         self._action_port = self.DeclareVectorInputPort("action", n)
         self.DeclareVectorOutputPort(
@@ -162,9 +159,9 @@ class ActionToActivation(LeafSystem):
         )
         # The schedule's own command, solved only when the feedforward changes (at block
         # edges), not at every new action.
-        self._command_cache = self.DeclareCacheEntry(
-            "feedforward command (θ_ff, K_ff, EP)",
-            ValueProducer(allocate=lambda: AbstractValue.Make(None), calc=self._calc_command),
+        self._setpoints_cache = self.DeclareCacheEntry(
+            "feedforward set-points (θ_ff, K_ff)",
+            ValueProducer(allocate=lambda: AbstractValue.Make(None), calc=self._calc_setpoints),
             prerequisites_of_calc={self._feedforward_port.ticket()},
         )
 
@@ -172,11 +169,11 @@ class ActionToActivation(LeafSystem):
     def params(self):
         return self._params
 
-    def _calc_command(self, context, value):
-        value.set_value(feedforward_command(self._feedforward_port.Eval(context), self._params))
+    def _calc_setpoints(self, context, value):
+        value.set_value(self._params.walker.setpoints(self._feedforward_port.Eval(context)))
 
     def _calc_activation(self, context, output):
         p = self._params
-        command = self._command_cache.Eval(context) if p.mode == "setpoint" and p.relative else None
+        setpoints = self._setpoints_cache.Eval(context) if p.mode == "setpoint" and p.relative else None
         output.SetFromVector(activation_from_action(self._action_port.Eval(context),
-                                                    self._feedforward_port.Eval(context), p, command))
+                                                    self._feedforward_port.Eval(context), p, setpoints))

@@ -1,7 +1,7 @@
 """BipedWalkingEnv: the walking diagram as a Gymnasium environment, built on DrakeGymEnv.
 
-The diagram is the one `build_diagram` gives every walk, with `gym_controller` in the
-controller's place: it turns the `action` into the actuators' activation
+The diagram is the one `build_diagram` gives every walk, with `controller.gym_controller`
+in the controller's place: it turns the `action` into the actuators' activation
 (`action.ActionToActivation`, on the schedule's `feedforward_activation`) and assembles the
 `observation` (`observation.WalkerObservation`), both exported as the diagram's own ports.
 The HAT controller, the disturbances, the fall rule (`run.fall_monitor`) and the
@@ -15,37 +15,19 @@ import numpy as np
 from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.gym import DrakeGymEnv
 from pydrake.systems.analysis import Simulator
-from pydrake.systems.framework import DiagramBuilder
 
 from biped_drake import model
 from biped_drake.config import ConfigError, Scenario, load_scenario, validate
 from biped_drake.diagram import build_diagram, initial_state
-from biped_drake.gym.action import ActionToActivation, action_bounds, action_names
-from biped_drake.gym.observation import WalkerObservation, observation_bounds, observation_names
+from biped_drake.gym.action import action_bounds, action_names, checked_action
+from biped_drake.gym.controller import gym_controller
+from biped_drake.gym.observation import observation_bounds, observation_names
 from biped_drake.gym.reward import WalkingReward
 from biped_drake.run import collect_log, fall_monitor  # the walk's own fall rule and log
 
 ENV_ID = "BipedDrake-v0"
 EXPORTED_PORTS = ("action", "observation")
 _END_TOLERANCE = 1e-9  # s
-
-
-def gym_controller(walker):
-    """The controller that a Gym environment puts in the schedule's place: a Diagram of
-    ActionToActivation and WalkerObservation, with the inputs `feedforward_activation`,
-    `action`, `state`, `contact`, `phase` and the outputs `activation`, `observation`."""
-    builder = DiagramBuilder()
-    action = builder.AddNamedSystem("action_to_activation", ActionToActivation(walker))
-    observation = builder.AddNamedSystem("observation", WalkerObservation(walker))
-    for name in ("feedforward_activation", "action"):
-        builder.ExportInput(action.GetInputPort(name), name)
-    for name in ("state", "contact", "phase"):
-        builder.ExportInput(observation.GetInputPort(name), name)
-    builder.ExportOutput(action.GetOutputPort("activation"), "activation")
-    builder.ExportOutput(observation.GetOutputPort("observation"), "observation")
-    diagram = builder.Build()
-    diagram.set_name("gym_controller")
-    return diagram
 
 
 def perturbed_initial_state(plant, scenario: Scenario, rng: np.random.Generator):
@@ -177,16 +159,7 @@ class BipedWalkingEnv(DrakeGymEnv):
         """`action` as floats, or a ValueError saying what is wrong with it (the action port
         would raise a TypeError naming none of it). Values beyond the action space's bounds
         stay as they are: the actuators clip them."""
-        try:
-            array = np.asarray(action, dtype=float)
-        except (TypeError, ValueError):
-            raise ValueError(f"action must be {self.action_space.shape[0]} numbers, got {action!r:.80}") from None
-        if array.shape != self.action_space.shape:
-            raise ValueError(f"action must have shape {self.action_space.shape}, got {array.shape}")
-        bad = np.flatnonzero(~np.isfinite(array))
-        if len(bad):
-            raise ValueError(f"action must be finite, got {array[bad[0]]} for {self.action_names[bad[0]]}")
-        return array
+        return checked_action(action, self.action_names)
 
     def episode_log(self):
         """The episode so far as `run.collect_log` gives a walk's log (log.npz's arrays), for

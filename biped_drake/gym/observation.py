@@ -117,23 +117,26 @@ class WalkerObservation(LeafSystem):
         name: WalkerObservation
         input_ports:
         - state
+        - body_poses
+        - center_of_mass
         - contact
         - phase
         output_ports:
         - observation
 
-    ``state``: the plant's [q; v]. ``contact``, ``phase``: the GaitPhaseEstimator's (2
-    each, right then left). ``observation``: `observation_names(plant)`, in the units of
-    the module docstring. It depends on the state, the estimator's state and the time,
-    not on the action (no direct feedthrough from a Gym action to it).
+    ``state``: the plant's [q; v]. ``body_poses``, ``center_of_mass``: the builder's
+    kinematics of that state (a list of RigidTransform by BodyIndex; position then velocity,
+    m and m/s, world), so the observation keeps no plant context of its own. ``contact``,
+    ``phase``: the GaitPhaseEstimator's (2 each, right then left). ``observation``:
+    `observation_names(plant)`, in the units of the module docstring. It depends on the
+    state, the estimator's state and the time, not on the action (no direct feedthrough
+    from a Gym action to it).
     """
 
     def __init__(self, walker):
         super().__init__()
-        self._plant = plant = walker.plant
-        # A scratch plant context, overwritten from the input at every evaluation.
-        self._plant_context = plant.CreateDefaultContext()
-        self._pelvis = plant.GetBodyByName("pelvis")
+        plant = walker.plant
+        self._pelvis = int(plant.GetBodyByName("pelvis").index())
         self._up = walker.up
         self._period = walker.table.period
         names = observation_names(plant)
@@ -142,25 +145,25 @@ class WalkerObservation(LeafSystem):
         self._joint_index = np.array([index[name] for name in _joint_entries(plant)])
         self._pelvis_w_index = np.array([index[name] for name in ("pelvis_wx", "pelvis_wy", "pelvis_wz")])
         self._state_port = self.DeclareVectorInputPort("state", plant.num_multibody_states())
+        self._poses_port = self.DeclareAbstractInputPort("body_poses", plant.get_body_poses_output_port().Allocate())
+        self._com_port = self.DeclareVectorInputPort("center_of_mass", 6)
         self._contact_port = self.DeclareVectorInputPort("contact", len(model.SIDES))
         self._phase_port = self.DeclareVectorInputPort("phase", len(model.SIDES))
+        inputs = (self._state_port, self._poses_port, self._com_port, self._contact_port, self._phase_port)
         self.DeclareVectorOutputPort(
             "observation", len(names), self._calc_observation,
-            prerequisites_of_calc={self._state_port.ticket(), self._contact_port.ticket(), self._phase_port.ticket(),
-                                   self.time_ticket()},
+            prerequisites_of_calc={*(port.ticket() for port in inputs), self.time_ticket()},
         )
 
     def _calc_observation(self, context, output):
-        plant, ctx = self._plant, self._plant_context
         x = self._state_port.Eval(context)
-        plant.SetPositionsAndVelocities(ctx, x)
-        X_WP = self._pelvis.EvalPoseInWorld(ctx)
+        X_WP = self._poses_port.Eval(context)[self._pelvis]
         output.SetFromVector(observation_vector(
             joints=x[self._joint_index],
             height=self._up @ X_WP.translation(),
             rpy=RollPitchYaw(X_WP.rotation()).vector(),
             w_WP=x[self._pelvis_w_index],
-            v_WCm=plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx),
+            v_WCm=self._com_port.Eval(context)[3:],
             contact=self._contact_port.Eval(context),
             phase=self._phase_port.Eval(context),
             schedule_phase=schedule_phase_percent(context.get_time(), self._period),
