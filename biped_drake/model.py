@@ -173,16 +173,28 @@ def replay_points(q, sdf_path=None, up=(0.0, 0.0, 1.0)):
     context = plant.CreateDefaultContext()
     shapes = collision_ellipsoids(sdf_path)
     bodies = {name: plant.GetBodyByName(name) for name in SEGMENT_NAMES}
-    lowest = {name: np.zeros((len(q), 3)) for name in SEGMENT_NAMES}
+    rotations = {name: np.zeros((len(q), 3, 3)) for name in SEGMENT_NAMES}
     origins = {name: np.zeros((len(q), 3)) for name in SEGMENT_NAMES}
     for i, qi in enumerate(q):
         plant.SetPositions(context, qi)
         for name, body in bodies.items():
-            X_BG, axes = shapes[name]
             X_WB = body.EvalPoseInWorld(context)
-            lowest[name][i] = ellipsoid_lowest_point(X_WB @ X_BG, axes, up)
+            rotations[name][i] = X_WB.rotation().matrix()
             origins[name][i] = X_WB.translation()
+    lowest = {}
+    for name in SEGMENT_NAMES:  # all samples at once: X_WG = X_WB X_BG
+        X_BG, axes = shapes[name]
+        R_WG = rotations[name] @ X_BG.rotation().matrix()
+        p_WG = origins[name] + rotations[name] @ X_BG.translation()
+        lowest[name] = ellipsoid_lowest_points(R_WG, p_WG, axes, up)
     return lowest, origins
+
+
+def ellipsoid_lowest_points(R_WG, p_WG, semi_axes, up=(0.0, 0.0, 1.0)):
+    """(N, 3): `ellipsoid_lowest_point` of N poses at once, rotations R_WG (N, 3, 3) and
+    origins p_WG (N, 3)."""
+    row = np.einsum("i,nij->nj", np.asarray(up, float), R_WG) * semi_axes
+    return p_WG - np.einsum("nij,nj->ni", R_WG, row * semi_axes) / np.linalg.norm(row, axis=1, keepdims=True)
 
 
 def ellipsoid_lowest_point(X_WG: RigidTransform, semi_axes, up=(0.0, 0.0, 1.0)):

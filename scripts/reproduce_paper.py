@@ -3,7 +3,9 @@
 The 100 s walk (replay, Figures 3 and 5, metrics) and the hip-extensor sweep (Figures 6
 and 7), then one page that shows the four figures, embeds the replay and tables the
 paper's reported results beside ours. `--quick` shortens everything (for a test).
-The page works opened from disk with no network: the figures are inlined.
+The page works opened from disk with no network: the figures are inlined. DIR/results.json
+holds the headline figures (`headline`); docs/results/paper.json is the full run's copy,
+and tests/test_docs.py checks that the README and docs/model.md quote it.
 """
 
 import argparse
@@ -14,7 +16,7 @@ import json
 import os
 from pathlib import Path
 
-from biped_drake import batch, outputs, run, sweep
+from biped_drake import batch, outputs, run, sweep, walk_checks
 from biped_drake.config import load_scenario
 
 PAPER = {  # Skelly & Chizeck 2001, section 3
@@ -34,6 +36,46 @@ def _img(path, alt):
 
 def _fmt(x, unit="", digits=3):
     return "—" if x is None else f"{x:.{digits}g}{unit}"
+
+
+def headline(walk_metrics, walk_log, sweep_summary):
+    """The figures the README and docs/model.md quote, from the walk's metrics and log
+    (`checked`: the walking checks of `biped-drake check`, over every cycle) and the
+    sweep's summary."""
+    g = walk_metrics["gait"]
+    s = g["summary"]
+    whole = walk_checks.whole_gait(walk_log)
+    checks = walk_checks.checks(walk_log, min_strides=53, duration=walk_metrics["simulated_s"])
+    return {
+        "checked": {
+            "every_check_passes": all(ok for _, ok, _ in checks),
+            "strides": whole["strides"],
+            "cycle_time_s": whole["summary"]["cycle_time_s"]["mean"],
+            "stride_length_m": whole["summary"]["stride_length_m"]["mean"],
+            "stride_cv_percent": 100.0 * whole["summary"]["stride_cv"],
+        },
+        "walk": {
+            "simulated_s": walk_metrics["simulated_s"],
+            "fell": walk_metrics["fell"],
+            "strides": g["strides"],
+            "cycles": g["strides"] + g["skipped_cycles"],
+            "cycle_time_s": s["cycle_time_s"]["mean"],
+            "stride_length_m": s["stride_length_m"]["mean"],
+            "stride_cv_percent": 100.0 * s["stride_cv"],
+            "speed_m_per_s": s["speed_m_per_s"],
+            "forward_progress_m": s["forward_progress_m"],
+            "lateral_drift_m": s["lateral_drift_m"],
+            "hat_force_x_mean_N": s["hat_force_x_mean_N"],
+            "rms_to_normal_deg": dict(s["rms_to_normal_deg"]),
+            "pelvic_tilt_mean_deg": s["pelvic_tilt_mean_deg"]["mean"],
+            "pelvic_tilt_excursion_deg": s["pelvic_tilt_excursion_deg"]["mean"],
+        },
+        "sweep": {
+            "levels_N_m": [e["level"] for e in sweep_summary["levels"]],
+            "stride_length_m": [e.get("stride_length_m", {}).get("mean") for e in sweep_summary["levels"]],
+            "stride_slope_m_per_N_m": sweep_summary["stride_slope_m_per_unit"],
+        },
+    }
 
 
 def page(walk_dir, sweep_dir, walk_metrics, sweep_summary):
@@ -111,6 +153,8 @@ def main():
     with outputs.OutputFolder(out / "sweep") as folder:
         folder.commit(lambda staging: outputs.write_sweep(results, summary, sweep.sweep_csv(results), staging,
                                                           parameter_label="terminal-stance hip extensor (N·m)"))
+    figures = headline(result.metrics, walk_checks.load_log(out / "walk" / "log.npz"), summary)
+    outputs.atomic_write(out / "results.json", json.dumps(figures, indent=2, default=float) + "\n")
     outputs.atomic_write(out / "index.html", page(out / "walk", out / "sweep", result.metrics, summary))
     print(json.dumps({"index": str(out / "index.html"), "fell": result.metrics["fell"],
                       "stride_slope_m_per_unit": summary["stride_slope_m_per_unit"]}))

@@ -110,7 +110,7 @@ def test_controllers_page_torso_servo_shifts_only_the_stance_hips():
 
 def test_gym_page_example_runs():
     pytest.importorskip("gymnasium")
-    (code,) = python_blocks(DOCS / "gym.md")
+    code = python_blocks(DOCS / "gym.md")[0]
     namespace = {"__name__": "docs_example"}
     exec(code, namespace)
     env, observation = namespace["env"], namespace["observation"]
@@ -122,9 +122,17 @@ def test_gym_page_example_runs():
         env.close()
 
 
+def test_gym_page_policy_example_walks_the_open_loop():
+    """A zero policy in relative mode, run for 2 s: the open-loop walk, bit for bit."""
+    namespace = run_example(python_blocks(DOCS / "gym.md")[1])
+    log, plain = namespace["result"].log, open_loop_log(namespace["scenario"].duration)
+    for key in ("q", "v", "activation"):
+        np.testing.assert_array_equal(log[key], plain[key], err_msg=key)
+
+
 def test_every_python_block_in_the_docs_is_run():
     """A ```python block is an example that a test above runs; a fragment is a plain block."""
-    run = {ROOT / "README.md": 1, DOCS / "controllers.md": 2, DOCS / "gym.md": 1}
+    run = {ROOT / "README.md": 1, DOCS / "controllers.md": 2, DOCS / "gym.md": 2}
     for page in PAGES:
         assert len(python_blocks(page)) == run.get(page, 0), page.relative_to(ROOT)
 
@@ -160,7 +168,7 @@ def test_scenario_page_yaml_blocks_load():
     from biped_drake.config import load_scenario_text
 
     blocks = re.findall(r"^```yaml\n(.*?)^```", (DOCS / "scenario.md").read_text(), re.S | re.M)
-    assert len(blocks) == 3
+    assert len(blocks) == 4
     for block in blocks:
         load_scenario_text(block)
 
@@ -204,3 +212,66 @@ def test_every_relative_link_points_to_an_existing_file():
             elif anchor and path.suffix == ".md" and anchor not in anchors(path):
                 broken.append(f"{where} (no such heading)")
     assert not broken, "\n".join(broken)
+
+
+# ---------------------------------------------------------------- the figures the pages quote
+
+PAPER_RESULTS = DOCS / "results" / "paper.json"  # scripts/reproduce_paper.py's results.json of the full run
+
+
+def _minus(x, digits):
+    """`x` as the pages print it: a real minus sign."""
+    return f"{x:.{digits}f}".replace("-", "−")
+
+
+def _stride_list(r, sep=", "):
+    return sep.join(f"{x:.3f}" for x in r["sweep"]["stride_length_m"])
+
+
+def _walk_sentence(r):
+    c, w = r["checked"], r["walk"]
+    return (f"{c['strides']} strides of {c['cycle_time_s']:.3f} s, stride {c['stride_length_m']:.2f} m, "
+            f"CV {c['stride_cv_percent']:.1f} %, {w['speed_m_per_s']:.2f} m/s, the HAT braking at "
+            f"{_minus(w['hat_force_x_mean_N'], 0)} N")
+
+
+def _sweep_sentence(r):
+    s = r["sweep"]
+    return (f"mean stride {s['stride_length_m'][0]:.3f} to {s['stride_length_m'][-1]:.3f} m from "
+            f"{s['levels_N_m'][0]:.0f} to {s['levels_N_m'][-1]:.0f} N·m, {s['stride_slope_m_per_N_m']:.4f} m per N·m")
+
+
+QUOTED = [  # (page, what it must say, from the results)
+    ("README.md", _walk_sentence),
+    ("README.md", _sweep_sentence),
+    ("docs/model.md", lambda r: (
+        f"{r['checked']['strides']} complete strides of {r['checked']['cycle_time_s']:.3f} s, stride "
+        f"{r['checked']['stride_length_m']:.2f} m (CV {r['checked']['stride_cv_percent']:.1f} %), "
+        f"{r['walk']['speed_m_per_s']:.2f} m/s, {r['walk']['forward_progress_m']:.0f} m forward, "
+        f"{r['walk']['lateral_drift_m']:.2f} m lateral drift")),
+    ("docs/model.md", lambda r: f"mean HAT x force {_minus(r['walk']['hat_force_x_mean_N'], 0)} N"),
+    ("docs/model.md", lambda r: "RMS difference hip {hip:.1f}°, knee {knee:.1f}°, ankle {ankle:.1f}°".format(
+        **r["walk"]["rms_to_normal_deg"])),
+    ("docs/model.md", lambda r: f"pelvic tilt mean {r['walk']['pelvic_tilt_mean_deg']:.1f}°"),
+    ("docs/model.md", lambda r: f"excursion {r['walk']['pelvic_tilt_excursion_deg']:.1f}°"),
+    ("docs/model.md", lambda r: f"mean stride {_stride_list(r)} m at "
+                                f"{', '.join(f'{x:.0f}' for x in r['sweep']['levels_N_m'])} N·m"),
+    ("docs/model.md", lambda r: f"a slope of {r['sweep']['stride_slope_m_per_N_m']:.4f} m per N·m"),
+]
+
+
+def test_the_pages_quote_the_paper_runs_figures():
+    """The README's and docs/model.md's figures of the 100 s walk and the sweep are those of
+    the full run of scripts/reproduce_paper.py kept in docs/results/paper.json (rounded as
+    printed), so a change that moves them fails here until the run is redone."""
+    import json
+
+    results = json.loads(PAPER_RESULTS.read_text())
+    assert results["walk"]["simulated_s"] == 100.0 and not results["walk"]["fell"]
+    assert results["checked"]["every_check_passes"]
+    missing = []
+    for page, quote in QUOTED:
+        text = " ".join((ROOT / page).read_text().split())
+        if quote(results) not in text:
+            missing.append(f"{page}: {quote(results)!r}")
+    assert not missing, "\n".join(missing)

@@ -36,3 +36,19 @@ def test_report_renders_in_headless_chromium(report):
         capture_output=True, text=True, timeout=120,
     ).stdout
     assert 'data-figures-loaded="4"' in dom
+
+
+def test_results_hold_the_figures_the_pages_quote(report):
+    """results.json has the same figures as docs/results/paper.json, the full run's copy
+    that tests/test_docs.py checks the pages against."""
+    import json
+
+    def keys(tree, prefix=""):
+        return {f"{prefix}{k}" for k, v in tree.items()} | {
+            key for k, v in tree.items() if isinstance(v, dict) for key in keys(v, f"{prefix}{k}.")}
+
+    quick = json.loads((report / "results.json").read_text())
+    full = json.loads((ROOT / "docs" / "results" / "paper.json").read_text())
+    assert keys(quick) == keys(full)
+    assert quick["walk"]["simulated_s"] == 12.0 and len(quick["sweep"]["levels_N_m"]) == 2
+    assert quick["checked"]["strides"] >= quick["walk"]["strides"]  # every cycle, none skipped
