@@ -19,7 +19,6 @@ period's end (a rectangle rule at the control rate; a fall cuts the last period 
 
 import numpy as np
 
-from biped_drake.contact import ground_axes
 
 HAT_MOMENT_ARM = 1.0  # m: a HAT moment counts as the force that makes it at this arm
 TERMS = ("progress", "hat_effort", "actuator_work")
@@ -56,9 +55,8 @@ class WalkingReward:
         self._plant = w.plant
         self._hat, self._wrench = w.hat_controller, w.hat_controller.GetOutputPort("wrench")
         self._actuator, self._moment = w.actuator, w.actuator.GetOutputPort("generalized_force")
-        self._forward = ground_axes(scenario.ground)[:, 0]
-        gravity = np.linalg.norm(w.plant.gravity_field().gravity_vector())
-        self._body_weight = w.plant.CalcTotalMass(w.plant.CreateDefaultContext()) * gravity
+        self._forward = w.walker.ground_axes[:, 0]
+        self._body_weight = w.walker.mass * w.walker.gravity
         self._gym = scenario.gym
 
     def terms(self, root_context, period=None):
