@@ -2,8 +2,9 @@
 # controller"). A scenario's `controller: {factory: balance, params: {...}}` overrides
 # any of them. The structure (which terms are on) and the first values came from the
 # scans docs/shipped_controllers.md records (20 s walks on the default scenario with the HAT controller
-# at its shipped gains); "0: off" marks the SIMBICON terms that measured worse here and
-# are kept for experiments. The values with four digits are where a (1+1) search over
+# at its shipped gains); "0: off" marks the terms that measured worse here or no better and
+# are kept for experiments, each with what it measured (HAT effort RMS on the 20 s nominal
+# walk against the shipped defaults' roll 9.8, pitch 16.6, yaw 9.24 N·m, lateral force 1.84 % BW). The values with four digits are where a (1+1) search over
 # 15 of them stopped (docs/shipped_controllers.md, "The balance controller": 16 trials of the shipped suite
 # scored, the 100 s walking bars as constraints); survival of a single trial changes
 # with a change of 1 % in a gain, so they are a point that scored, not an optimum.
@@ -33,17 +34,18 @@ pitch_p_limit: 18.8829
 pitch_ki: 0.0  # N·m/(rad·s); 0: off (the mean back-lean is the stance hip's push; taking it away stalls the walk)
 roll_kp: 0.0  # N·m/rad; 0: off (the stance leg pivots on one contact point and tips instead)
 roll_kd: 161.8617  # N·m·s/rad; 120 by hand (30 s walks: HAT frontal moment 10.5, 10.0, 9.6, 9.0 N·m RMS at 50, 80, 120, 200), 162 from the search
-roll_ki: 0.0  # N·m/(rad·s)
-yaw_kp: 0.0  # N·m/rad
-yaw_kd: 0.0  # N·m·s/rad
+roll_ki: 0.0  # N·m/(rad·s); 0: off (50: HAT moments unchanged to 0.2 %)
+yaw_kp: 0.0  # N·m/rad; 0: off (100: HAT yaw moment 9.22 against 9.24 N·m RMS)
+yaw_kd: 0.0  # N·m·s/rad; 0: off (20: yaw 8.83 against 9.24 N·m RMS, roll 10.0 against 9.8)
 integral_limit: 100.0  # N·m
 max_shift: 0.1467  # rad, the largest set-point shift of the servo and the placement (0.35 before the search)
-swing_compensation: 0.0  # 0..1, SIMBICON's -τ_swing in the stance hip; 0: off
-gravity_roll: 0.0  # 0..1, of the gravity moment about the stance hip; 0: off
-gravity_pitch: 0.0  # 0..1; 0: off
+swing_compensation: 0.0  # 0..1, SIMBICON's -τ_swing in the stance hip; 0: off (1: pitch 15.1 against 16.6 N·m RMS,
+                        # lateral force 1.36 against 1.84 % BW; not yet tried on the suite)
+gravity_roll: 0.0  # 0..1, of the gravity moment about the stance hip; 0: off (1: roll 36.2 against 9.8 N·m RMS)
+gravity_pitch: 0.0  # 0..1; 0: off (1: pitch 21.6 against 16.6 N·m RMS)
 follow_flexion: 0.0  # 0..1; 0: off (1: SIMBICON's torque-only stance hip; it fell backward in 2 s)
-follow_adduction: 0.0  # 0..1; 0: off
-follow_rotation: 0.0  # 0..1; 0: off
+follow_adduction: 0.0  # 0..1; 0: off (1: falls at 2.3 s)
+follow_rotation: 0.0  # 0..1; 0: off (1: roll 21.3, pitch 21.5 N·m RMS)
 ramp_in_percent: 10.3697  # % of the gait phase after heel strike over which a leg takes the servo
 stance_end_percent: 62.0  # %, by which it has handed it on (design.yaml's stance end)
 ramp_out_percent: 12.0  # %
@@ -61,7 +63,7 @@ push_end_percent: 62.0  # %
 # Speed and foot placement.
 speed_target: 0.3544  # m/s, near the HAT controller's forward_v_ref (0.35)
 speed_from_com: true  # the centre of mass's forward speed (false: the last strides')
-speed_ki: 0.0  # 1/s
+speed_ki: 0.0  # 1/s; 0: off (0.5: pitch 31.9 against 16.6 N·m RMS, 0.36 against 0.39 m/s)
 speed_integral_limit: 0.3  # m/s
 # rad per m/s: the cadence is the schedule's, so a walk faster than speed_target takes
 # a shorter step (the swing hip flexes less), the opposite of SIMBICON's c_v.
