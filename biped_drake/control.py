@@ -155,25 +155,65 @@ def params_schema(name):
     return getattr(resolve_factory(name), PARAMS_MARK, None)
 
 
+CONTROL_MODULE = "biped_drake.control"
+
+
 def _source_marks(tree, function_name, decorator):
     """How the module's syntax tree defines `function_name` at its top level: "marked"
-    (decorated with, or assigned from, `decorator`), "unmarked", "imported" (by name from
-    another module) or None."""
+    (decorated with, or assigned from, this module's `decorator`), "unmarked", "imported"
+    (by name from another module) or None. A mark counts only as the module binds it at
+    that point: imported from biped_drake.control (by name, or as an attribute of the
+    module imported under any name), not a function of the same name of its own."""
+    marks, modules, roots = set(), set(), set()  # names bound to the mark, to biped_drake.control, to biped_drake
+
+    def bind(names, kind=None):
+        for name in names:
+            for bound in (marks, modules, roots):
+                bound.discard(name)
+            if kind is not None:
+                kind.add(name)
+
+    def is_control(node):
+        if isinstance(node, ast.Name):
+            return node.id in modules
+        return (isinstance(node, ast.Attribute) and node.attr == "control" and isinstance(node.value, ast.Name)
+                and node.value.id in roots)
+
     def is_mark(node):
         while isinstance(node, ast.Call):  # controller_factory(...)(f), controller_factory(params=P)
             node = node.func
-        return (isinstance(node, ast.Name) and node.id == decorator) or (
-            isinstance(node, ast.Attribute) and node.attr == decorator)
+        return (isinstance(node, ast.Name) and node.id in marks) or (
+            isinstance(node, ast.Attribute) and node.attr == decorator and is_control(node.value))
 
     found = None
     for node in tree.body:
-        if isinstance(node, (ast.FunctionDef, ast.ClassDef)) and node.name == function_name:
-            found = "marked" if any(is_mark(d) for d in node.decorator_list) else "unmarked"
-        elif isinstance(node, ast.Assign) and any(isinstance(t, ast.Name) and t.id == function_name
-                                                  for t in node.targets):
-            found = "marked" if isinstance(node.value, ast.Call) and is_mark(node.value) else "unmarked"
-        elif isinstance(node, ast.ImportFrom) and any((a.asname or a.name) == function_name for a in node.names):
-            found = "imported"
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            if node.name == function_name:
+                found = "marked" if any(is_mark(d) for d in node.decorator_list) else "unmarked"
+            bind([node.name])
+        elif isinstance(node, ast.Assign):
+            targets = [t.id for t in node.targets if isinstance(t, ast.Name)]
+            if function_name in targets:
+                found = "marked" if isinstance(node.value, ast.Call) and is_mark(node.value) else "unmarked"
+            bind(targets)
+        elif isinstance(node, ast.ImportFrom):
+            for a in node.names:
+                name = a.asname or a.name
+                if name == function_name:
+                    found = "imported"
+                if node.level == 0 and node.module == CONTROL_MODULE and a.name == decorator:
+                    bind([name], marks)
+                elif node.level == 0 and node.module == "biped_drake" and a.name == "control":
+                    bind([name], modules)
+                else:
+                    bind([name])
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if a.asname:
+                    bind([a.asname], modules if a.name == CONTROL_MODULE else None)
+                else:  # import biped_drake.control binds biped_drake
+                    root = a.name.split(".")[0]
+                    bind([root], roots if root == "biped_drake" else None)
     return found
 
 

@@ -14,9 +14,12 @@ import dataclasses
 import html
 import json
 import os
+import signal
+import sys
 from pathlib import Path
 
 from biped_drake import batch, outputs, run, sweep, walk_checks
+from biped_drake.cli import interrupt
 from biped_drake.config import load_scenario
 
 PAPER = {  # Skelly & Chizeck 2001, section 3
@@ -132,33 +135,52 @@ document.body.setAttribute("data-figures-loaded", String(loaded)); }}</script></
 """
 
 
+def report(args):
+    """The runs, then DIR written whole as one run (outputs.OutputFolder: a folder of
+    anything else is refused before anything runs)."""
+    out = args.out
+    base = load_scenario()
+    with outputs.OutputFolder(out) as folder:
+        walk_duration = 12.0 if args.quick else 100.0
+        result = run.simulate(dataclasses.replace(base, duration=walk_duration), replay=True, progress=not args.quick)
+        levels = (145.0, 185.0) if args.quick else sweep.DEFAULT_LEVELS
+        sweep_duration = 10.0 if args.quick else 40.0
+        with batch.open_executor(workers=os.cpu_count() or 1) as pool:
+            results = sweep.sweep(dataclasses.replace(base, duration=sweep_duration), pool, levels=levels)
+        summary = sweep.summarize(results, sweep.DEFAULT_PARAMETER, sweep_duration)
+
+        def write(staging):
+            walk_dir, sweep_dir = staging / "walk", staging / "sweep"
+            walk_dir.mkdir()
+            sweep_dir.mkdir()
+            outputs.write_walk(result, walk_dir)
+            outputs.write_sweep(results, summary, sweep.sweep_csv(results), sweep_dir,
+                                parameter_label="terminal-stance hip extensor (N·m)")
+            figures = headline(result.metrics, walk_checks.load_log(walk_dir / "log.npz"), summary)
+            (staging / "results.json").write_text(json.dumps(figures, indent=2, default=float) + "\n")
+            (staging / "index.html").write_text(page(walk_dir, sweep_dir, result.metrics, summary))
+
+        folder.commit(write)
+    print(json.dumps({"index": str(out / "index.html"), "fell": result.metrics["fell"],
+                      "stride_slope_m_per_unit": summary["stride_slope_m_per_unit"]}))
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", type=Path, default=Path("out/paper"))
     parser.add_argument("--quick", action="store_true", help="short runs, two sweep levels")
     args = parser.parse_args()
-    out = args.out
-    out.mkdir(parents=True, exist_ok=True)
-    base = load_scenario()
-
-    walk_duration = 12.0 if args.quick else 100.0
-    result = run.simulate(dataclasses.replace(base, duration=walk_duration), replay=True, progress=not args.quick)
-    outputs.save_walk(result, out / "walk")
-
-    levels = (145.0, 185.0) if args.quick else sweep.DEFAULT_LEVELS
-    sweep_duration = 10.0 if args.quick else 40.0
-    with batch.open_executor(workers=os.cpu_count() or 1) as pool:
-        results = sweep.sweep(dataclasses.replace(base, duration=sweep_duration), pool, levels=levels)
-    summary = sweep.summarize(results, sweep.DEFAULT_PARAMETER, sweep_duration)
-    with outputs.OutputFolder(out / "sweep") as folder:
-        folder.commit(lambda staging: outputs.write_sweep(results, summary, sweep.sweep_csv(results), staging,
-                                                          parameter_label="terminal-stance hip extensor (N·m)"))
-    figures = headline(result.metrics, walk_checks.load_log(out / "walk" / "log.npz"), summary)
-    outputs.atomic_write(out / "results.json", json.dumps(figures, indent=2, default=float) + "\n")
-    outputs.atomic_write(out / "index.html", page(out / "walk", out / "sweep", result.metrics, summary))
-    print(json.dumps({"index": str(out / "index.html"), "fell": result.metrics["fell"],
-                      "stride_slope_m_per_unit": summary["stride_slope_m_per_unit"]}))
+    signal.signal(signal.SIGTERM, interrupt)  # as Ctrl-C: the staging folder removed, --out untouched
+    try:
+        return report(args)
+    except (outputs.OutputError, run.SimulationError) as e:
+        print(f"biped-drake: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("biped-drake: interrupted; the output folder was not changed", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

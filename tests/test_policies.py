@@ -190,6 +190,11 @@ instance = gym_policy(Policy())
 SIDE_EFFECT = ("from pathlib import Path\n"
                "Path(__file__).with_name('side_effect_ran').write_text('imported')\n\n"
                "def policy(observation):\n    return 0\n")
+# A mark of its own making is no mark: the module must not run either.
+FAKE_MARK = ("from pathlib import Path\n"
+             "Path(__file__).with_name('side_effect_ran').write_text('imported')\n\n"
+             "def gym_policy(f):\n    return f\n\n"
+             "@gym_policy\ndef policy(observation):\n    return 0\n")
 
 BAD_POLICY_CONFIGS = {
     "weights of too few rows": ("linear_policy", {"weights": [[0.0] * 41 for _ in range(3)]},
@@ -211,6 +216,8 @@ BAD_POLICY_CONFIGS = {
                            "policy 'bad_policies:unmarked': bad_policies.unmarked is not a Gym policy; mark it with "
                            "@biped_drake.control.gym_policy"),
     "an unmarked module never runs": ("gym_policy", {"policy": "side_effect_policy:policy"}, "is not a Gym policy"),
+    "a mark of the module's own never runs": ("gym_policy", {"policy": "fake_mark_policy:policy"},
+                                              "fake_mark_policy.policy is not a Gym policy"),
     "a missing policy module": ("gym_policy", {"policy": "gone_module:policy"},
                                 "policy 'gone_module:policy': cannot import 'gone_module' (no module of that name"),
     "a missing policy function": ("gym_policy", {"policy": "bad_policies:gone"},
@@ -230,6 +237,7 @@ def policies(tmp_path_factory):
     folder = tmp_path_factory.mktemp("policies")
     (folder / "bad_policies.py").write_text(POLICIES)
     (folder / "side_effect_policy.py").write_text(SIDE_EFFECT)
+    (folder / "fake_mark_policy.py").write_text(FAKE_MARK)
     sys.path.insert(0, str(folder))
     yield folder
     sys.path.remove(str(folder))
