@@ -167,7 +167,7 @@ log:
   # walk's process peaks at 465 MB with all five, 344 MB with those two alone.
   outputs: [activation, passive_moment, actuator_moment, hat_wrench, foot_forces]
 
-gym:  # the Gymnasium environment (biped_drake.gym, docs/gym.md); walks ignore it
+gym:  # the Gymnasium environment (biped_drake.gym, docs/gym.md) and the policy controllers' action
   control_period: 0.02  # s, each step() holds its action this long: a whole number of plant steps
   # "setpoint": a set-point (rad) and a stiffness (N·m/rad) per actuated DOF, turned into
   # flexor and extensor moments by control.equilibrium_point_moments; "raw": the flexor

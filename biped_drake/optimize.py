@@ -34,7 +34,8 @@ from typing import List, Optional
 import numpy as np
 
 from biped_drake.batch import run_jobs
-from biped_drake.config import ConfigError, dump_scenario, get_field, overlay_yaml, read_text, with_field
+from biped_drake.config import (ConfigError, dump_scenario, get_field, numeric_kind, overlay_yaml, read_text,
+                                with_field)
 from biped_drake.objective import CRASH_SCORE, Objective, score
 
 CHECKPOINT = "checkpoint.json"
@@ -69,14 +70,16 @@ def load_space(path, scenario) -> Space:
         if not d.path or d.path in seen:
             raise ConfigError(f"{where}: every parameter needs a path of its own")
         seen.add(d.path)
-        current = get_field(scenario, d.path)  # an unknown path is a one-line error here
-        if isinstance(current, bool) or not isinstance(current, (int, float)):
+        if numeric_kind(scenario, d.path) is None:  # an unknown path is a one-line error here
             raise ConfigError(f"{where}: not a numeric field")
+        current = get_field(scenario, d.path)
         if not (math.isfinite(d.lower) and math.isfinite(d.upper) and d.lower < d.upper):
             raise ConfigError(f"{where}: needs finite bounds lower < upper, got [{d.lower}, {d.upper}]")
         if d.log and d.lower <= 0:
             raise ConfigError(f"{where}: a log scale needs lower > 0, got {d.lower}")
         if d.start is None:
+            if current is None:  # an unset Optional field: no value to start from
+                raise ConfigError(f"{where}: the scenario leaves it unset: give a start")
             d.start = float(current)
         if not d.lower <= d.start <= d.upper:
             raise ConfigError(f"{where}: start {d.start} is outside [{d.lower}, {d.upper}]")
@@ -143,17 +146,24 @@ def new_state(space: Space, *, seed, popsize, sigma, inputs):
     return State(es, np.random.get_state(), 0, [], {"score": math.inf}, inputs)
 
 
-def _ask(state: State):
+def _cma(state: State, call):
+    """`call()` of CMA-ES, on its random state; an error of its own is one line."""
     np.random.set_state(state.random_state)
-    xs = state.es.ask()
+    try:
+        out = call()
+    except (ValueError, ArithmeticError) as e:  # cma's own limits (one bounded parameter and a large sigma, say)
+        raise ConfigError(f"CMA-ES cannot go on at generation {state.generation}: {type(e).__name__}: {e}; "
+                          "a smaller --sigma may help") from None
     state.random_state = np.random.get_state()
-    return xs
+    return out
+
+
+def _ask(state: State):
+    return _cma(state, state.es.ask)
 
 
 def _tell(state: State, xs, scores):
-    np.random.set_state(state.random_state)
-    state.es.tell(xs, scores)
-    state.random_state = np.random.get_state()
+    _cma(state, lambda: state.es.tell(xs, scores))
 
 
 def run_generation(state: State, executor, scenario, space: Space, objective: Objective, suite, progress=None):

@@ -123,7 +123,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         fall.update(time=float(root.get_time()), reason="the discrete contact solver diverged")
     except KeyboardInterrupt:
         raise
-    except (Exception, SystemExit) as e:  # a controller's calc that raises or exits, a NaN moment, ...
+    except BaseException as e:  # a controller's calc that raises or exits (GeneratorExit too), a NaN moment, ...
         raise SimulationError(_failure(e, root)) from None
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     log = collect_log(w, root)

@@ -12,7 +12,8 @@ import io
 import numpy as np
 
 from biped_drake.batch import run_jobs
-from biped_drake.config import ConfigError, Scenario, dump_scenario, get_field, load_scenario_text, with_field
+from biped_drake.config import (ConfigError, Scenario, dump_scenario, load_scenario_text, numeric_kind,
+                                with_field)
 
 DEFAULT_PARAMETER = "actuation.dofs.hip_flexion.extensor[2].level"
 DEFAULT_LEVELS = (125.0, 145.0, 165.0, 185.0, 205.0)
@@ -53,8 +54,7 @@ def check_levels(scenario: Scenario, parameter, levels):
     if len({f"{x:g}" for x in levels}) != len(levels):  # each names its replay's folder, level_<L:g>
         raise ConfigError(f"levels {', '.join(f'{x!r}' for x in levels)} print alike as level_<L> folders: "
                           "space them further apart")
-    current = get_field(scenario, parameter)
-    if isinstance(current, bool) or not isinstance(current, (int, float)):
+    if numeric_kind(scenario, parameter) is None:
         raise ConfigError(f"parameter {parameter!r} is not a numeric field")
     for level in levels:
         with_field(scenario, parameter, level)

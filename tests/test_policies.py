@@ -176,6 +176,11 @@ def nan(observation):
     return np.full(26, np.nan)
 
 
+@gym_policy
+def generator_exit(observation):
+    raise GeneratorExit("a BaseException, not an Exception")
+
+
 def unmarked(observation):
     return np.zeros(26)
 
@@ -226,6 +231,8 @@ BAD_POLICY_CONFIGS = {
     "an action of the wrong shape": ("gym_policy", {"policy": "bad_policies:short"},
                                      "the simulation stopped at t = 0.000 s: ValueError: the action of policy "
                                      "bad_policies:short must have shape (26,), got (3,)"),
+    "a policy raising a BaseException": ("gym_policy", {"policy": "bad_policies:generator_exit"},
+                                         "the simulation stopped at t = 0.000 s: GeneratorExit: a BaseException"),
     "a NaN action": ("gym_policy", {"policy": "bad_policies:nan"},
                      "the action of policy bad_policies:nan must be finite, got nan for lumbar_extension_setpoint"),
 }

@@ -143,6 +143,26 @@ def test_a_typed_controllers_params_are_fields_with_defaults():
         load_scenario_text("controller:\n  factory: stride\n  params: {ki: fast}\n")
 
 
+def test_an_unset_optional_number_is_a_field_too(tmp_path):
+    """The default ground leaves its friction unset (None: the contact's): it still takes a
+    number, by --set, a sweep and an optimizer's space, which must give its start."""
+    from biped_drake import optimize
+    from biped_drake.config import load_scenario
+
+    s = load_scenario()
+    assert s.ground.friction is None
+    assert with_field(s, "ground.friction", 0.4).ground.friction == 0.4
+    sweep.check_levels(s, "ground.friction", [0.5, 0.8])
+    with pytest.raises(ConfigError, match="takes a number, got 'icy'"):
+        with_field(s, "ground.friction", "icy")
+    space = tmp_path / "space.yaml"
+    space.write_text("parameters:\n  - {path: ground.friction, lower: 0.3, upper: 1.0}\n")
+    with pytest.raises(ConfigError, match="leaves it unset: give a start"):
+        optimize.load_space(space, s)
+    space.write_text("parameters:\n  - {path: ground.friction, lower: 0.3, upper: 1.0, start: 0.6}\n")
+    assert optimize.load_space(space, s).parameters[0].start == 0.6
+
+
 @pytest.mark.parametrize("path, value, needle", [
     ("controller.sensor_noise.seed", float("nan"), "takes an integer"),
     ("controller.sensor_noise.seed", 1e30, "takes an integer"),

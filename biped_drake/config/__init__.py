@@ -16,7 +16,8 @@ import typing
 import yaml
 from pydrake.common.yaml import yaml_dump_typed
 
-from biped_drake.config.fields import field_location, get_field, parse_assignment, set_field, with_field  # noqa: F401
+from biped_drake.config.fields import (field_location, get_field, numeric_kind, parse_assignment, set_field,  # noqa: F401
+                                       with_field)
 from biped_drake.config.params import complete_params, pop_raw_params, typed_params  # noqa: F401
 from biped_drake.config.schema import *  # noqa: F401,F403 - the schema's dataclasses and constants
 from biped_drake.config.schema import ControllerSpec, Scenario

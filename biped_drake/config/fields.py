@@ -6,6 +6,7 @@ import copy
 import dataclasses as dc
 import math
 import re
+import typing
 
 import yaml
 
@@ -61,6 +62,22 @@ def set_field(obj, path, value):
         setattr(container, key, value)
 
 
+def numeric_kind(obj, path):
+    """int or float: the kind of number the field at `path` holds, or None if it holds none.
+    A field left unset (None) of a declared Optional[float] (`ground.friction`) is a float."""
+    container, key = field_location(obj, path)
+    current = _get(container, key)
+    if isinstance(current, bool):
+        return None
+    if isinstance(current, (int, float)):
+        return type(current)
+    if current is None and dc.is_dataclass(container):
+        declared = {f.name: f.type for f in dc.fields(container)}.get(key)
+        kinds = [k for k in typing.get_args(declared) if k in (int, float)]
+        return kinds[0] if kinds else None
+    return None
+
+
 def _as_number(value, integer):
     """`value` as the number a field of that kind holds, or None if it is none."""
     if isinstance(value, str):  # YAML reads 1e-3 (no dot) as a string
@@ -84,11 +101,13 @@ def with_field(scenario: Scenario, path: str, value) -> Scenario:
 
     scenario = complete_params(scenario)  # a typed controller's every param has a field
     current = get_field(scenario, path)
+    number_kind = numeric_kind(scenario, path)
     if isinstance(current, bool) or isinstance(value, bool):
         ok = isinstance(current, bool) and isinstance(value, bool)
-    elif isinstance(current, (int, float)):
-        number = _as_number(value, isinstance(current, int))
+    elif number_kind is not None:
+        number = _as_number(value, number_kind is int)
         ok, value = number is not None, (number if number is not None else value)
+        current = number_kind(0)  # for the message
     else:
         ok = isinstance(value, type(current)) and not isinstance(current, (dict,)) and not dc.is_dataclass(current)
     if not ok:

@@ -16,6 +16,9 @@ MIN_STEPS_PER_PERIOD = 20  # a gait cycle of fewer plant steps cannot hold its b
 MAX_PERIOD = 10.0  # s
 DISCRETE_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
 MAX_SLOPE_DEG = 30.0
+# s: a controller's update period and its sensors' delay; neural delays are 5-20 ms, and the
+# delay's buffer holds a state per plant step.
+MAX_CONTROLLER_PERIOD = 1.0
 CONTACT_MODELS = ("point", "hydroelastic", "hydroelastic_with_fallback")
 CONTACT_SURFACES = ("triangle", "polygon")
 GYM_ACTION_MODES = ("setpoint", "raw")
@@ -180,6 +183,8 @@ def _check_controller(s: Scenario):
     require(isinstance(ctl.params, dict), "controller.params must be a mapping")
     for name in ("update_period", "sensor_delay"):
         value = getattr(ctl, name)
+        require(value <= MAX_CONTROLLER_PERIOD,
+                f"controller.{name} must be <= {MAX_CONTROLLER_PERIOD:g} s, got {value}")
         steps = value / time_step
         require(value >= 0 and abs(steps - round(steps)) < 1e-6,
                 f"controller.{name} must be a whole number of plant steps ({time_step:g} s) >= 0, got {value}")

@@ -134,7 +134,10 @@ def check_yaml(node, schema, where, path="", tag=None):
             fail(MOVED_TAGS[node.tag])
         # Drake would read an untagged item as the first type: a typo'd tag or a
         # forgotten one must not become a push.
-        fail(f"needs a tag, one of {', '.join('!' + o.__name__ for o in options)}")
+        known = ", ".join("!" + o.__name__ for o in options)
+        if node.tag.startswith("!") and not node.tag.startswith("!!"):
+            fail(f"unknown tag {node.tag!r}, not one of {known}")
+        fail(f"needs a tag, one of {known}")
     if schema is dict:  # free YAML (controller.params)
         if not isinstance(node, yaml.MappingNode):
             fail("expected a mapping")
@@ -196,11 +199,18 @@ def overlay_yaml(text, schema, defaults, where):
     return load_node(node, schema, defaults, where)
 
 
+MAX_FILE_BYTES = 4 * 2**20  # a YAML file of this project's is kilobytes; parsing megabytes takes minutes
+
+
 def read_text(path, what="config file"):
     path = Path(path)
     if not path.is_file():
         raise ConfigError(f"{what} not found: {path}")
     try:
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise ConfigError(f"{what} {path} is {size / 2**20:.1f} MB, more than the {MAX_FILE_BYTES // 2**20} MB "
+                              "a YAML file here may hold")
         return path.read_text()
     except (OSError, UnicodeDecodeError) as e:
         raise ConfigError(f"cannot read {what} {path}: {getattr(e, 'strerror', None) or e}") from None

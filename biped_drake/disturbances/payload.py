@@ -16,6 +16,7 @@ from biped_drake import model
 from biped_drake.errors import require
 
 PAYLOAD_DENSITY = 1000.0  # kg/m³, of the sphere that shows a payload in the replay (water)
+MAX_OFFSET = 2.0  # m: a payload is carried, within a body height of its segment
 
 
 @dataclasses.dataclass
@@ -32,6 +33,9 @@ class Payload:
                 f"{where}.body: unknown body {self.body!r}; known: {', '.join(model.SEGMENT_NAMES)}")
         require(self.mass > 0, f"{where}.mass must be > 0 kg, got {self.mass}")
         require(len(self.offset) == 3, f"{where}.offset needs 3 coordinates (m), got {len(self.offset)}")
+        distance = float(np.linalg.norm(self.offset))
+        require(distance <= MAX_OFFSET, f"{where}.offset must lie within {MAX_OFFSET:g} m of the segment's origin "
+                                        f"(a load the body carries), got {distance:g} m")
 
     @staticmethod
     def add_to_plant(plant, instance, payloads):
