@@ -662,7 +662,7 @@ def test_sigterm_to_a_sweep_leaves_no_worker(tmp_path):
                           "--workers", "2", "--quiet", "--out", str(tmp_path / "s")],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     children = []
-    for _ in range(100):  # wait for the pool's workers to start
+    for _ in range(300):  # wait for the pool's workers to start (seconds on a loaded machine)
         time.sleep(0.1)
         children = [int(c) for t in Path(f"/proc/{p.pid}/task").iterdir()
                     for c in (t / "children").read_text().split()]
