@@ -37,9 +37,9 @@ CONTROLLER_INPUTS = {
     "state": "the plant's [q; v] (StateView names its entries), as sensed: controller.sensor_delay and _noise",
     "feedforward_activation": "the open-loop schedule's activation (ActivationView names it)",
     "schedule_phase": "the schedule's phase: the right leg's fraction of the pattern's cycle, [0, 1)",
-    "body_poses": "the plant's body poses (abstract: a list of RigidTransform, by BodyIndex)",
-    "body_spatial_velocities": "the plant's body spatial velocities (abstract: a list of SpatialVelocity)",
-    "center_of_mass": "the whole body's centre of mass, world: position (m), then velocity (m/s)",
+    "body_poses": "the sensed state's body poses (abstract: a list of RigidTransform, by BodyIndex)",
+    "body_spatial_velocities": "the sensed state's body spatial velocities (abstract: a list of SpatialVelocity)",
+    "center_of_mass": "the sensed state's whole-body centre of mass, world: position (m), then velocity (m/s)",
     "contact": "GaitPhaseEstimator: each foot in contact (1) or not (0), right then left",
     "phase": "GaitPhaseEstimator: % of each leg's current cycle",
     "heel_strikes": "GaitPhaseEstimator: heel strikes counted per leg",
@@ -176,7 +176,7 @@ def _source_marks(tree, function_name, decorator):
     def is_control(node):
         if isinstance(node, ast.Name):
             return node.id in modules
-        return (isinstance(node, ast.Attribute) and node.attr == "control" and isinstance(node.value, ast.Name)
+        return (isinstance(node, ast.Attribute) and node.attr == control_name and isinstance(node.value, ast.Name)
                 and node.value.id in roots)
 
     def is_mark(node):
@@ -184,6 +184,30 @@ def _source_marks(tree, function_name, decorator):
             node = node.func
         return (isinstance(node, ast.Name) and node.id in marks) or (
             isinstance(node, ast.Attribute) and node.attr == decorator and is_control(node.value))
+
+    # Any other binding at the module's level (a tuple or annotated assignment, a for, a
+    # with, an import under an if) of the name or of a mark's: too clever to read, refused.
+    simple = (ast.Import, ast.ImportFrom, ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)
+    other = set()
+    for node in tree.body:
+        if isinstance(node, simple) or (isinstance(node, ast.Assign)
+                                        and all(isinstance(t, ast.Name) for t in node.targets)):
+            continue
+        stack = [node]
+        while stack:
+            n = stack.pop()
+            if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Store):
+                other.add(n.id)
+            elif isinstance(n, (ast.Import, ast.ImportFrom)):
+                other.update((a.asname or a.name).split(".")[0] for a in n.names)
+            elif isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                other.add(n.name)  # a def under an if: its body is a scope of its own
+                continue
+            if not isinstance(n, ast.Lambda):
+                stack.extend(ast.iter_child_nodes(n))
+    control_package, _, control_name = CONTROL_MODULE.rpartition(".")
+    if other & {function_name, decorator, control_name, control_package}:
+        return "unmarked"
 
     found = None
     for node in tree.body:
@@ -203,7 +227,7 @@ def _source_marks(tree, function_name, decorator):
                     found = "imported"
                 if node.level == 0 and node.module == CONTROL_MODULE and a.name == decorator:
                     bind([name], marks)
-                elif node.level == 0 and node.module == "biped_drake" and a.name == "control":
+                elif node.level == 0 and node.module == control_package and a.name == control_name:
                     bind([name], modules)
                 else:
                     bind([name])
@@ -213,7 +237,7 @@ def _source_marks(tree, function_name, decorator):
                     bind([a.asname], modules if a.name == CONTROL_MODULE else None)
                 else:  # import biped_drake.control binds biped_drake
                     root = a.name.split(".")[0]
-                    bind([root], roots if root == "biped_drake" else None)
+                    bind([root], roots if root == control_package else None)
     return found
 
 
@@ -290,7 +314,10 @@ def gym_policy(policy):
     (`params: {policy: "package.module:function"}`). As for factories, only marked
     callables are called, and the module's source is read for the mark before it is
     imported. Mark a function, or assign a callable object: `policy = gym_policy(Policy())`."""
-    setattr(policy, POLICY_MARK, True)
+    try:
+        setattr(policy, POLICY_MARK, True)
+    except AttributeError:  # a bound method (model.predict) takes no attribute
+        raise TypeError(f"gym_policy cannot mark {policy!r}: mark a function that calls it") from None
     return policy
 
 

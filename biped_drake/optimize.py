@@ -115,8 +115,7 @@ def values_of(x, space: Space):
 def candidate_scenario(scenario, space: Space, values):
     out = scenario
     for d, value in zip(space.parameters, values):
-        current = get_field(out, d.path)
-        out = with_field(out, d.path, round(value) if isinstance(current, int) else value)
+        out = with_field(out, d.path, round(value) if numeric_kind(out, d.path) is int else value)
     return out
 
 

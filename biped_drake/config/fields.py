@@ -15,7 +15,7 @@ from biped_drake.config.schema import Scenario
 from biped_drake.config.validation import validate
 from biped_drake.config.yaml_schema import ConfigError
 
-_PART = re.compile(r"^([A-Za-z_]\w*)((?:\[\d+\])*)$")  # a name, then any number of [i]
+_PART = re.compile(r"([A-Za-z_]\w*)((?:\[\d+\])*)")  # a name, then any number of [i]
 
 
 def _get(container, key):
@@ -27,7 +27,7 @@ def field_location(obj, path):
     ...), or ConfigError naming the part that is not there."""
     parts = path.split(".")
     for depth, part in enumerate(parts):
-        match = _PART.match(part)
+        match = _PART.fullmatch(part)
         if not match:
             raise ConfigError(f"parameter {path!r}: cannot parse {part!r}")
         name, indices = match.group(1), [int(i) for i in re.findall(r"\d+", match.group(2))]
@@ -107,12 +107,10 @@ def with_field(scenario: Scenario, path: str, value) -> Scenario:
     elif number_kind is not None:
         number = _as_number(value, number_kind is int)
         ok, value = number is not None, (number if number is not None else value)
-        current = number_kind(0)  # for the message
     else:
         ok = isinstance(value, type(current)) and not isinstance(current, (dict,)) and not dc.is_dataclass(current)
     if not ok:
-        kind = "an integer within ±2**62" if isinstance(current, int) and not isinstance(current, bool) else (
-            "a number" if isinstance(current, float) else type(current).__name__)
+        kind = {int: "an integer within ±2**62", float: "a number"}.get(number_kind, type(current).__name__)
         raise ConfigError(f"parameter {path!r} takes {kind}, got {value!r}")
     out = copy.deepcopy(scenario)
     set_field(out, path, value)

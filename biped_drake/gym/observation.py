@@ -124,7 +124,7 @@ class WalkerObservation(LeafSystem):
         output_ports:
         - observation
 
-    ``state``: the plant's [q; v]. ``body_poses``, ``center_of_mass``: the builder's
+    ``state``: the sensed [q; v]. ``body_poses``, ``center_of_mass``: the builder's
     kinematics of that state (a list of RigidTransform by BodyIndex; position then velocity,
     m and m/s, world), so the observation keeps no plant context of its own. ``contact``,
     ``phase``: the GaitPhaseEstimator's (2 each, right then left). ``observation``:

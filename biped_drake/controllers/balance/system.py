@@ -36,7 +36,7 @@ class BalanceController(LeafSystem):
         output_ports:
         - activation
 
-    ``state``: the plant's [q; v]. ``contact``, ``phase``: the GaitPhaseEstimator's, (2,)
+    ``state``: the sensed [q; v]. ``contact``, ``phase``: the GaitPhaseEstimator's, (2,)
     right then left (1/0; %). ``stride_length``, ``cycle_time``: the estimator's (m, s).
     ``heel_strikes``: the estimator's count per leg. ``body_poses``,
     ``body_spatial_velocities``, ``center_of_mass``: the sensed state's kinematics.
