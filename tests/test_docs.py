@@ -275,3 +275,68 @@ def test_the_pages_quote_the_paper_runs_figures():
         if quote(results) not in text:
             missing.append(f"{page}: {quote(results)!r}")
     assert not missing, "\n".join(missing)
+
+
+# Scorecards of `biped-drake evaluate` runs of the shipped defaults, kept whole:
+# open_loop_suite.json (no controller), balance_suite.json (--controller balance), both on
+# the shipped suite, and balance_heldout.json (--suite scripts/heldout_suite.yaml).
+SCORECARDS = {name: DOCS / "results" / f"{name}.json"
+              for name in ("open_loop_suite", "balance_suite", "balance_heldout")}
+
+
+def _card(name):
+    import json
+
+    return json.loads(SCORECARDS[name].read_text())
+
+
+def _tried(card, direction):
+    survived = card["largest_impulse_survived_N_s"][direction]
+    return f"{survived:g}" + (" (all tried)" if survived >= card["largest_impulse_tried_N_s"][direction] else "")
+
+
+def _pushes(card):
+    return " / ".join(_tried(card, d) for d in ("forward", "backward", "left")) + " N·s"
+
+
+SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
+    ("README.md", lambda: "open loop survives {}, its largest push survived at both phases {:g} N·s forward, {:g} N·s "
+                          "backward".format(_card("open_loop_suite")["survived"],
+                                            *(_card("open_loop_suite")["largest_impulse_survived_N_s"][d]
+                                              for d in ("forward", "backward")))),
+    ("README.md", lambda: "survives {} of the {} trials (largest pushes {:g} N·s forward and backward, {:g} N·s to the "
+                          "left)".format(_card("balance_suite")["survived"], len(_card("balance_suite")["trials"]),
+                                         _card("balance_suite")["largest_impulse_survived_N_s"]["forward"],
+                                         _card("balance_suite")["largest_impulse_survived_N_s"]["left"])),
+    ("docs/evaluate.md", lambda: f"{_card('open_loop_suite')['survived']} of 45 trials survived"),
+    ("docs/shipped_controllers.md",
+     lambda: f"| shipped suite: survived | {_card('open_loop_suite')['survived']} of 45 |"),
+    ("docs/shipped_controllers.md",
+     lambda: f"| {_card('balance_suite')['survived']} of 45 (falls: left 80 N·s at 50 %) |"),
+    ("docs/shipped_controllers.md", lambda: f"| largest push forward / backward / left | "
+                                            f"{_pushes(_card('open_loop_suite'))} |"),
+    ("docs/shipped_controllers.md", lambda: f"| {_pushes(_card('balance_suite'))} |"),
+    ("docs/shipped_controllers.md",
+     lambda: f"| {_card('balance_heldout')['survived']} of 43 (falls: left 60 and 80 N·s at 70 %) |"),
+    ("docs/shipped_controllers.md", lambda: f"| {_pushes(_card('balance_heldout'))} |"),
+]
+
+
+def test_the_pages_quote_the_kept_scorecards():
+    """The scorecard figures the README, evaluate.md and shipped_controllers.md quote are
+    those of the kept `evaluate` runs, which are scorecards of today's format."""
+    from biped_drake import evaluate
+
+    for name in SCORECARDS:
+        card = _card(name)
+        assert set(card["trials"][0]) <= {"trial", "ok", *evaluate.CSV_FIELDS}, name
+    balance = _card("balance_suite")
+    assert [r["trial"] for r in balance["trials"] if not r["survived"]] == ["push_left_80Ns_at_50pct"]
+    assert sorted(r["trial"] for r in _card("balance_heldout")["trials"] if not r["survived"]) == [
+        "push_left_60Ns_at_70pct", "push_left_80Ns_at_70pct"]
+    missing = []
+    for page, quote in SCORECARD_QUOTES:
+        text = " ".join((ROOT / page).read_text().split())
+        if quote() not in text:
+            missing.append(f"{page}: {quote()!r}")
+    assert not missing, "\n".join(missing)
