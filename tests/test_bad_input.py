@@ -661,11 +661,19 @@ def test_sigterm_to_a_sweep_leaves_no_worker(tmp_path):
     p = subprocess.Popen([sys.executable, "-m", "biped_drake.cli", "sweep", "--levels", "150,180", "--duration", "60",
                           "--workers", "2", "--quiet", "--out", str(tmp_path / "s")],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    def child_pids():
+        out = []
+        for task in Path(f"/proc/{p.pid}/task").iterdir():
+            try:
+                out += [int(c) for c in (task / "children").read_text().split()]
+            except FileNotFoundError:  # a thread that ended as we read
+                pass
+        return out
+
     children = []
     for _ in range(300):  # wait for the pool's workers to start (seconds on a loaded machine)
         time.sleep(0.1)
-        children = [int(c) for t in Path(f"/proc/{p.pid}/task").iterdir()
-                    for c in (t / "children").read_text().split()]
+        children = child_pids()
         if len(children) >= 2:
             break
     time.sleep(1.0)
