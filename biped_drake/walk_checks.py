@@ -159,9 +159,10 @@ def whole_gait(log):
     return gait_metrics.analyze(_unit_quaternion(log), anthropometry.BODY_MASS_KG * 9.81, skip_cycles=0)
 
 
-def checks(log, min_strides, duration):
-    """[(check, passed, detail)] of a log that `validate_log` accepts."""
-    g = whole_gait(log)
+def checks(log, min_strides, duration, gait=None):
+    """[(check, passed, detail)] of a log that `validate_log` accepts; `gait`: its
+    `whole_gait`, if already known."""
+    g = whole_gait(log) if gait is None else gait
     s = g["summary"]
     t = log["t"]
     names = list(log["position_names"])

@@ -49,7 +49,7 @@ def headline(walk_metrics, walk_log, sweep_summary):
     g = walk_metrics["gait"]
     s = g["summary"]
     whole = walk_checks.whole_gait(walk_log)
-    checks = walk_checks.checks(walk_log, min_strides=PAPER_STRIDES, duration=walk_metrics["simulated_s"])
+    checks = walk_checks.checks(walk_log, min_strides=PAPER_STRIDES, duration=walk_metrics["simulated_s"], gait=whole)
     return {
         "checked": {
             "every_check_passes": all(ok for _, ok, _ in checks),
