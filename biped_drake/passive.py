@@ -89,6 +89,14 @@ def mean_passive_moment(theta, p: PassiveParams):
     return t1 - t2
 
 
+def mean_passive_slope(theta, p: PassiveParams):
+    """dP_mean/dθ (N·m/rad, <= 0): -k1·T1 + k2·T2, each term 0 where it is saturated."""
+    offset, slope, log_cap = p.exponent_coefficients
+    exponent = offset + slope * theta
+    t1, t2 = np.where(exponent < log_cap, slope * np.exp(np.minimum(exponent, log_cap)), 0.0)
+    return t1 - t2
+
+
 def branch_moments(theta, p: PassiveParams):
     """(M_ext→flex, M_flex→ext) in N·m: the branches for ω > 0 and ω < 0."""
     t1, t2 = _terms(theta, p)

@@ -65,6 +65,19 @@ def actuator_peaks(log, caps, names):
     return {name: float(peak) for name, peak in zip(names, given)}
 
 
+def joint_moment_peaks(log, joints):
+    """{joint: [largest flexing, largest extending] moment (N·m, both >= 0)} that the
+    actuators of each of `joints` gave: the logged actuator_moment, which holds the
+    stiffness and damping terms K(θ_ref - θ) - Bω beside the activation; what the
+    published peak joint moments (actuation.strength) compare with. None without it
+    (a lean log)."""
+    if "actuator_moment" not in log or not len(log["actuator_moment"]):
+        return None
+    names = list(log["velocity_names"])
+    moments = np.asarray(log["actuator_moment"])[:, [names.index(f"{j}_w") for j in joints]]
+    return {j: [float(max(m.max(), 0.0)), float(max(-m.min(), 0.0))] for j, m in zip(joints, moments.T)}
+
+
 @dataclasses.dataclass
 class RunResult:
     log: dict  # name -> array, as saved in log.npz
@@ -171,6 +184,7 @@ def simulate(scenario: Scenario, controller=None, replay=False, progress=False, 
         "pushes": push_record(w, scenario, root, bool(fall)),
         "actuators_capped": capped_fractions(log, w.walker.ActivationView.get_fields()),
         "actuator_peak_N_m": actuator_peaks(log, w.walker.actuator.caps, w.walker.ActivationView.get_fields()),
+        "joint_moment_peak_N_m": joint_moment_peaks(log, w.walker.joints),
         "gait": gait,
     }
     return RunResult(log, metrics, scenario, html)

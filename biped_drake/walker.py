@@ -25,9 +25,9 @@ from pydrake.multibody.plant import MultibodyPlant
 
 from biped_drake import control, model
 from biped_drake.activation import BlockTable, block_table
-from biped_drake.actuators import ActuatorParams
+from biped_drake.actuators import ActuatorParams, actuator_gains
 from biped_drake.config import ActuationConfig, ActuatorPattern, Scenario
-from biped_drake.passive import MeanPassiveInverse, PassiveParams
+from biped_drake.passive import MeanPassiveInverse, PassiveParams, mean_passive_moment, mean_passive_slope
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -135,6 +135,38 @@ class Walker:
     def activation(self, theta_ref, stiffness):
         """(2n,) the activation (flexors, then extensors, N·m) of `moments`."""
         ep = self.moments(theta_ref, stiffness)
+        return np.concatenate([ep.flexor_moment, ep.extensor_moment])
+
+    def moment_activation(self, moment, theta, omega, stiffness, newton_steps=5):
+        """(2n,) the activation (N·m) whose actuators give each joint `moment` (N·m) at
+        the joint angle `theta` (rad) and rate `omega` (rad/s), holding `stiffness` K
+        (N·m/rad, > 0) where the caps allow: the set-point θ_ref that solves
+
+            -P_mean(θ_ref) + K(θ_ref - θ) - B·ω = moment
+
+        (the actuator's moment; the passive moments act beside it), by Newton's method
+        (its slope K - P_mean' is at least K). B, the actuators' damping, and K are taken
+        at the previous step's θ_ref.
+
+        Each moment is first cut to its actuator's cap, a flexing one to the flexor's,
+        and K is lowered where its moments, K/(c_f + c_e) about the net -P_mean(θ_ref),
+        would pass their caps: so the actuator gives what is asked, never a moment beyond
+        a published peak, and never the unbounded K·(θ_ref - θ) of a cut activation."""
+        caps = self.actuator.caps
+        c_f, c_e = self.actuator.flexor_c, self.actuator.extensor_c
+        moment = np.clip(np.asarray(moment, float), -caps[self.n:], caps[: self.n])
+        theta, omega = np.asarray(theta, float), np.asarray(omega, float)
+        damping = np.zeros(self.n)
+        theta_ref = theta + moment / stiffness
+        for _ in range(newton_steps):
+            net = -mean_passive_moment(theta_ref, self.passive)
+            # At least 1 N·m/rad: where the passive moment alone passes a cap, the actuator clamps.
+            k = np.maximum(np.minimum(stiffness, np.minimum(caps[: self.n] * (c_f + c_e) - c_e * net,
+                                                            caps[self.n:] * (c_f + c_e) + c_f * net)), 1.0)
+            residual = k * (theta_ref - theta) + net - damping * omega - moment
+            theta_ref = theta_ref - residual / (k - mean_passive_slope(theta_ref, self.passive))
+            ep = self.moments(theta_ref, k)
+            damping = actuator_gains(ep.flexor_moment, ep.extensor_moment, self.actuator)[1]
         return np.concatenate([ep.flexor_moment, ep.extensor_moment])
 
     def setpoints(self, activation, *, flexor_c=None, extensor_c=None):

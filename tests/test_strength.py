@@ -71,6 +71,14 @@ def test_actuator_peaks_are_the_largest_moments_given_after_the_caps():
     assert run.actuator_peaks({}, np.array([np.inf]), ["knee_flexor"]) is None
 
 
+def test_joint_moment_peaks_are_the_largest_flexing_and_extending_moments_given():
+    log = {"velocity_names": np.array(["pelvis_wx", "right_knee_w", "left_knee_w"]),
+           "actuator_moment": np.array([[0.0, 40.0, -5.0], [0.0, -250.0, -7.0], [9.0, 10.0, -1.0]])}
+    assert run.joint_moment_peaks(log, ["right_knee", "left_knee"]) == {"right_knee": [40.0, 250.0],
+                                                                         "left_knee": [0.0, 7.0]}
+    assert run.joint_moment_peaks({}, ["right_knee"]) is None
+
+
 def test_the_within_strength_pattern_is_its_generators_output_and_within_the_caps():
     import importlib.util
     from pathlib import Path

@@ -1,10 +1,14 @@
-"""The Walker: the lookups and the equilibrium-point map both ways, against hand values."""
+"""The Walker: the lookups, the equilibrium-point map both ways and the moment map, against
+hand values and the actuator's own equation."""
 
 import numpy as np
 import pytest
 
 from biped_drake import anthropometry, model
-from biped_drake.passive import mean_passive_moment
+from biped_drake.actuators import actuator_moment
+from biped_drake.config import load_scenario
+from biped_drake.passive import mean_passive_moment, mean_passive_slope
+from biped_drake.walker import Walker
 
 
 def test_lookups(walker, scenario):
@@ -62,3 +66,39 @@ def test_the_setpoint_table_is_each_rows_command(walker):
         expected_t, expected_k = walker.setpoints(row)
         np.testing.assert_array_equal(t, expected_t)
         np.testing.assert_array_equal(k, expected_k)
+
+
+def test_mean_passive_slope_is_the_curves_derivative(walker):
+    for angle in np.linspace(-1.5, 2.5, 9):
+        theta = np.full(walker.n, angle)
+        numeric = (mean_passive_moment(theta + 1e-7, walker.passive)
+                   - mean_passive_moment(theta - 1e-7, walker.passive)) / 2e-7
+        assert mean_passive_slope(theta, walker.passive) == pytest.approx(numeric, rel=1e-5, abs=1e-5)
+        assert np.all(mean_passive_slope(theta, walker.passive) <= 0)
+
+
+def test_moment_activation_gives_the_asked_moment_by_the_actuators_equation(walker):
+    rng = np.random.default_rng(0)
+    theta, omega = rng.uniform(-0.3, 0.6, walker.n), rng.uniform(-3.0, 3.0, walker.n)
+    moment = rng.uniform(-40.0, 40.0, walker.n)
+    activation = walker.moment_activation(moment, theta, omega, np.full(walker.n, 300.0))
+    theta_ref, stiffness = walker.setpoints(activation)
+    given = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:], theta=theta,
+                            omega=omega, theta_ref=theta_ref, p=walker.actuator)
+    assert given == pytest.approx(moment, abs=1e-3)
+    assert stiffness == pytest.approx(300.0)
+
+
+def test_moment_activation_cuts_a_moment_to_its_actuators_published_peak():
+    scenario = load_scenario()
+    scenario.actuation.strength = "adult_75kg"
+    walker = Walker.from_scenario(scenario)
+    knee = walker.index("right_knee")
+    theta, omega = np.full(walker.n, 0.2), np.zeros(walker.n)
+    moment = np.zeros(walker.n)
+    moment[knee] = -1000.0  # extending, beyond the knee extensors' 210 N·m (Anderson et al. 2007)
+    activation = walker.moment_activation(moment, theta, omega, np.full(walker.n, 3000.0))
+    theta_ref, _ = walker.setpoints(activation)
+    given = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:], theta=theta,
+                            omega=omega, theta_ref=theta_ref, p=walker.actuator)
+    assert given[knee] == pytest.approx(-walker.actuator.caps[walker.n + knee], abs=1e-3)

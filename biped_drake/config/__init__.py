@@ -23,7 +23,7 @@ from biped_drake.config.schema import *  # noqa: F401,F403 - the schema's datacl
 from biped_drake.config.schema import ControllerSpec, Scenario
 from biped_drake.config.validation import *  # noqa: F401,F403 - validate and the bounds it states
 from biped_drake.config.validation import validate
-from biped_drake.config.yaml_schema import (ConfigError, check_yaml, compose, load_node, overlay_yaml,  # noqa: F401
+from biped_drake.config.yaml_schema import (ConfigError, check_yaml, compose, defaults_in, load_node, overlay_yaml,  # noqa: F401
                                             read_text, refuse_aliases)
 from biped_drake.disturbances import KINDS, Payload, Push  # noqa: F401 - the disturbance kinds' dataclasses
 

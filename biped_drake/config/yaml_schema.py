@@ -4,6 +4,7 @@ alias is one line naming the file, the line and the field."""
 
 import copy
 import dataclasses as dc
+import functools
 import typing
 from pathlib import Path
 from typing import Union
@@ -187,6 +188,13 @@ def load_node(node, schema, defaults, where):
     except (RuntimeError, ValueError, TypeError, AssertionError, OverflowError) as e:
         lines = [line.strip() for line in str(e).splitlines() if line.strip()]
         raise ConfigError(f"{where}: {lines[0] if lines else type(e).__name__}") from None
+
+
+def defaults_in(path):
+    """field(name): a dataclass field whose default is a copy of the top-level `name` of
+    the YAML file `path`, the one place a params dataclass's defaults live."""
+    tree = functools.cache(lambda: yaml.safe_load(Path(path).read_text()))
+    return lambda name: dc.field(default_factory=lambda: copy.deepcopy(tree()[name]))
 
 
 def overlay_yaml(text, schema, defaults, where):

@@ -1,28 +1,16 @@
 """The balance controller's parameters: typed, with their defaults (and the measurements
 behind them) in balance.yaml, and checked for range."""
 
-import copy
 import dataclasses as dc
-import functools
 import math
 from pathlib import Path
 
 import yaml
 
-from biped_drake.config import ConfigError, overlay_yaml
+from biped_drake.config import ConfigError, defaults_in, overlay_yaml
 
 DEFAULTS_PATH = Path(__file__).with_name("balance.yaml")
-
-
-@functools.cache
-def _defaults():
-    with open(DEFAULTS_PATH) as f:
-        return yaml.safe_load(f)
-
-
-def _default(name):
-    """A field whose default is `name` in balance.yaml, the one place defaults live."""
-    return dc.field(default_factory=lambda: copy.deepcopy(_defaults()[name]))
+_default = defaults_in(DEFAULTS_PATH)  # a field whose default is in balance.yaml, the one place defaults live
 
 
 @dc.dataclass
