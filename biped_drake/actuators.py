@@ -10,7 +10,10 @@ P(θ_ref) = -(M_f - M_e). The joint moment is
 
 Each actuator's moment is at most its cap (strength.py: a published peak, so that no
 controller buys its balance with an unbounded stiffness); the actuator gives that much
-where more is asked, and says so on its ``capped`` output.
+where more is asked, and says so on its ``capped`` output. The stiffness and damping
+terms could still give more than a cap (a set-point far from the joint, a joint moving
+fast), so the pair's joint moment is cut too: at most the flexor's cap flexing and the
+extensor's extending.
 
 Sign convention: the paper prints "+(B_f + B_e)ω"; with ω the joint velocity a
 positive coefficient there would pump energy in, so we write the damping as opposing
@@ -46,6 +49,13 @@ class ActuatorParams:
         return np.full(2 * n, np.inf) if self.max_moment is None else np.asarray(self.max_moment, dtype=float)
 
     @functools.cached_property
+    def moment_range(self):
+        """(lowest, highest) joint moment (N·m) of each pair: minus the extensor's cap, the
+        flexor's cap."""
+        n = len(self.joint_names)
+        return -self.caps[n:], self.caps[:n]
+
+    @functools.cached_property
     def damping_coefficients(self):
         """(b_f, b_e) = 2ζ√(c·J0) of the flexors and extensors, N·m·s/rad per √(N·m)."""
         scale = 2.0 * self.damping_ratio * np.sqrt(self.distal_inertia)
@@ -72,10 +82,11 @@ def activation_terms(*, flexor_moment, extensor_moment, theta_ref, p: ActuatorPa
 
 
 def actuator_moment(*, flexor_moment, extensor_moment, theta, omega, theta_ref, p: ActuatorParams):
-    """The joint moment (N·m) of the flexor-extensor pair, given θ_ref (rad)."""
+    """The joint moment (N·m) of the flexor-extensor pair, given θ_ref (rad), cut to the
+    pair's `moment_range`."""
     offset, stiffness, damping = activation_terms(flexor_moment=flexor_moment, extensor_moment=extensor_moment,
                                                   theta_ref=theta_ref, p=p)
-    return offset - stiffness * theta - damping * omega
+    return np.clip(offset - stiffness * theta - damping * omega, *p.moment_range)
 
 
 def check_activation(activation, joint_names, t):
@@ -159,5 +170,7 @@ class StiffnessFromMomentActuator(LeafSystem):
         offset, stiffness, damping = self._terms_cache.Eval(context)
         x = self._state_port.Eval(context)
         tau = np.zeros(self._nv)
-        tau[self._v_index] = offset - stiffness * x[self._q_index] - damping * x[self._rate_index]
+        lowest, highest = self._params.moment_range
+        tau[self._v_index] = np.minimum(np.maximum(offset - stiffness * x[self._q_index]
+                                                   - damping * x[self._rate_index], lowest), highest)
         output.SetFromVector(tau)

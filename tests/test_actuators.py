@@ -111,7 +111,40 @@ def test_a_capped_actuator_gives_its_cap_and_says_so(plant, setup):
     m_f, m_e = np.array([50.0, 300.0]), np.array([10.0, 20.0])
     k, _ = actuators.actuator_gains(m_f, m_e, ap)
     idx = [plant.GetJointByName(j).velocity_start() for j in JOINTS]
-    np.testing.assert_allclose(tau[idx], m_f - m_e + k * inverse(m_e - m_f))
+    # At θ = 0 the knee's stiffness, K = 4·50 + 5·10, pulls past the flexor's cap: the pair gives the cap.
+    uncut = m_f - m_e + k * inverse(m_e - m_f)
+    assert uncut[0] > 50.0
+    np.testing.assert_allclose(tau[idx], [50.0, uncut[1]])
+
+
+def test_a_capped_pair_gives_no_joint_moment_beyond_its_caps(plant, setup):
+    """The stiffness term can pass a cap: a knee at K = 4·10 + 5·10 = 90 N·m/rad held 1.5
+    rad from its set-point would give about 135 N·m. Capped at 50 (flexor) and 80
+    (extensor), the pair gives 50 flexing and, the other way, -80; between the caps it
+    gives its equation's moment."""
+    import dataclasses
+
+    _, ap, inverse = setup
+    capped = dataclasses.replace(ap, max_moment=np.array([50.0, np.inf, 80.0, np.inf]))
+    m = np.array([10.0, 10.0])
+    theta_ref = inverse(np.zeros(2))
+    offset = np.array([1.5, 0.0])
+    for sign, expected in ((-1.0, 50.0), (1.0, -80.0)):
+        given = actuators.actuator_moment(flexor_moment=m, extensor_moment=m, theta=theta_ref + sign * offset,
+                                          omega=np.zeros(2), theta_ref=theta_ref, p=capped)
+        assert given[0] == expected
+    small = actuators.actuator_moment(flexor_moment=m, extensor_moment=m, theta=theta_ref - 0.1, omega=np.zeros(2),
+                                      theta_ref=theta_ref, p=capped)
+    np.testing.assert_allclose(small, 90.0 * 0.1 * np.array([1.0, 0.0]) + np.array([0.0, 6.0 * 10 + 3.0 * 10]) * 0.1)
+    # The LeafSystem cuts as the function does.
+    system = StiffnessFromMomentActuator(plant, capped, inverse)
+    context = system.CreateDefaultContext()
+    x = plant.GetPositionsAndVelocities(plant.CreateDefaultContext())
+    knee = plant.GetJointByName("right_knee")
+    x[knee.position_start()] = theta_ref[0] - 1.5
+    system.GetInputPort("state").FixValue(context, x)
+    system.GetInputPort("activation").FixValue(context, [10.0, 10.0, 10.0, 10.0])
+    assert system.GetOutputPort("generalized_force").Eval(context)[knee.velocity_start()] == 50.0
 
 
 @pytest.mark.parametrize("bad, needle", [(np.nan, "right_knee_flexor is nan"), (-2.0, "right_knee_flexor is -2"),
