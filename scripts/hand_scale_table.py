@@ -6,7 +6,8 @@
 For each HAT controller gain scale (every gain of `hat_controller` times it) and each
 controller, one walk of `--duration` on the scenario: when it fell, if it did, and which
 checks of `biped-drake check` it failed, the hand's effort (RMS per axis, its work), the cost of transport, each
-joint's peak actuator moment (`actuator_peak_N_m`), the cadence and speed, the RMS to
+joint's peak activation (`actuator_peak_N_m`) and the peak moments its actuators gave
+(`joint_moment_peak_N_m`, flexing and extending, stiffness and damping included), the cadence and speed, the RMS to
 normal gait and the vertical ground reaction force's two peaks in body weights (normal
 walking: 1.1-1.2). Writes table.md and table.csv into `--out` (`biped_drake.tables`) and
 prints the table.
@@ -21,7 +22,7 @@ from biped_drake import model, run, scorecard_metrics, tables, walk_checks
 from biped_drake.config import ConfigError, dump_scenario, load_scenario, load_scenario_text, with_field
 
 HAT_GAINS = ("rotation_kp", "rotation_kd", "lateral_kp", "lateral_kd", "forward_kv")
-CONTROLLERS = {"open_loop": "", "balance": "balance", "stride": "stride"}
+CONTROLLERS = {"open_loop": "", "balance": "balance", "stride": "stride", "simbicon": "simbicon"}
 
 
 def scaled(scenario, scale, controller):
@@ -43,6 +44,11 @@ def walk(job):
         joint = actuator.rsplit("_", 1)[0]
         dof = model.generic_dof(joint)
         peaks[dof] = max(peaks.get(dof, 0.0), peak)
+    delivered = {}  # the moments the actuators gave, stiffness and damping terms included
+    for joint, (flexing, extending) in (m["joint_moment_peak_N_m"] or {}).items():
+        dof = model.generic_dof(joint)
+        old = delivered.get(dof, (0.0, 0.0))
+        delivered[dof] = (max(old[0], flexing), max(old[1], extending))
     grf = s["vertical_grf_peaks_body_weight"]
     rms = s.get("rms_to_normal_deg", {})
     row = {
@@ -60,6 +66,8 @@ def walk(job):
         **{f"rms_to_normal_{j}_deg": rms.get(j) for j in ("hip", "knee", "ankle")},
         "grf_first_peak_bw": grf["first"]["mean"], "grf_second_peak_bw": grf["second"]["mean"],
         **{f"peak_{dof}_N_m": peak for dof, peak in peaks.items()},
+        **{f"given_{dof}_{way}_N_m": pair[i] for dof, pair in delivered.items()
+           for i, way in enumerate(("flexing", "extending"))},
     }
     return {"row": row}
 

@@ -1,0 +1,280 @@
+"""SIMBICON on its own clock: a walker that needs no hand on the HAT.
+
+The recipe is SIMBICON's (Yin, Loken & van de Panne 2007, "SIMBICON: simple biped
+locomotion control", ACM Trans. Graph. 26(3)), in 3-D as in Coros, Beaudoin & van de
+Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
+
+- **Its own clock.** A step is a state: one leg stands, the other swings. The swing
+  lasts at least `step_time_min` and ends at the swing foot's contact (once it has lifted)
+  or at `step_time_max`; the legs then swap (`step_update`). The schedule's 1.85 s cycle
+  plays no part: the cadence is the walk's own.
+- **Swing leg in the world.** The swing thigh's angle from vertical follows a target
+  with SIMBICON's balance feedback θ = θ0 + cd·d + cv·v, where d and v are the centre of
+  mass's position over the stance ankle and its velocity along the heading (less
+  `speed_target`: a faster target places the foot less far ahead); sideways the
+  same law, plus a step width (`foot_placement`). The world angles become hip angles
+  through the pelvis's tilt (`swing_hip_angles`).
+- **Trunk through the stance hip.** The HAT's world orientation error is servoed by a
+  moment on the pelvis that only the stance hip gives: it takes the swing hip's reaction
+  too, τ_stance = -(m_trunk + m_swing) through the hip's three joint axes
+  (`stance_hip_moments`). The lumbar holds the HAT on the pelvis.
+- **Everything else in joint space**: knees and ankles by PD toward their targets.
+
+Each moment reaches the body only through the paper's actuators (section 2.1): at the
+stiffness K = `stiffness` of every joint, `walker.moment_activation` puts the set-point
+where the actuator gives the asked moment, cut to the actuator's published peak
+(`actuation.strength`).
+
+What a point per foot cannot do: a foot that touches the ground at one point has no
+torsional friction, so in single support the stance hip's yaw servo spins the leg
+instead of holding the trunk (with point contact the walk turns through 100° within
+1.5 s and falls). The shipped scenario (`scripts/hand_free/simbicon.yaml`) uses
+hydroelastic feet, whose contact patch holds the yaw.
+"""
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+from pydrake.math import RollPitchYaw
+from pydrake.systems.framework import EventStatus, LeafSystem
+
+from biped_drake import control
+from biped_drake.config import ConfigError, defaults_in, overlay_yaml
+from biped_drake.hat_control import rotation_vector
+
+SIDES = ("right", "left")
+HIP_DOFS = ("flexion", "adduction", "rotation")
+DEFAULTS_PATH = Path(__file__).with_name("simbicon.yaml")
+_default = defaults_in(DEFAULTS_PATH)
+
+
+@dataclasses.dataclass
+class SimbiconParams:
+    """`controller.params`; defaults, units and reasons in simbicon.yaml."""
+
+    first_stance: str = _default("first_stance")
+    step_time_min: float = _default("step_time_min")
+    step_time_max: float = _default("step_time_max")
+    early_time: float = _default("early_time")
+    swing_hip_early: float = _default("swing_hip_early")
+    swing_hip_late: float = _default("swing_hip_late")
+    cd: float = _default("cd")
+    cv: float = _default("cv")
+    speed_target: float = _default("speed_target")
+    lateral_cd: float = _default("lateral_cd")
+    lateral_cv: float = _default("lateral_cv")
+    step_width: float = _default("step_width")
+    swing_knee_early: float = _default("swing_knee_early")
+    swing_knee_late: float = _default("swing_knee_late")
+    swing_ankle: float = _default("swing_ankle")
+    stance_knee: float = _default("stance_knee")
+    stance_ankle: float = _default("stance_ankle")
+    torso_lean: float = _default("torso_lean")
+    torso_kp: float = _default("torso_kp")
+    torso_kd: float = _default("torso_kd")
+    lumbar_kp: float = _default("lumbar_kp")
+    lumbar_kd: float = _default("lumbar_kd")
+    hip_kp: float = _default("hip_kp")
+    hip_kd: float = _default("hip_kd")
+    hip_rotation_kp: float = _default("hip_rotation_kp")
+    hip_rotation_kd: float = _default("hip_rotation_kd")
+    knee_kp: float = _default("knee_kp")
+    knee_kd: float = _default("knee_kd")
+    ankle_kp: float = _default("ankle_kp")
+    ankle_kd: float = _default("ankle_kd")
+    swing_ankle_kd: float = _default("swing_ankle_kd")
+    stiffness: float = _default("stiffness")
+
+
+_POSITIVE = ("step_time_min", "step_time_max", "stiffness")
+_NON_NEGATIVE = ("early_time", "torso_kp", "torso_kd", "lumbar_kp", "lumbar_kd", "hip_kp", "hip_kd", "hip_rotation_kp",
+                 "hip_rotation_kd", "knee_kp", "knee_kd", "ankle_kp", "ankle_kd", "swing_ankle_kd")
+
+
+def load_params(params) -> SimbiconParams:
+    """`controller.params` as SimbiconParams: a misspelled key, a wrong type or a value
+    out of range is a ConfigError naming the param."""
+    import yaml
+
+    where = "controller.params"
+    if not isinstance(params, dict):
+        raise ConfigError(f"{where}: expected a mapping, got {type(params).__name__}")
+    p = overlay_yaml(yaml.safe_dump(dict(params)), SimbiconParams, SimbiconParams(), where)
+    for field in dataclasses.fields(p):
+        value = getattr(p, field.name)
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ConfigError(f"{where}.{field.name} must be finite, got {value}")
+    for name in _POSITIVE:
+        if not getattr(p, name) > 0:
+            raise ConfigError(f"{where}.{name} must be > 0, got {getattr(p, name)}")
+    for name in _NON_NEGATIVE:
+        if getattr(p, name) < 0:
+            raise ConfigError(f"{where}.{name} must be >= 0, got {getattr(p, name)}")
+    if p.step_time_max < p.step_time_min:
+        raise ConfigError(f"{where}.step_time_max ({p.step_time_max}) must be >= step_time_min ({p.step_time_min})")
+    if p.first_stance not in SIDES:
+        raise ConfigError(f"{where}.first_stance must be 'right' or 'left', got {p.first_stance!r}")
+    return p
+
+
+# ------------------------------------------------------------------------- the laws
+
+
+def step_update(stance, since, lifted, *, t, swing_contact, step_time_min, step_time_max):
+    """(stance, since, lifted) after the sample at time t (s): the stance leg (0 right, 1
+    left), when its step began (s), and whether the swing foot has left the ground in this
+    step. The legs swap once the step has lasted step_time_min and the swing foot, having
+    lifted, touches (`swing_contact`), or once it has lasted step_time_max."""
+    lifted = lifted or not swing_contact
+    elapsed = t - since
+    if (elapsed >= step_time_min and lifted and swing_contact) or elapsed >= step_time_max:
+        return 1 - stance, t, False
+    return stance, since, lifted
+
+
+def foot_placement(base, gain_d, gain_v, d, v):
+    """SIMBICON's swing target (rad): base + cd·d + cv·v, with d the centre of mass's
+    offset from the stance ankle (m) and v its velocity (m/s)."""
+    return base + gain_d * d + gain_v * v
+
+
+def swing_hip_angles(forward, sideways, *, swing, pelvis_pitch, pelvis_roll):
+    """(hip flexion, hip adduction) (rad) that point the swing thigh `forward` (rad, forward
+    of vertical) and `sideways` (rad, toward world +y) from a pelvis pitched forward by
+    `pelvis_pitch` and rolled by `pelvis_roll` (rad, about world +x): the thigh's world
+    angle is the hip angle minus the pelvis's pitch sagittally, and the adduction (which
+    moves the right foot toward +y, the left toward -y) plus the roll sideways."""
+    flexion = forward + pelvis_pitch
+    adduction = sideways - pelvis_roll if swing == 0 else pelvis_roll - sideways
+    return flexion, adduction
+
+
+def stance_hip_moments(trunk_moment, swing_axes, swing_moments, stance_axes):
+    """The stance hip's three joint moments (N·m) that, with the swing hip's
+    `swing_moments` on the joints of world axes `swing_axes` (3x3, a column per joint),
+    put `trunk_moment` (world, N·m) on the pelvis. A hip's joint moments τ put A·τ on the
+    thigh and -A·τ on the pelvis, so the stance hip's A_st·τ_st = -(m + A_sw·τ_sw)."""
+    return np.linalg.solve(stance_axes, -(trunk_moment + swing_axes @ swing_moments))
+
+
+def pd(kp, kd, target, angle, rate):
+    return kp * (target - angle) - kd * rate
+
+
+# --------------------------------------------------------------------- the LeafSystem
+
+
+class SimbiconController(LeafSystem):
+    """The controller (module docstring).
+
+    .. pydrake_system::
+
+        name: SimbiconController
+        input_ports:
+        - state
+        - contact
+        - body_poses
+        - body_spatial_velocities
+        - center_of_mass
+        output_ports:
+        - activation
+
+    ``state``: the sensed [q; v]. ``contact``: the GaitPhaseEstimator's, right then left
+    (1/0). ``body_poses``, ``body_spatial_velocities``, ``center_of_mass``: the sensed
+    state's kinematics. ``activation``: 2n moments (N·m, >= 0), computed from the inputs
+    at each step (no hold); the step's state is updated every plant step.
+    """
+
+    def __init__(self, walker, params: SimbiconParams):
+        super().__init__()
+        self._p = params
+        self._walker = walker
+        plant = walker.plant
+        index = walker.index
+        self._hip = [[index(f"{s}_hip_{d}") for d in HIP_DOFS] for s in SIDES]
+        self._knee = [index(f"{s}_knee") for s in SIDES]
+        self._ankle = [index(f"{s}_ankle") for s in SIDES]
+        self._lumbar = [index(f"lumbar_{d}") for d in ("extension", "lateral_bending", "axial_rotation")]
+        self._hat = plant.GetBodyByName("hat").index()
+        self._pelvis = plant.GetBodyByName("pelvis").index()
+        self._feet = [plant.GetBodyByName(f"{s}_foot").index() for s in SIDES]
+        # Per leg: each hip joint's frame on its parent and its axis there.
+        hip_joints = [[plant.GetJointByName(f"{s}_hip_{d}") for d in HIP_DOFS] for s in SIDES]
+        self._hip_axes = [[(j.frame_on_parent(), j.revolute_axis()) for j in leg] for leg in hip_joints]
+        self._stiffness = np.full(walker.n, params.stiffness)
+
+        self._state_port = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
+        self._contact_port = self.DeclareVectorInputPort("contact", 2)
+        self._poses_port = self.DeclareAbstractInputPort("body_poses", plant.get_body_poses_output_port().Allocate())
+        self._velocities_port = self.DeclareAbstractInputPort(
+            "body_spatial_velocities", plant.get_body_spatial_velocities_output_port().Allocate())
+        self._com_port = self.DeclareVectorInputPort("center_of_mass", 6)
+        # [stance (0 right, 1 left), when its step began (s), the swing foot has lifted (1/0)]
+        self._step = self.DeclareDiscreteState([float(SIDES.index(params.first_stance)), 0.0, 0.0])
+        self.DeclarePeriodicDiscreteUpdateEvent(plant.time_step(), 0.0, self._update_step)
+        self.DeclareVectorOutputPort("activation", 2 * walker.n, self._calc_activation)
+
+    def _update_step(self, context, discrete_state):
+        stance, since, lifted = context.get_discrete_state(self._step).get_value()
+        swing_contact = self._contact_port.Eval(context)[1 - int(stance)] > 0.5
+        stance, since, lifted = step_update(int(stance), since, lifted > 0.5, t=context.get_time(),
+                                            swing_contact=swing_contact, step_time_min=self._p.step_time_min,
+                                            step_time_max=self._p.step_time_max)
+        discrete_state.set_value(self._step, [float(stance), since, float(lifted)])
+        return EventStatus.Succeeded()
+
+    def _calc_activation(self, context, output):
+        p, walker = self._p, self._walker
+        stance, since, _ = context.get_discrete_state(self._step).get_value()
+        stance = int(stance)
+        swing = 1 - stance
+        early = context.get_time() - since < p.early_time
+        x = self._state_port.Eval(context)
+        theta, omega = x[walker.q_index], x[walker.rate_index]
+        poses = self._poses_port.Eval(context)
+        com = self._com_port.Eval(context)
+
+        R_WH = poses[self._hat].rotation()
+        yaw = RollPitchYaw(R_WH).yaw_angle()
+        heading = np.array([[math.cos(yaw), math.sin(yaw)], [-math.sin(yaw), math.cos(yaw)]])
+        d_forward, d_sideways = heading @ (com[:2] - poses[self._feet[stance]].translation()[:2])
+        v_forward, v_sideways = heading @ com[3:5]
+        pelvis = RollPitchYaw(poses[self._pelvis].rotation())
+
+        moment = np.zeros(walker.n)
+        for j in self._lumbar:
+            moment[j] = pd(p.lumbar_kp, p.lumbar_kd, 0.0, theta[j], omega[j])
+        flexion, adduction, rotation = self._hip[swing]
+        width = p.step_width if swing == 1 else -p.step_width  # outward: -y for the right foot
+        forward = foot_placement(p.swing_hip_early if early else p.swing_hip_late, p.cd, p.cv, d_forward,
+                                 v_forward - p.speed_target)
+        sideways = foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways)
+        flexion_target, adduction_target = swing_hip_angles(forward, sideways, swing=swing,
+                                                            pelvis_pitch=pelvis.pitch_angle(),
+                                                            pelvis_roll=pelvis.roll_angle())
+        moment[flexion] = pd(p.hip_kp, p.hip_kd, flexion_target, theta[flexion], omega[flexion])
+        moment[adduction] = pd(p.hip_kp, p.hip_kd, adduction_target, theta[adduction], omega[adduction])
+        moment[rotation] = pd(p.hip_rotation_kp, p.hip_rotation_kd, 0.0, theta[rotation], omega[rotation])
+        for joint, target, kp, kd in (
+                (self._knee[swing], p.swing_knee_early if early else p.swing_knee_late, p.knee_kp, p.knee_kd),
+                (self._ankle[swing], p.swing_ankle, p.ankle_kp, p.swing_ankle_kd),
+                (self._knee[stance], p.stance_knee, p.knee_kp, p.knee_kd),
+                (self._ankle[stance], p.stance_ankle, p.ankle_kp, p.ankle_kd)):
+            moment[joint] = pd(kp, kd, target, theta[joint], omega[joint])
+
+        reference = RollPitchYaw(0.0, p.torso_lean, 0.0).ToRotationMatrix()
+        error = np.array(rotation_vector((R_WH @ reference.inverse()).matrix()))
+        rate = self._velocities_port.Eval(context)[self._hat].rotational()
+        axes = [np.array([(poses[frame.body().index()] @ frame.GetFixedPoseInBodyFrame()).rotation() @ axis
+                          for frame, axis in leg]).T for leg in self._hip_axes]
+        moment[self._hip[stance]] = stance_hip_moments(-p.torso_kp * error - p.torso_kd * rate, axes[swing],
+                                                       moment[self._hip[swing]], axes[stance])
+        output.SetFromVector(walker.moment_activation(moment, theta, omega, self._stiffness))
+
+
+@control.controller_factory(params=SimbiconParams)
+def make(walker, **params):
+    """The factory (`controller: {factory: simbicon, params: {...}}`)."""
+    return SimbiconController(walker, load_params(params))

@@ -1,0 +1,55 @@
+# Defaults of the SIMBICON controller (controllers/simbicon.py; docs/hand_free.md). A
+# scenario's `controller: {factory: simbicon, params: {...}}` overrides any of them.
+# Angles in rad (model.py's signs: flexion, adduction, dorsiflexion +), gains in N·m/rad
+# and N·m·s/rad. The gains are SIMBICON's for a human-sized body (Yin, Loken & van de
+# Panne 2007: kp 300, kd 30; the torso 1000, 100) where nothing better was measured.
+
+first_stance: left  # the scenario's posture is the right heel strike: the left foot carries the weight
+# The step: a swing lasts at least step_time_min and ends at the swing foot's contact,
+# or at step_time_max whatever the foot does.
+step_time_min: 0.3  # s
+step_time_max: 0.7  # s
+early_time: 0.25  # s: the swing's first part (knee flexed, hip driving forward)
+
+# Swing leg: the hip in the world frame (the thigh's angle forward of vertical), SIMBICON's
+# balance feedback θ = θ0 + cd·d + cv·v added, with d and v the centre of mass's position
+# over the stance ankle and its velocity, along the heading.
+swing_hip_early: 0.6
+swing_hip_late: 0.1
+cd: 0.5  # rad/m
+cv: 0.2  # rad·s/m
+speed_target: 0.0  # m/s: v in the law is the velocity less this
+# Sideways the same law on the swing leg's world angle toward the stance side, with a
+# constant step_width outward.
+lateral_cd: 0.5  # rad/m
+lateral_cv: 0.3  # rad·s/m
+step_width: 0.0  # rad
+swing_knee_early: 1.1
+swing_knee_late: 0.05
+swing_ankle: 0.1
+# Stance leg: knee and ankle in joint space; the hip holds the trunk (below).
+stance_knee: 0.05
+stance_ankle: 0.0
+
+# The trunk (the HAT): its world orientation error, pitch leaned forward by torso_lean,
+# servoed through the stance hip, which also takes the swing hip's reaction.
+torso_lean: 0.0
+torso_kp: 1000.0
+torso_kd: 100.0
+lumbar_kp: 1000.0  # the lumbar holds the HAT on the pelvis
+lumbar_kd: 100.0
+hip_kp: 500.0
+hip_kd: 50.0
+hip_rotation_kp: 100.0
+hip_rotation_kd: 10.0
+knee_kp: 300.0
+knee_kd: 30.0
+ankle_kp: 300.0
+ankle_kd: 10.0
+# A swinging foot's inertia about its ankle is about 0.01 kg·m²: a 5 ms explicit damper
+# is stable below J/h = 2 N·m·s/rad.
+swing_ankle_kd: 0.5
+
+# N·m/rad: the stiffness each joint's actuators hold while they give the asked moment
+# (walker.moment_activation); the set-point sits moment/stiffness from the joint angle.
+stiffness: 300.0

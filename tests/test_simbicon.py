@@ -1,0 +1,182 @@
+"""The SIMBICON controller (controllers/simbicon.py): its laws against hand values, the
+LeafSystem's output
+against PD moments worked out by hand, bad params as one-line errors, and a short walk
+with no hand on the HAT."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from pydrake.math import RollPitchYaw
+
+from biped_drake import control, run
+from biped_drake.actuators import actuator_moment
+from biped_drake.config import ConfigError, load_scenario
+from biped_drake.controllers import simbicon
+from biped_drake.diagram import initial_state
+from biped_drake.sensors import Kinematics
+
+SCENARIO = Path(__file__).parent.parent / "scripts" / "hand_free" / "simbicon.yaml"
+
+
+# ---------------------------------------------------------------- the step
+
+
+def step(stance=0, since=0.0, lifted=False, *, t, contact):
+    return simbicon.step_update(stance, since, lifted, t=t, swing_contact=contact, step_time_min=0.3,
+                                step_time_max=0.7)
+
+
+def test_a_step_ends_at_the_swing_foots_touchdown_after_the_shortest_step():
+    assert step(t=0.2, contact=False) == (0, 0.0, True)  # lifted, too early to land
+    assert step(lifted=True, t=0.25, contact=True) == (0, 0.0, True)  # touched before step_time_min
+    assert step(lifted=True, t=0.3, contact=True) == (1, 0.3, False)  # the legs swap
+
+
+def test_a_foot_that_never_lifted_does_not_end_the_step():
+    """At the start both feet carry weight: the trailing foot's contact is no touchdown."""
+    assert step(t=0.5, contact=True) == (0, 0.0, False)
+
+
+def test_the_longest_step_ends_whatever_the_foot_does():
+    assert step(stance=1, since=1.0, t=1.7, contact=False) == (0, 1.7, False)
+    assert step(stance=1, since=1.0, t=1.69, contact=False) == (1, 1.0, True)
+
+
+# ---------------------------------------------------------------- the laws
+
+
+def test_foot_placement_is_simbicons_linear_law():
+    assert simbicon.foot_placement(0.1, 0.5, 0.2, 0.04, 1.0) == pytest.approx(0.1 + 0.02 + 0.2)
+
+
+def _thigh_direction(flexion, adduction, side, roll, pitch):
+    """The swing thigh's downward unit vector in world, from model.py's axes: the pelvis
+    turned by roll about x, then pitch about y; the hip by flexion about -y, then
+    adduction about +x (right) or -x (left)."""
+    mirror = 1.0 if side == 0 else -1.0
+    R_WP = RollPitchYaw(roll, pitch, 0.0).ToRotationMatrix().matrix()
+    c, s = np.cos(-flexion), np.sin(-flexion)
+    R_flex = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    c, s = np.cos(mirror * adduction), np.sin(mirror * adduction)
+    R_add = np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+    return R_WP @ R_flex @ R_add @ np.array([0.0, 0.0, -1.0])
+
+
+@pytest.mark.parametrize("side", [0, 1])
+def test_swing_hip_angles_point_the_thigh_as_asked_in_the_world(side):
+    # Sagittally alone: the thigh 0.3 rad forward of vertical from a pelvis pitched 0.1.
+    flexion, adduction = simbicon.swing_hip_angles(0.3, 0.0, swing=side, pelvis_pitch=0.1, pelvis_roll=0.0)
+    assert (flexion, adduction) == pytest.approx((0.4, 0.0))
+    down = _thigh_direction(flexion, adduction, side, 0.0, 0.1)
+    assert np.arctan2(down[0], -down[2]) == pytest.approx(0.3)
+    # Sideways alone: 0.05 rad toward +y from a pelvis rolled 0.02 rad.
+    flexion, adduction = simbicon.swing_hip_angles(0.0, 0.05, swing=side, pelvis_pitch=0.0, pelvis_roll=0.02)
+    assert adduction == pytest.approx(0.03 if side == 0 else -0.03)
+    down = _thigh_direction(flexion, adduction, side, 0.02, 0.0)
+    assert np.arctan2(down[1], -down[2]) == pytest.approx(0.05)
+
+
+def test_the_stance_hip_gives_the_trunk_moment_and_takes_the_swing_hips_reaction():
+    rng = np.random.default_rng(3)
+    A_st, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    A_sw, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    trunk, swing = np.array([10.0, -40.0, 5.0]), np.array([30.0, -8.0, 2.0])
+    stance = simbicon.stance_hip_moments(trunk, A_sw, swing, A_st)
+    # On the pelvis: minus what each hip puts on its thigh.
+    assert -(A_st @ stance) - A_sw @ swing == pytest.approx(trunk)
+    # Upright, identical axes: the stance hip is minus the trunk's moment minus the swing hip's.
+    assert simbicon.stance_hip_moments(trunk, np.eye(3), swing, np.eye(3)) == pytest.approx(-(trunk + swing))
+
+
+def test_pd():
+    assert simbicon.pd(300.0, 30.0, 0.5, 0.3, 2.0) == pytest.approx(300 * 0.2 - 60)
+
+
+# ---------------------------------------------------------------- params
+
+
+@pytest.mark.parametrize("params, message", [
+    ({"cdd": 0.5}, "cdd"),
+    ({"hip_kp": -1.0}, "controller.params.hip_kp must be >= 0"),
+    ({"stiffness": 0.0}, "controller.params.stiffness must be > 0"),
+    ({"step_time_min": 0.5, "step_time_max": 0.4}, "step_time_max (0.4) must be >= step_time_min (0.5)"),
+    ({"first_stance": "middle"}, "first_stance must be 'right' or 'left'"),
+    ({"cd": float("nan")}, "controller.params.cd must be finite"),
+])
+def test_bad_params_are_one_line_errors(params, message):
+    with pytest.raises(ConfigError, match="^controller.params") as e:
+        simbicon.load_params(params)
+    assert message in str(e.value) and "\n" not in str(e.value)
+
+
+def test_bad_params_fail_the_walk_command_in_one_line(tmp_path):
+    config = tmp_path / "bad.yaml"
+    config.write_text("controller: {factory: simbicon, params: {knee_kd: -5}}\n")
+    r = subprocess.run([sys.executable, "-m", "biped_drake.cli", "walk", "--config", str(config), "--duration", "0.1",
+                        "--out", str(tmp_path / "out"), "--quiet", "--no-replay"], capture_output=True, text=True)
+    assert r.returncode == 2
+    assert r.stderr.strip().count("\n") == 0 and "controller.params.knee_kd must be >= 0" in r.stderr
+
+
+# ---------------------------------------------------------------- the system
+
+
+@pytest.fixture(scope="module")
+def system(walker):
+    return simbicon.make(walker)
+
+
+def test_shipped_under_its_short_name():
+    assert control.resolve_factory("simbicon") is simbicon.make
+
+
+def test_ports(system, walker):
+    assert system.GetOutputPort("activation").size() == 2 * walker.n
+    sizes = {system.get_input_port(i).get_name(): system.get_input_port(i).size()
+             for i in range(system.num_input_ports())}
+    assert sizes == {"state": 39, "contact": 2, "body_poses": 0, "body_spatial_velocities": 0, "center_of_mass": 6}
+
+
+def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, scenario):
+    """At the start (left stance, early swing) the right knee is asked for
+    knee_kp·(swing_knee_early - θ) - knee_kd·ω, and the right ankle for its PD with the
+    swing foot's damping."""
+    x, _ = initial_state(plant, scenario)
+    names = plant.GetVelocityNames(add_model_instance_prefix=False)
+    nq = plant.num_positions()
+    x[nq + names.index("right_knee_w")] = 1.5
+    context = system.CreateDefaultContext()
+    system.GetInputPort("state").FixValue(context, x)
+    system.GetInputPort("contact").FixValue(context, [0.0, 1.0])
+    kinematics = Kinematics(plant)
+    kinematics_context = kinematics.CreateDefaultContext()
+    kinematics.get_input_port().FixValue(kinematics_context, x)
+    for name in ("body_poses", "body_spatial_velocities", "center_of_mass"):
+        system.GetInputPort(name).FixValue(context, kinematics.GetOutputPort(name).Eval(kinematics_context))
+    activation = system.GetOutputPort("activation").Eval(context)
+    theta, omega = x[walker.q_index], x[walker.rate_index]
+    theta_ref, _ = walker.setpoints(activation)
+    given = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:], theta=theta,
+                            omega=omega, theta_ref=theta_ref, p=walker.actuator)
+    p = system._p
+    knee, ankle = walker.index("right_knee"), walker.index("right_ankle")
+    assert given[knee] == pytest.approx(p.knee_kp * (p.swing_knee_early - theta[knee]) - p.knee_kd * 1.5, abs=1e-3)
+    assert given[ankle] == pytest.approx(p.ankle_kp * (p.swing_ankle - theta[ankle]), abs=1e-3)
+
+
+# ---------------------------------------------------------------- closed loop
+
+
+def test_a_short_walk_with_no_hand():
+    """The shipped hand-free scenario walks its first 4 s (six steps or more) on its own
+    actuators: every HAT gain is 0, and the hand's logged wrench is zero."""
+    scenario = load_scenario(SCENARIO)
+    scenario.duration = 4.0
+    result = run.simulate(scenario)
+    assert not result.metrics["fell"]
+    x = result.log["q"][:, list(result.log["position_names"]).index("pelvis_x")]
+    assert x[-1] - x[0] > 1.0
+    assert np.all(result.log["hat_wrench"] == 0.0)
