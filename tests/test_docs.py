@@ -285,7 +285,8 @@ def test_the_pages_quote_the_paper_runs_figures():
 # balance_four_way.json (--suite four_way).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
-                           "linear_policy_heldout", "open_loop_four_way", "balance_four_way")}
+                           "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
+                           "simbicon_heldout")}
 
 
 def _card(name):
@@ -336,6 +337,11 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
                           "{:.1f}, {:.0f}, {:.2f}, {:.2f} |".format(
                               _card("linear_policy_suite")["survived"], _largest(_card("linear_policy_suite")),
                               *_nominal(_card("linear_policy_suite"), 1.0))),
+    ("README.md", lambda: "| simbicon, no hand | {} of 45 | {} | {:.0f}, {:.0f}, {:.2f}, {:.2f} |".format(
+        _card("simbicon_suite")["survived"], _largest(_card("simbicon_suite")),
+        *_nominal(_card("simbicon_suite"), 1.0))),
+    ("README.md", lambda: "On the held-out suite it survives {} of 43 (the balance controller with the hand: "
+                          "{})".format(_card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"])),
 ]
 
 

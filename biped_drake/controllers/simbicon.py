@@ -10,8 +10,9 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
   plays no part: the cadence is the walk's own.
 - **Swing leg in the world.** The swing thigh's angle from vertical follows a target
   with SIMBICON's balance feedback θ = θ0 + cd·d + cv·v, where d and v are the centre of
-  mass's position over the stance ankle and its velocity along the heading (less
-  `speed_target`: a faster target places the foot less far ahead); sideways the
+  mass's position over the stance ankle and its velocity along the heading, less
+  `speed_reference` (a larger one places the foot less far ahead, and the walk settles
+  faster; not at that speed: docs/hand_free.md measures the map); sideways the
   same law, plus a step width (`foot_placement`). The world angles become hip angles
   through the pelvis's tilt (`swing_hip_angles`).
 - **Trunk through the stance hip.** The HAT's world orientation error is servoed by a
@@ -27,9 +28,9 @@ where the actuator gives the asked moment, cut to the actuator's published peak
 
 What a point per foot cannot do: a foot that touches the ground at one point has no
 torsional friction, so in single support the stance hip's yaw servo spins the leg
-instead of holding the trunk (with point contact the walk turns through 100° within
-1.5 s and falls). The shipped scenario (`scripts/hand_free/simbicon.yaml`) uses
-hydroelastic feet, whose contact patch holds the yaw.
+instead of holding the trunk: the shipped scenario (`scripts/hand_free/simbicon.yaml`)
+walks the 100 s on hydroelastic feet, whose contact patch holds the yaw, and falls at
+2.59 s on points.
 """
 
 import dataclasses
@@ -62,7 +63,7 @@ class SimbiconParams:
     swing_hip_late: float = _default("swing_hip_late")
     cd: float = _default("cd")
     cv: float = _default("cv")
-    speed_target: float = _default("speed_target")
+    speed_reference: float = _default("speed_reference")
     lateral_cd: float = _default("lateral_cd")
     lateral_cv: float = _default("lateral_cv")
     step_width: float = _default("step_width")
@@ -249,7 +250,7 @@ class SimbiconController(LeafSystem):
         flexion, adduction, rotation = self._hip[swing]
         width = p.step_width if swing == 1 else -p.step_width  # outward: -y for the right foot
         forward = foot_placement(p.swing_hip_early if early else p.swing_hip_late, p.cd, p.cv, d_forward,
-                                 v_forward - p.speed_target)
+                                 v_forward - p.speed_reference)
         sideways = foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways)
         flexion_target, adduction_target = swing_hip_angles(forward, sideways, swing=swing,
                                                             pelvis_pitch=pelvis.pitch_angle(),

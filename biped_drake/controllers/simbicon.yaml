@@ -18,7 +18,10 @@ swing_hip_early: 0.6
 swing_hip_late: 0.1
 cd: 0.5  # rad/m
 cv: 0.2  # rad·s/m
-speed_target: 0.0  # m/s: v in the law is the velocity less this
+# m/s: v in the law is the velocity less this. Not the speed the walk settles at: with
+# scripts/hand_free/simbicon.yaml, 0 walks 1.00 m/s, 0.3 1.14, 0.45 1.24; 0.6 falls at
+# 3.9 s and -0.3 walks backward (-0.83 m/s; 40 s walks, docs/hand_free.md).
+speed_reference: 0.0
 # Sideways the same law on the swing leg's world angle toward the stance side, with a
 # constant step_width outward.
 lateral_cd: 0.5  # rad/m

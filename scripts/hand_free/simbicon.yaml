@@ -1,8 +1,8 @@
 # SIMBICON with no hand on the HAT (controllers/simbicon.py; docs/hand_free.md): every HAT
 # controller gain 0, every actuator within a 75 kg man's published strength, hydroelastic
 # feet (one point per foot has no torsional friction: the stance hip's yaw servo then
-# turns the leg, not the trunk). The params are the search's best (docs/hand_free.md,
-# "SIMBICON"); the rest are simbicon.yaml's defaults.
+# turns the leg, not the trunk). The params are the second search's best (docs/hand_free.md,
+# "SIMBICON with no hand"), as its history prints them; the rest are simbicon.yaml's defaults.
 plant:
   contact_model: hydroelastic_with_fallback
 hat_controller:
@@ -17,21 +17,25 @@ controller:
   factory: simbicon
   params:
     first_stance: left
-    step_time_min: 0.285137959
-    early_time: 0.230578088
-    swing_hip_early: 0.498433842
-    swing_hip_late: -0.0109844689
-    cd: 0.705252196
-    cv: 0.146051464
-    lateral_cd: 0.441679052
-    lateral_cv: 0.278146677
-    step_width: -0.0265533793
-    swing_knee_early: 1.10192935
-    swing_ankle: 0.216123017
-    stance_knee: 0.100207296
-    stance_ankle: -0.0642770008
-    torso_lean: 0.0590709592
-    hip_kp: 623.068695
+    step_time_min: 0.2747182
+    early_time: 0.223332244
+    swing_hip_early: 0.478914518
+    swing_hip_late: -0.0532807065
+    cd: 0.753035897
+    cv: 0.151276422
+    lateral_cd: 0.435992955
+    lateral_cv: 0.317212256
+    step_width: -0.0192238881
+    swing_knee_early: 1.11765902
+    swing_ankle: 0.200699583
+    stance_knee: 0.12431279
+    stance_ankle: -0.0571859307
+    torso_lean: 0.066314886
+    torso_kp: 746.16398
+    torso_kd: 105.760009
+    hip_kp: 530.040482
     hip_kd: 50.0
-    ankle_kp: 288.721369
+    hip_rotation_kp: 101.331159
+    hip_rotation_kd: 8.18332453
+    ankle_kp: 219.332293
     ankle_kd: 10.0
