@@ -144,14 +144,28 @@ class Walker:
 
             -P_mean(θ_ref) + K(θ_ref - θ) - B·ω = moment
 
-        (the actuator's moment; the passive moments act beside it), by Newton's method
-        (its slope K - P_mean' is at least K). B, the actuators' damping, and K are taken
-        at the previous step's θ_ref.
+        (the actuator's moment; the passive moments act beside it), by `newton_steps` of
+        Newton's method (its slope K - P_mean' is at least K). B, the actuators' damping,
+        and K are taken at the previous step's θ_ref. The solve is not exact everywhere:
+        past a saturation angle the passive curve is flat, the actuator cannot place a
+        set-point there, and K changing between steps can make the iterates alternate.
+        For 7 % of joint states drawn from θ in [-0.3, 0.6] rad, ω in ±3 rad/s and
+        moments in ±100 N·m the moment given misses the one asked by more than 1 N·m
+        (mostly at the lumbar extension, saturated past 0.354 rad, and the knee, below
+        -0.212 rad). At rest near the joints' rest angles it is within 1e-5 N·m, but the
+        damping's compensation B·ω/K moves the set-point too: the lumbar's B is 24
+        N·m·s/rad at K = 300, so 3 rad/s moves it 0.24 rad, past 0.354 from 0.15.
 
         Each moment is first cut to its actuator's cap, a flexing one to the flexor's,
         and K is lowered where its moments, K/(c_f + c_e) about the net -P_mean(θ_ref),
-        would pass their caps: so the actuator gives what is asked, never a moment beyond
-        a published peak, and never the unbounded K·(θ_ref - θ) of a cut activation."""
+        would pass their caps: never a moment beyond a published peak, and never the
+        unbounded K·(θ_ref - θ) of a cut activation (the actuator cuts the joint moment
+        at the caps whatever it is asked)."""
+        if newton_steps < 1:
+            raise ValueError(f"newton_steps must be >= 1, got {newton_steps}")
+        stiffness = np.broadcast_to(np.asarray(stiffness, float), (self.n,))
+        if not np.all(np.isfinite(stiffness) & (stiffness > 0)):
+            raise ValueError(f"stiffness must be finite and > 0 N·m/rad, got {stiffness}")
         caps = self.actuator.caps
         c_f, c_e = self.actuator.flexor_c, self.actuator.extensor_c
         moment = np.clip(np.asarray(moment, float), -caps[self.n:], caps[: self.n])

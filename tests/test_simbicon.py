@@ -148,6 +148,7 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
     names = plant.GetVelocityNames(add_model_instance_prefix=False)
     nq = plant.num_positions()
     x[nq + names.index("right_knee_w")] = 1.5
+    x[nq + names.index("right_ankle_w")] = -2.0
     context = system.CreateDefaultContext()
     system.GetInputPort("state").FixValue(context, x)
     system.GetInputPort("contact").FixValue(context, [0.0, 1.0])
@@ -164,19 +165,21 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
     p = system._p
     knee, ankle = walker.index("right_knee"), walker.index("right_ankle")
     assert given[knee] == pytest.approx(p.knee_kp * (p.swing_knee_early - theta[knee]) - p.knee_kd * 1.5, abs=1e-3)
-    assert given[ankle] == pytest.approx(p.ankle_kp * (p.swing_ankle - theta[ankle]), abs=1e-3)
+    assert given[ankle] == pytest.approx(p.ankle_kp * (p.swing_ankle - theta[ankle]) + p.swing_ankle_kd * 2.0,
+                                         abs=1e-3)
 
 
 # ---------------------------------------------------------------- closed loop
 
 
 def test_a_short_walk_with_no_hand():
-    """The shipped hand-free scenario walks its first 4 s (six steps or more) on its own
-    actuators: every HAT gain is 0, and the hand's logged wrench is zero."""
+    """The shipped hand-free scenario walks its first 4 s (about twelve steps) on its own
+    actuators, every HAT gain 0, 3 m from a start at 0.5 m/s."""
     scenario = load_scenario(SCENARIO)
     scenario.duration = 4.0
     result = run.simulate(scenario)
     assert not result.metrics["fell"]
     x = result.log["q"][:, list(result.log["position_names"]).index("pelvis_x")]
-    assert x[-1] - x[0] > 1.0
+    assert x[-1] - x[0] > 2.5  # from a start at 0.5 m/s
+    assert scenario.hat_controller.rotation_kp == scenario.hat_controller.lateral_kp == 0.0
     assert np.all(result.log["hat_wrench"] == 0.0)

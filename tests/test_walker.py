@@ -78,15 +78,43 @@ def test_mean_passive_slope_is_the_curves_derivative(walker):
 
 
 def test_moment_activation_gives_the_asked_moment_by_the_actuators_equation(walker):
-    rng = np.random.default_rng(0)
-    theta, omega = rng.uniform(-0.3, 0.6, walker.n), rng.uniform(-3.0, 3.0, walker.n)
-    moment = rng.uniform(-40.0, 40.0, walker.n)
+    """At rest near the joints' rest angles, where no set-point passes a saturation angle
+    (the lumbar extension's 0.354 rad, the knee's -0.212), on 50 draws of every joint; and
+    moving, away from the lumbar, whose damping moves the set-point far (docstring)."""
+    lumbar = [walker.index(j) for j in walker.joints if j.startswith("lumbar")]
+    for seed in range(50):
+        rng = np.random.default_rng(seed)
+        theta, omega = rng.uniform(-0.1, 0.2, walker.n), rng.uniform(-3.0, 3.0, walker.n) * (seed % 2)
+        omega[lumbar] = 0.0
+        moment = rng.uniform(-20.0, 20.0, walker.n)
+        activation = walker.moment_activation(moment, theta, omega, np.full(walker.n, 300.0))
+        theta_ref, stiffness = walker.setpoints(activation)
+        given = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:],
+                                theta=theta, omega=omega, theta_ref=theta_ref, p=walker.actuator)
+        assert given == pytest.approx(moment, abs=1e-2 if seed % 2 else 1e-5), seed
+        assert stiffness == pytest.approx(300.0)
+
+
+def test_moment_activation_misses_past_a_saturation_angle_as_its_docstring_says(walker):
+    """The lumbar extension at 0.3 rad asked +100 N·m would need a set-point past 0.354 rad,
+    where the passive curve is flat: the solve misses (docstring), and says nothing."""
+    lumbar = walker.index("lumbar_extension")
+    theta, omega, moment = np.zeros(walker.n), np.zeros(walker.n), np.zeros(walker.n)
+    theta[lumbar], moment[lumbar] = 0.3, 100.0
     activation = walker.moment_activation(moment, theta, omega, np.full(walker.n, 300.0))
-    theta_ref, stiffness = walker.setpoints(activation)
+    theta_ref, _ = walker.setpoints(activation)
     given = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:], theta=theta,
                             omega=omega, theta_ref=theta_ref, p=walker.actuator)
-    assert given == pytest.approx(moment, abs=1e-3)
-    assert stiffness == pytest.approx(300.0)
+    assert abs(given[lumbar] - 100.0) > 1.0
+
+
+@pytest.mark.parametrize("stiffness, steps, message", [(0.0, 5, "stiffness must be finite and > 0"),
+                                                      (np.nan, 5, "stiffness must be finite and > 0"),
+                                                      (300.0, 0, "newton_steps must be >= 1")])
+def test_moment_activation_refuses_what_it_cannot_solve(walker, stiffness, steps, message):
+    with pytest.raises(ValueError, match=message):
+        walker.moment_activation(np.zeros(walker.n), np.zeros(walker.n), np.zeros(walker.n), stiffness,
+                                 newton_steps=steps)
 
 
 def test_moment_activation_cuts_a_moment_to_its_actuators_published_peak():

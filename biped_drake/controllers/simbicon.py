@@ -24,7 +24,9 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
 Each moment reaches the body only through the paper's actuators (section 2.1): at the
 stiffness K = `stiffness` of every joint, `walker.moment_activation` puts the set-point
 where the actuator gives the asked moment, cut to the actuator's published peak
-(`actuation.strength`).
+(`actuation.strength`); its solve can miss where the set-point would pass the passive
+curve's saturation (its docstring says how often), and the actuator's own cut holds
+every joint moment within the caps.
 
 What a point per foot cannot do: a foot that touches the ground at one point has no
 torsional friction, so in single support the stance hip's yaw servo spins the leg

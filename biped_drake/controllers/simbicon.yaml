@@ -22,8 +22,8 @@ cv: 0.2  # rad·s/m
 # scripts/hand_free/simbicon.yaml, 0 walks 1.00 m/s, 0.3 1.14, 0.45 1.24; 0.6 falls at
 # 3.9 s and -0.3 walks backward (-0.83 m/s; 40 s walks, docs/hand_free.md).
 speed_reference: 0.0
-# Sideways the same law on the swing leg's world angle toward the stance side, with a
-# constant step_width outward.
+# Sideways the same law on the swing thigh's world angle toward the heading's left (+y),
+# with d and v sideways, and a constant step_width outward (away from the stance foot).
 lateral_cd: 0.5  # rad/m
 lateral_cv: 0.3  # rad·s/m
 step_width: 0.0  # rad
@@ -54,5 +54,5 @@ ankle_kd: 10.0
 swing_ankle_kd: 0.5
 
 # N·m/rad: the stiffness each joint's actuators hold while they give the asked moment
-# (walker.moment_activation); the set-point sits moment/stiffness from the joint angle.
+# (walker.moment_activation; lowered or raised where the caps or the net moment ask it).
 stiffness: 300.0
