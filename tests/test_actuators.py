@@ -135,7 +135,8 @@ def test_a_capped_pair_gives_no_joint_moment_beyond_its_caps(plant, setup):
         assert given[0] == expected
     small = actuators.actuator_moment(flexor_moment=m, extensor_moment=m, theta=theta_ref - 0.1, omega=np.zeros(2),
                                       theta_ref=theta_ref, p=capped)
-    np.testing.assert_allclose(small, 90.0 * 0.1 * np.array([1.0, 0.0]) + np.array([0.0, 6.0 * 10 + 3.0 * 10]) * 0.1)
+    # 0.1 rad from the set-point: K·0.1 on both joints, 90·0.1 at the knee, (6·10 + 3·10)·0.1 at the ankle.
+    np.testing.assert_allclose(small, [9.0, 9.0])
     # The LeafSystem cuts as the function does.
     system = StiffnessFromMomentActuator(plant, capped, inverse)
     context = system.CreateDefaultContext()

@@ -340,6 +340,12 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
     ("README.md", lambda: "| simbicon, no hand | {} of 45 | {} | {:.0f}, {:.0f}, {:.2f}, {:.2f} |".format(
         _card("simbicon_suite")["survived"], _largest(_card("simbicon_suite")),
         *_nominal(_card("simbicon_suite"), 1.0))),
+    ("docs/hand_free.md", lambda: "| shipped (45) | {} (the open loop with the hand: {}) | {} (open loop: {}) |".format(
+        _card("simbicon_suite")["survived"], _card("open_loop_suite")["survived"], _largest(_card("simbicon_suite")),
+        _largest(_card("open_loop_suite")))),
+    ("docs/hand_free.md", lambda: "| held-out (43) | {} (the balance controller with the hand: {}) | {} |".format(
+        _card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"],
+        _largest(_card("simbicon_heldout")))),
     ("README.md", lambda: "On the held-out suite it survives {} of 43 (the balance controller with the hand: "
                           "{})".format(_card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"])),
 ]
