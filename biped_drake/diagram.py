@@ -62,6 +62,15 @@ class WalkingDiagram:
     push: object = None  # the PushDisturbance, None without a !Push
     hold: object = None  # the ZeroOrderHold of the controller's output (controller.update_period), or None
 
+    @property
+    def plays_schedule(self):
+        """Whether the walk's timing is the schedule's: the open loop, or a controller that
+        reads its activation or its phase, or drives its clock. A controller that reads
+        neither (the SIMBICON controller) keeps its own clock."""
+        c = self.controller
+        return c is self.schedule or any(c.HasInputPort(n) for n in ("feedforward_activation", "schedule_phase")) \
+            or c.HasOutputPort("schedule_phase")
+
     def set_initial_state(self, root_context, x0=None):
         """Puts the plant at `x0` (default: the scenario's initial state) in `root_context`,
         fills a delayed state sensor with it, and the controller's hold with the

@@ -229,4 +229,5 @@ def collect_log(w, root_context):
     log["right_foot_force"], log["left_foot_force"] = forces[:, :3], forces[:, 3:]
     log["ground_normal"] = w.ground_normal  # what heights above the ground are measured along
     log["schedule_period"] = np.array(w.walker.scenario.actuation.period)  # s: the cadence the checks expect
+    log["schedule_played"] = np.array(float(w.plays_schedule))  # 0: a controller's own clock, held to its steadiness
     return log

@@ -115,8 +115,9 @@ def validate_log(log):
     shapes["q"] = (len(t), len(names))
     if "ground_normal" in log:
         shapes["ground_normal"] = (3,)
-    if "schedule_period" in log:
-        shapes["schedule_period"] = ()
+    for key in ("schedule_period", "schedule_played"):
+        if key in log:
+            shapes[key] = ()
     for key, shape in shapes.items():
         if log[key].dtype.kind not in "iuf":
             raise LogError(f"the log's {key} is not numeric (dtype {log[key].dtype})")
@@ -170,6 +171,16 @@ def whole_gait(log):
 MIN_STRIDES = 53  # complete strides asked of 100 s: the paper's 54 cycles, the first one a start
 PAPER_PERIOD_S = 1.85  # the cycle of a log from before the log kept its schedule's
 CYCLE_TOLERANCE_S = 0.05
+# A walk on a controller's own clock has no cycle to keep, only its own to hold steady: at
+# most this CV of its cycle times (the schedule's ±0.05 s is 2.7 % of 1.85 s; the
+# SIMBICON walk's own cycle varies by 1.5 %).
+OWN_CYCLE_CV = 0.05
+
+
+def plays_schedule(log):
+    """Whether the walk kept its schedule's cycle (`schedule_played`; a log from before it
+    was logged did)."""
+    return bool(log["schedule_played"]) if "schedule_played" in log else True
 
 
 def schedule_period(log):
@@ -180,7 +191,7 @@ def schedule_period(log):
 
 def failed_checks(log, duration):
     """The names of the checks a walk's log of `duration` s fails ("; "-joined, "none"), its
-    strides asked pro rata to MIN_STRIDES in 100 s, its cycle its schedule's."""
+    strides asked pro rata to MIN_STRIDES in 100 s, its cycle its schedule's (or steady, on its own clock)."""
     min_strides = max(1, math.floor(MIN_STRIDES * duration / 100.0))
     return "; ".join(name for name, ok, _ in checks(log, min_strides, duration) if not ok) or "none"
 
@@ -188,7 +199,9 @@ def failed_checks(log, duration):
 def checks(log, min_strides, duration, gait=None, period=None):
     """[(check, passed, detail)] of a log that `validate_log` accepts; `gait`: its
     `whole_gait`, if already known; `period`: the mean cycle (s) the walk must keep, by
-    default its schedule's (`schedule_period`)."""
+    default its schedule's (`schedule_period`); a walk on its controller's own clock
+    (`plays_schedule`) is held to a steady cycle instead, unless `period` is given."""
+    own_clock = period is None and not plays_schedule(log)
     period = schedule_period(log) if period is None else period
     g = whole_gait(log) if gait is None else gait
     s = g["summary"]
@@ -204,6 +217,11 @@ def checks(log, min_strides, duration, gait=None, period=None):
         ("no flight phase after 3 s", s["flight_fraction_after_3s"] == 0.0,
          f"{100 * s['flight_fraction_after_3s']:.2f} % of samples with both feet above 5 mm"),
         (f"at least {min_strides} complete strides", g["strides"] >= min_strides, f"{g['strides']} strides"),
+        _cycle_check(f"its own cycle steady: CV <= {100 * OWN_CYCLE_CV:g} %",
+                     s["cycle_time_s"]["sd"] / s["cycle_time_s"]["mean"] if s["cycle_time_s"]["count"] else None,
+                     lambda v: v <= OWN_CYCLE_CV,
+                     lambda v: f"{100 * v:.2f} % of {s['cycle_time_s']['mean']:.4f} s")
+        if own_clock else
         _cycle_check(f"mean cycle {period:g} ± {CYCLE_TOLERANCE_S:g} s", s["cycle_time_s"]["mean"],
                      lambda v: abs(v - period) <= CYCLE_TOLERANCE_S,
                      lambda v: f"{v:.4f} s"),
@@ -223,7 +241,8 @@ def add_arguments(parser):
                         help="complete strides the walk must take (>= 1)")
     parser.add_argument("--duration", type=float, default=100.0, help="s the log must cover")
     parser.add_argument("--period", type=float,
-                        help="s, the mean cycle the walk must keep (default: its schedule's, 1.85 s for an older log)")
+                        help="s, the mean cycle the walk must keep (default: its schedule's, 1.85 s for an older "
+                             "log; a walk on its controller's own clock: a steady cycle)")
 
 
 def _validate_arguments(args):

@@ -174,6 +174,25 @@ def test_the_cycle_is_checked_against_the_walks_own_schedule(short_log, tmp_path
     assert "mean cycle 1.2 ± 0.05 s" in check_walk_in_process(capfd, path, "--duration", "1", "--period", "1.2").stdout
     np.savez(path, **without("schedule_period")(short_log[0]))  # a log from before it was logged
     assert "mean cycle 1.85 ± 0.05 s" in check_walk_in_process(capfd, path, "--duration", "1").stdout
+    assert float(short_log[0]["schedule_played"]) == 1.0
+
+
+def test_a_walk_on_its_controllers_own_clock_is_held_to_a_steady_cycle(short_log, tmp_path, capfd):
+    """schedule_played 0 (a controller that keeps its own clock): the cycle check is the
+    CV of its cycle times, whatever its mean; --period still asks a mean cycle."""
+    from biped_drake import walk_checks
+
+    path = tmp_path / "log.npz"
+    np.savez(path, **replaced("schedule_played", lambda p: np.array(0.0))(short_log[0]))
+    report = check_walk_in_process(capfd, path, "--duration", "1").stdout
+    assert "its own cycle steady: CV <= 5 %" in report and "mean cycle" not in report
+    assert "mean cycle 1.2 ± 0.05 s" in check_walk_in_process(capfd, path, "--duration", "1", "--period", "1.2").stdout
+    log = dict(np.load(path))
+    gait = walk_checks.whole_gait(log)
+    for sd, passed in ((0.04 * 0.7, True), (0.06 * 0.7, False)):
+        gait["summary"]["cycle_time_s"] = {"mean": 0.7, "sd": sd, "count": 10}
+        (check,) = [c for c in walk_checks.checks(log, 1, 1.0, gait=gait) if c[0].startswith("its own cycle")]
+        assert check[1] is passed and check[2] == f"{100 * sd / 0.7:.2f} % of 0.7000 s"
 
 
 @pytest.mark.parametrize("case", sorted(BAD_FILES))
