@@ -40,6 +40,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+import yaml
 from pydrake.math import RollPitchYaw
 from pydrake.systems.framework import EventStatus, LeafSystem
 
@@ -99,8 +100,6 @@ _NON_NEGATIVE = ("early_time", "torso_kp", "torso_kd", "lumbar_kp", "lumbar_kd",
 def load_params(params) -> SimbiconParams:
     """`controller.params` as SimbiconParams: a misspelled key, a wrong type or a value
     out of range is a ConfigError naming the param."""
-    import yaml
-
     where = "controller.params"
     if not isinstance(params, dict):
         raise ConfigError(f"{where}: expected a mapping, got {type(params).__name__}")
@@ -267,6 +266,7 @@ class SimbiconController(LeafSystem):
                 (self._ankle[stance], p.stance_ankle, p.ankle_kp, p.ankle_kd)):
             moment[joint] = pd(kp, kd, target, theta[joint], omega[joint])
 
+        # The trunk holds the start's heading (world +x), leaned forward by torso_lean.
         reference = RollPitchYaw(0.0, p.torso_lean, 0.0).ToRotationMatrix()
         error = np.array(rotation_vector((R_WH @ reference.inverse()).matrix()))
         rate = self._velocities_port.Eval(context)[self._hat].rotational()
