@@ -205,6 +205,14 @@ def checks(log, min_strides, duration, gait=None, period=None):
     period = schedule_period(log) if period is None else period
     g = whole_gait(log) if gait is None else gait
     s = g["summary"]
+    cycles = s["cycle_time_s"]
+    if own_clock:
+        cycle = _cycle_check(f"its own cycle steady: CV <= {100 * OWN_CYCLE_CV:g} %",
+                             cycles["sd"] / cycles["mean"] if cycles["count"] else None,
+                             lambda v: v <= OWN_CYCLE_CV, lambda v: f"{100 * v:.2f} % of {cycles['mean']:.4f} s")
+    else:
+        cycle = _cycle_check(f"mean cycle {period:g} ± {CYCLE_TOLERANCE_S:g} s", cycles["mean"],
+                             lambda v: abs(v - period) <= CYCLE_TOLERANCE_S, lambda v: f"{v:.4f} s")
     t = log["t"]
     names = list(log["position_names"])
     pelvis = log["q"][:, [names.index(f"pelvis_{axis}") for axis in "xyz"]]
@@ -217,14 +225,7 @@ def checks(log, min_strides, duration, gait=None, period=None):
         ("no flight phase after 3 s", s["flight_fraction_after_3s"] == 0.0,
          f"{100 * s['flight_fraction_after_3s']:.2f} % of samples with both feet above 5 mm"),
         (f"at least {min_strides} complete strides", g["strides"] >= min_strides, f"{g['strides']} strides"),
-        _cycle_check(f"its own cycle steady: CV <= {100 * OWN_CYCLE_CV:g} %",
-                     s["cycle_time_s"]["sd"] / s["cycle_time_s"]["mean"] if s["cycle_time_s"]["count"] else None,
-                     lambda v: v <= OWN_CYCLE_CV,
-                     lambda v: f"{100 * v:.2f} % of {s['cycle_time_s']['mean']:.4f} s")
-        if own_clock else
-        _cycle_check(f"mean cycle {period:g} ± {CYCLE_TOLERANCE_S:g} s", s["cycle_time_s"]["mean"],
-                     lambda v: abs(v - period) <= CYCLE_TOLERANCE_S,
-                     lambda v: f"{v:.4f} s"),
+        cycle,
         _cycle_check("mean stride >= 0.6 m", s["stride_length_m"]["mean"], lambda v: v >= 0.6,
                      lambda v: f"{v:.3f} m"),
         _cycle_check("stride CV <= 10 %", s["stride_cv"], lambda v: v <= 0.10, lambda v: f"{100 * v:.2f} %"),

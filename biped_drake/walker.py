@@ -170,13 +170,13 @@ class Walker:
         c_f, c_e = self.actuator.flexor_c, self.actuator.extensor_c
         moment = np.clip(np.asarray(moment, float), -caps[self.n:], caps[: self.n])
         theta, omega = np.asarray(theta, float), np.asarray(omega, float)
+        flexor_room, extensor_room = caps[: self.n] * (c_f + c_e), caps[self.n:] * (c_f + c_e)
         damping = np.zeros(self.n)
         theta_ref = theta + moment / stiffness
         for _ in range(newton_steps):
             net = -mean_passive_moment(theta_ref, self.passive)
             # At least 1 N·m/rad: where the passive moment alone passes a cap, the actuator clamps.
-            k = np.maximum(np.minimum(stiffness, np.minimum(caps[: self.n] * (c_f + c_e) - c_e * net,
-                                                            caps[self.n:] * (c_f + c_e) + c_f * net)), 1.0)
+            k = np.maximum(np.minimum(stiffness, np.minimum(flexor_room - c_e * net, extensor_room + c_f * net)), 1.0)
             residual = k * (theta_ref - theta) + net - damping * omega - moment
             theta_ref = theta_ref - residual / (k - mean_passive_slope(theta_ref, self.passive))
             ep = self.moments(theta_ref, k)

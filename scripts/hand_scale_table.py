@@ -18,6 +18,7 @@ import os
 import sys
 from pathlib import Path
 
+import numpy as np
 from biped_drake import model, run, scorecard_metrics, tables, walk_checks
 from biped_drake.config import ConfigError, dump_scenario, load_scenario, load_scenario_text, with_field
 
@@ -32,6 +33,16 @@ def scaled(scenario, scale, controller):
     return with_field(scenario, "controller.factory", controller)
 
 
+def per_dof(values):
+    """{generic DOF: the larger of both sides' values (a number, or a pair elementwise)}
+    of (joint, value) pairs."""
+    out = {}
+    for joint, value in values:
+        dof = model.generic_dof(joint)
+        out[dof] = np.maximum(out.get(dof, 0.0), value).tolist()
+    return out
+
+
 def walk(job):
     """Worker: (scenario YAML, scale, controller name) -> the table's row."""
     scenario_yaml, scale, name = job
@@ -39,16 +50,9 @@ def walk(job):
     trial = scorecard_metrics.TrialRun(result.metrics, result.log, result.scenario)
     s, m = trial.summary, result.metrics
     effort = s["hat_effort_rms"]
-    peaks = {}
-    for actuator, peak in (m["actuator_peak_N_m"] or {}).items():
-        joint = actuator.rsplit("_", 1)[0]
-        dof = model.generic_dof(joint)
-        peaks[dof] = max(peaks.get(dof, 0.0), peak)
-    delivered = {}  # the moments the actuators gave, stiffness and damping terms included
-    for joint, (flexing, extending) in (m["joint_moment_peak_N_m"] or {}).items():
-        dof = model.generic_dof(joint)
-        old = delivered.get(dof, (0.0, 0.0))
-        delivered[dof] = (max(old[0], flexing), max(old[1], extending))
+    peaks = per_dof((actuator.rsplit("_", 1)[0], peak) for actuator, peak in (m["actuator_peak_N_m"] or {}).items())
+    # The moments the actuators gave, stiffness and damping terms included: [flexing, extending].
+    delivered = per_dof((m["joint_moment_peak_N_m"] or {}).items())
     grf = s["vertical_grf_peaks_body_weight"]
     rms = s.get("rms_to_normal_deg", {})
     row = {

@@ -169,6 +169,17 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
                                          abs=1e-3)
 
 
+@pytest.mark.parametrize("factory, played", [("", True), ("balance", True), ("stride", True), ("simbicon", False)])
+def test_only_a_controller_that_reads_the_schedule_plays_it(factory, played):
+    """The open loop and the controllers that read the schedule's activation or phase walk
+    on its clock (the cycle check holds them to it); SIMBICON keeps its own."""
+    from biped_drake.diagram import build_diagram
+
+    scenario = load_scenario()
+    scenario.controller.factory = factory
+    assert build_diagram(scenario, log=False).plays_schedule is played
+
+
 # ---------------------------------------------------------------- closed loop
 
 

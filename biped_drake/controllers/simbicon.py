@@ -202,9 +202,12 @@ class SimbiconController(LeafSystem):
         self._hat = plant.GetBodyByName("hat").index()
         self._pelvis = plant.GetBodyByName("pelvis").index()
         self._feet = [plant.GetBodyByName(f"{s}_foot").index() for s in SIDES]
-        # Per leg: each hip joint's frame on its parent and its axis there.
+        # Per leg: each hip joint's (parent body, its frame's pose in that body, its axis there).
         hip_joints = [[plant.GetJointByName(f"{s}_hip_{d}") for d in HIP_DOFS] for s in SIDES]
-        self._hip_axes = [[(j.frame_on_parent(), j.revolute_axis()) for j in leg] for leg in hip_joints]
+        self._hip_axes = [[(j.frame_on_parent().body().index(), j.frame_on_parent().GetFixedPoseInBodyFrame(),
+                            j.revolute_axis()) for j in leg] for leg in hip_joints]
+        # The trunk holds the start's heading (world +x), leaned forward by torso_lean.
+        self._R_RefW = RollPitchYaw(0.0, params.torso_lean, 0.0).ToRotationMatrix().inverse()
         self._stiffness = np.full(walker.n, params.stiffness)
 
         self._state_port = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
@@ -266,12 +269,10 @@ class SimbiconController(LeafSystem):
                 (self._ankle[stance], p.stance_ankle, p.ankle_kp, p.ankle_kd)):
             moment[joint] = pd(kp, kd, target, theta[joint], omega[joint])
 
-        # The trunk holds the start's heading (world +x), leaned forward by torso_lean.
-        reference = RollPitchYaw(0.0, p.torso_lean, 0.0).ToRotationMatrix()
-        error = np.array(rotation_vector((R_WH @ reference.inverse()).matrix()))
+        error = np.array(rotation_vector((R_WH @ self._R_RefW).matrix()))
         rate = self._velocities_port.Eval(context)[self._hat].rotational()
-        axes = [np.array([(poses[frame.body().index()] @ frame.GetFixedPoseInBodyFrame()).rotation() @ axis
-                          for frame, axis in leg]).T for leg in self._hip_axes]
+        axes = [np.array([(poses[body] @ X_BF).rotation() @ axis for body, X_BF, axis in leg]).T
+                for leg in self._hip_axes]
         moment[self._hip[stance]] = stance_hip_moments(-p.torso_kp * error - p.torso_kd * rate, axes[swing],
                                                        moment[self._hip[swing]], axes[stance])
         output.SetFromVector(walker.moment_activation(moment, theta, omega, self._stiffness))
