@@ -1,10 +1,13 @@
 """The walk against how much of the external hand it gets: issue #21's table.
 
     python scripts/hand_scale_table.py [--scales 1 0.5 0.2 0.1 0] [--controllers open_loop balance]
-                                       [--config FILE] [--duration 100] [--workers 2] [--out out/hand_scale]
+                                       [--speeds 0.5 0.7 ...] [--config FILE] [--duration 100]
+                                       [--workers 2] [--out out/hand_scale]
 
-For each HAT controller gain scale (every gain of `hat_controller` times it) and each
-controller, one walk of `--duration` on the scenario: when it fell, if it did, and which
+For each HAT controller gain scale (every gain of `hat_controller` times it), each
+controller and each `--speeds` target (none: the scenario's own; a target sets the HAT's
+`forward_v_ref`, and a controller's `speed_target` where its params have one), one walk
+of `--duration` on the scenario: when it fell, if it did, and which
 checks of `biped-drake check` it failed, the hand's effort (RMS per axis, its work), the cost of transport, each
 joint's peak activation (`actuator_peak_N_m`) and the peak moments its actuators gave
 (`joint_moment_peak_N_m`, flexing and extending, stiffness and damping included), the cadence and speed, the RMS to
@@ -26,10 +29,12 @@ HAT_GAINS = ("rotation_kp", "rotation_kd", "lateral_kp", "lateral_kd", "forward_
 CONTROLLERS = {"open_loop": "", "balance": "balance", "stride": "stride", "simbicon": "simbicon"}
 
 
-def scaled(scenario, scale, controller):
-    """`scenario` with every HAT gain times `scale`, driven by `controller` ("": the schedule)."""
+def scaled(scenario, scale, controller, hand):
+    """`scenario` with every HAT gain `hand`'s times `scale` (a HatControllerConfig: the
+    scenario's own, or the shipped defaults' for a scenario with no hand), driven by
+    `controller` ("": the schedule)."""
     for gain in HAT_GAINS:
-        scenario = with_field(scenario, f"hat_controller.{gain}", getattr(scenario.hat_controller, gain) * scale)
+        scenario = with_field(scenario, f"hat_controller.{gain}", getattr(hand, gain) * scale)
     return with_field(scenario, "controller.factory", controller)
 
 
@@ -43,9 +48,20 @@ def per_dof(values):
     return out
 
 
+def at_speed(scenario, speed):
+    """`scenario` with the HAT's forward damper toward `speed` (m/s), and its controller's
+    `speed_target` too if the controller has one (None: `scenario` as it is)."""
+    if speed is None:
+        return scenario
+    scenario = with_field(scenario, "hat_controller.forward_v_ref", speed)
+    if "speed_target" in scenario.controller.params:
+        scenario = with_field(scenario, "controller.params.speed_target", speed)
+    return scenario
+
+
 def walk(job):
-    """Worker: (scenario YAML, scale, controller name) -> the table's row."""
-    scenario_yaml, scale, name = job
+    """Worker: (scenario YAML, scale, controller name, speed target) -> the table's row."""
+    scenario_yaml, scale, name, speed = job
     result = run.simulate(load_scenario_text(scenario_yaml))
     trial = scorecard_metrics.TrialRun(result.metrics, result.log, result.scenario)
     s, m = trial.summary, result.metrics
@@ -56,7 +72,7 @@ def walk(job):
     grf = s["vertical_grf_peaks_body_weight"]
     rms = s.get("rms_to_normal_deg", {})
     row = {
-        "controller": name, "hat_scale": scale,
+        "controller": name, "hat_scale": scale, "speed_target_m_per_s": speed,
         "fell": f"at {m['fall_time_s']:.2f} s" if m["fell"] else "no",
         "checks_failed": walk_checks.failed_checks(result.log, result.scenario.duration),
         "strides": s["stride_length_m"]["count"], "speed_m_per_s": s["speed_m_per_s"],
@@ -80,6 +96,10 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scales", type=float, nargs="+", default=[1.0, 0.5, 0.2, 0.1, 0.0])
     parser.add_argument("--controllers", nargs="+", default=["open_loop", "balance"], choices=sorted(CONTROLLERS))
+    parser.add_argument("--speeds", type=float, nargs="+", default=[None],
+                        help="m/s: targets (the HAT's forward_v_ref; a controller's speed_target)")
+    parser.add_argument("--hand", choices=("scenario", "shipped"), default="scenario",
+                        help="whose HAT gains the scales multiply: the scenario's, or the shipped defaults'")
     parser.add_argument("--config", type=Path, help="scenario YAML over the shipped defaults")
     parser.add_argument("--duration", type=float, default=100.0)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
@@ -90,8 +110,9 @@ def main():
         if any(not 0.0 <= s <= 10.0 for s in args.scales):
             raise ConfigError(f"--scales must each be in [0, 10], got {args.scales}")
         base = with_field(load_scenario(args.config), "duration", args.duration)
-        return [(dump_scenario(scaled(base, scale, CONTROLLERS[name])), scale, name)
-                for name in args.controllers for scale in args.scales]
+        hand = (load_scenario() if args.hand == "shipped" else base).hat_controller
+        return [(dump_scenario(at_speed(scaled(base, scale, CONTROLLERS[name], hand), speed)), scale, name, speed)
+                for name in args.controllers for speed in args.speeds for scale in args.scales]
 
     return tables.main(jobs, walk, args, "hand_scale_table")
 

@@ -91,6 +91,29 @@ def test_the_stance_hip_gives_the_trunk_moment_and_takes_the_swing_hips_reaction
     assert simbicon.stance_hip_moments(trunk, np.eye(3), swing, np.eye(3)) == pytest.approx(-(trunk + swing))
 
 
+def test_the_speed_goal_ramps_from_the_start_to_the_target():
+    assert simbicon.speed_goal(0.0, start=0.5, target=1.3, ramp=0.1) == pytest.approx(0.5)
+    assert simbicon.speed_goal(4.0, start=0.5, target=1.3, ramp=0.1) == pytest.approx(0.9)
+    assert simbicon.speed_goal(8.0, start=0.5, target=1.3, ramp=0.1) == pytest.approx(1.3)
+    assert simbicon.speed_goal(20.0, start=0.5, target=1.3, ramp=0.1) == pytest.approx(1.3)  # held, not passed
+    assert simbicon.speed_goal(2.0, start=0.5, target=-0.3, ramp=0.25) == pytest.approx(0.0)  # down, too
+    assert simbicon.speed_goal(9.0, start=0.5, target=-0.3, ramp=0.25) == pytest.approx(-0.3)
+
+
+def test_the_speed_loop_integrates_each_steps_error():
+    # A step 0.2 m/s slow moves the integral up by gain x 0.2; a step at the goal leaves it.
+    assert simbicon.speed_loop(0.1, goal=1.0, speed=0.8, gain=0.3) == pytest.approx(0.1 + 0.06)
+    assert simbicon.speed_loop(0.1, goal=1.0, speed=1.0, gain=0.3) == pytest.approx(0.1)
+    assert simbicon.speed_loop(0.0, goal=0.5, speed=0.9, gain=0.5) == pytest.approx(-0.2)
+
+
+def test_the_travel_speed_is_the_paths_not_its_projection_on_the_heading():
+    turned = np.array([np.cos(0.25), np.sin(0.25)])  # the trunk yawed 14° off the path
+    assert simbicon.travel_speed(np.array([0.6, 0.0]), 0.5, turned) == pytest.approx(1.2)
+    assert simbicon.travel_speed(np.array([0.3, 0.4]), 1.0, np.array([1.0, 0.0])) == pytest.approx(0.5)
+    assert simbicon.travel_speed(np.array([-0.6, 0.0]), 0.5, turned) == pytest.approx(-1.2)  # walking backward
+
+
 def test_pd():
     assert simbicon.pd(300.0, 30.0, 0.5, 0.3, 2.0) == pytest.approx(300 * 0.2 - 60)
 
@@ -105,6 +128,10 @@ def test_pd():
     ({"step_time_min": 0.5, "step_time_max": 0.4}, "step_time_max (0.4) must be >= step_time_min (0.5)"),
     ({"first_stance": "middle"}, "first_stance must be 'right' or 'left'"),
     ({"cd": float("nan")}, "controller.params.cd must be finite"),
+    ({"speed_ramp": 0.0}, "controller.params.speed_ramp must be > 0"),
+    ({"speed_ki": -0.1}, "controller.params.speed_ki must be >= 0"),
+    ({"speed_target": float("inf")}, "controller.params.speed_target must be finite"),
+    ({"speed_target": 1.0, "speed_reference": 0.2}, "set speed_target"),
 ])
 def test_bad_params_are_one_line_errors(params, message):
     with pytest.raises(ConfigError, match="^controller.params") as e:
@@ -140,6 +167,23 @@ def test_ports(system, walker):
     assert sizes == {"state": 39, "contact": 2, "body_poses": 0, "body_spatial_velocities": 0, "center_of_mass": 6}
 
 
+def _context_at(system, plant, x, contact):
+    """`system`'s context with its inputs from the sensed state `x`: (context, the centre of
+    mass [x, y, z, vx, vy, vz], the HAT's heading as a unit x-y vector)."""
+    context = system.CreateDefaultContext()
+    kinematics = Kinematics(plant)
+    kinematics_context = kinematics.CreateDefaultContext()
+    kinematics.get_input_port().FixValue(kinematics_context, x)
+    system.GetInputPort("state").FixValue(context, x)
+    system.GetInputPort("contact").FixValue(context, contact)
+    for name in ("body_poses", "body_spatial_velocities", "center_of_mass"):
+        system.GetInputPort(name).FixValue(context, kinematics.GetOutputPort(name).Eval(kinematics_context))
+    poses = kinematics.GetOutputPort("body_poses").Eval(kinematics_context)
+    yaw = RollPitchYaw(poses[plant.GetBodyByName("hat").index()].rotation()).yaw_angle()
+    return context, kinematics.GetOutputPort("center_of_mass").Eval(kinematics_context), np.array(
+        [np.cos(yaw), np.sin(yaw)])
+
+
 def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, scenario):
     """At the start (left stance, early swing) the right knee is asked for
     knee_kp·(swing_knee_early - θ) - knee_kd·ω, and the right ankle for its PD with the
@@ -149,14 +193,7 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
     nq = plant.num_positions()
     x[nq + names.index("right_knee_w")] = 1.5
     x[nq + names.index("right_ankle_w")] = -2.0
-    context = system.CreateDefaultContext()
-    system.GetInputPort("state").FixValue(context, x)
-    system.GetInputPort("contact").FixValue(context, [0.0, 1.0])
-    kinematics = Kinematics(plant)
-    kinematics_context = kinematics.CreateDefaultContext()
-    kinematics.get_input_port().FixValue(kinematics_context, x)
-    for name in ("body_poses", "body_spatial_velocities", "center_of_mass"):
-        system.GetInputPort(name).FixValue(context, kinematics.GetOutputPort(name).Eval(kinematics_context))
+    context, _, _ = _context_at(system, plant, x, contact=[0.0, 1.0])
     activation = system.GetOutputPort("activation").Eval(context)
     theta, omega = x[walker.q_index], x[walker.rate_index]
     theta_ref, _ = walker.setpoints(activation)
@@ -167,6 +204,41 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
     assert given[knee] == pytest.approx(p.knee_kp * (p.swing_knee_early - theta[knee]) - p.knee_kd * 1.5, abs=1e-3)
     assert given[ankle] == pytest.approx(p.ankle_kp * (p.swing_ankle - theta[ankle]) + p.swing_ankle_kd * 2.0,
                                          abs=1e-3)
+
+
+def test_at_a_swap_the_speed_loop_takes_the_strides_mean_speed(walker, plant, scenario):
+    """A left stance that began at 0 s with the centre of mass 0.3 m behind, ending at
+    0.4 s: the goal is 0.5 + 0.25·0.4 = 0.6 m/s. The first step alone went 0.75 m/s, so the
+    integral moves from 0.05 by 0.5·(0.6 - 0.75) to -0.025, and the next step starts here.
+    With a step before it that began at -0.4 s 0.64 m behind, the stride went 0.8 m/s: -0.05."""
+    system = simbicon.make(walker, speed_target=1.0, speed_ki=0.5, speed_ramp=0.25)
+    # The lifted right foot lands.
+    context, com, heading = _context_at(system, plant, initial_state(plant, scenario)[0], contact=[1.0, 1.0])
+    behind = com[:2] - 0.3 * heading
+    step, start, stride, integral = range(4)  # the discrete state's groups, in the order declared
+    context.SetTime(0.4)
+    context.SetDiscreteState(step, [1.0, 0.0, 1.0])
+    context.SetDiscreteState(start, [0.0, 0.0, 0.5])
+    context.SetDiscreteState(stride, [*behind, np.nan, np.nan, np.nan])
+    context.SetDiscreteState(integral, [0.05])
+    after = system.EvalUniquePeriodicDiscreteUpdate(context)
+    assert after.get_vector(step).value() == pytest.approx([0.0, 0.4, 0.0])
+    assert after.get_vector(stride).value() == pytest.approx([com[0], com[1], *behind, 0.0])
+    assert after.get_vector(integral).value() == pytest.approx([-0.025])
+    assert after.get_vector(start).value() == pytest.approx([0.0, 0.0, 0.5])  # kept from the first sample
+    stride_start = com[:2] - 0.64 * heading
+    context.SetDiscreteState(stride, [*behind, *stride_start, -0.4])
+    assert system.EvalUniquePeriodicDiscreteUpdate(context).get_vector(integral).value() == pytest.approx([-0.05])
+
+
+def test_the_first_sample_keeps_the_start_line_and_speed(walker, plant, scenario):
+    """At t = 0 the centre of mass's x, y and forward speed are kept: the line the walk
+    keeps to and the speed the loop's goal ramps from."""
+    system = simbicon.make(walker, speed_target=1.0)
+    context, com, heading = _context_at(system, plant, initial_state(plant, scenario)[0], contact=[0.0, 1.0])
+    first = system.EvalUniquePeriodicDiscreteUpdate(context).get_vector(1).value()
+    assert first == pytest.approx([com[0], com[1], heading @ com[3:5]])
+    assert heading @ com[3:5] == pytest.approx(scenario.initial_state.forward_speed, rel=0.05)
 
 
 @pytest.mark.parametrize("factory, played", [("", True), ("balance", True), ("stride", True), ("simbicon", False)])
@@ -181,6 +253,21 @@ def test_only_a_controller_that_reads_the_schedule_plays_it(factory, played):
 
 
 # ---------------------------------------------------------------- closed loop
+
+
+def test_the_speed_loop_slows_the_walk_to_its_target():
+    """The hand-free walk, 1.0 m/s on its own, held to 0.6 m/s by the loop: from 0.5 m/s at
+    the start its steps average within 0.1 m/s of the goal over the last 3 of 10 s."""
+    scenario = load_scenario(SCENARIO)
+    scenario.duration = 10.0
+    scenario.controller.params.update(cv=0.3, speed_target=0.6)
+    result = run.simulate(scenario)
+    assert not result.metrics["fell"]
+    t = result.log["t"]
+    x = result.log["q"][:, list(result.log["position_names"]).index("pelvis_x")]
+    late = t >= 7.0
+    speed = (x[late][-1] - x[late][0]) / (t[late][-1] - t[late][0])
+    assert speed == pytest.approx(0.6, abs=0.1)
 
 
 def test_a_short_walk_with_no_hand():

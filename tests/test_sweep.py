@@ -143,6 +143,17 @@ def test_a_typed_controllers_params_are_fields_with_defaults():
         load_scenario_text("controller:\n  factory: stride\n  params: {ki: fast}\n")
 
 
+def test_an_unset_optional_controller_param_is_a_number_too():
+    """simbicon's speed_target is unset (None: no speed loop) by default; --set gives it one."""
+    from biped_drake.config import load_scenario
+
+    s = with_field(load_scenario(), "controller.factory", "simbicon")
+    assert s.controller.params["speed_target"] is None
+    assert with_field(s, "controller.params.speed_target", 0.9).controller.params["speed_target"] == 0.9
+    with pytest.raises(ConfigError, match="takes a number, got 'fast'"):
+        with_field(s, "controller.params.speed_target", "fast")
+
+
 def test_an_unset_optional_number_is_a_field_too(tmp_path):
     """The default ground leaves its friction unset (None: the contact's): it still takes a
     number, by --set, a sweep and an optimizer's space, which must give its start."""

@@ -71,10 +71,21 @@ def numeric_kind(obj, path):
         return None
     if isinstance(current, (int, float)):
         return type(current)
-    if current is None and dc.is_dataclass(container):
-        declared = {f.name: f.type for f in dc.fields(container)}.get(key)
-        kinds = [k for k in typing.get_args(declared) if k in (int, float)]
+    if current is None:
+        kinds = [k for k in typing.get_args(_declared_type(obj, container, path, key)) if k in (int, float)]
         return kinds[0] if kinds else None
+    return None
+
+
+def _declared_type(obj, container, path, key):
+    """The type a dataclass field declares, or a controller param's params dataclass, or None."""
+    if dc.is_dataclass(container):
+        return {f.name: f.type for f in dc.fields(container)}.get(key)
+    if isinstance(obj, Scenario) and obj.controller.factory and path == f"controller.params.{key}":
+        from biped_drake.control import params_schema
+
+        schema = params_schema(obj.controller.factory)
+        return {f.name: f.type for f in dc.fields(schema)}.get(key) if schema else None
     return None
 
 

@@ -38,6 +38,7 @@ walks the 100 s on hydroelastic feet, whose contact patch holds the yaw, and fal
 import dataclasses
 import math
 from pathlib import Path
+from typing import Optional
 
 import numpy as np
 import yaml
@@ -67,8 +68,12 @@ class SimbiconParams:
     cd: float = _default("cd")
     cv: float = _default("cv")
     speed_reference: float = _default("speed_reference")
+    speed_target: Optional[float] = _default("speed_target")
+    speed_ki: float = _default("speed_ki")
+    speed_ramp: float = _default("speed_ramp")
     lateral_cd: float = _default("lateral_cd")
     lateral_cv: float = _default("lateral_cv")
+    line_gain: float = _default("line_gain")
     step_width: float = _default("step_width")
     swing_knee_early: float = _default("swing_knee_early")
     swing_knee_late: float = _default("swing_knee_late")
@@ -92,9 +97,10 @@ class SimbiconParams:
     stiffness: float = _default("stiffness")
 
 
-_POSITIVE = ("step_time_min", "step_time_max", "stiffness")
-_NON_NEGATIVE = ("early_time", "torso_kp", "torso_kd", "lumbar_kp", "lumbar_kd", "hip_kp", "hip_kd", "hip_rotation_kp",
-                 "hip_rotation_kd", "knee_kp", "knee_kd", "ankle_kp", "ankle_kd", "swing_ankle_kd")
+_POSITIVE = ("step_time_min", "step_time_max", "stiffness", "speed_ramp")
+_NON_NEGATIVE = ("speed_ki", "line_gain", "early_time", "torso_kp", "torso_kd", "lumbar_kp", "lumbar_kd", "hip_kp",
+                 "hip_kd", "hip_rotation_kp", "hip_rotation_kd", "knee_kp", "knee_kd", "ankle_kp", "ankle_kd",
+                 "swing_ankle_kd")
 
 
 def load_params(params) -> SimbiconParams:
@@ -116,6 +122,8 @@ def load_params(params) -> SimbiconParams:
             raise ConfigError(f"{where}.{name} must be >= 0, got {getattr(p, name)}")
     if p.step_time_max < p.step_time_min:
         raise ConfigError(f"{where}.step_time_max ({p.step_time_max}) must be >= step_time_min ({p.step_time_min})")
+    if p.speed_target is not None and p.speed_reference != 0.0:
+        raise ConfigError(f"{where}: set speed_target (the loop moves the reference) or speed_reference, not both")
     if p.first_stance not in SIDES:
         raise ConfigError(f"{where}.first_stance must be 'right' or 'left', got {p.first_stance!r}")
     return p
@@ -134,6 +142,28 @@ def step_update(stance, since, lifted, *, t, swing_contact, step_time_min, step_
     if (elapsed >= step_time_min and lifted and swing_contact) or elapsed >= step_time_max:
         return 1 - stance, t, False
     return stance, since, lifted
+
+
+def speed_goal(t, *, start, target, ramp):
+    """The speed loop's goal (m/s) at time t (s): from `start` toward `target` at `ramp` (m/s²)."""
+    return target + math.copysign(max(abs(start - target) - ramp * t, 0.0), start - target)
+
+
+def travel_speed(displacement, duration, heading):
+    """The centre of mass's mean speed (m/s) over a stride: its x-y `displacement` (m) over
+    `duration` (s), negative if it moved against the HAT's `heading` (a unit x-y vector). The
+    path's length, not its projection on the heading: the trunk yaws ±14° within a stride,
+    and a projection on its heading at the end would read the walk 3 % slow."""
+    speed = math.hypot(*displacement) / duration
+    return speed if np.dot(displacement, heading) >= 0 else -speed
+
+
+def speed_loop(integral, *, goal, speed, gain):
+    """The speed loop's integral (m/s) after a step, the stride that ended with it having
+    gone at `speed` (m/s): moved by `gain` times the error, goal - speed. The law's
+    reference is the goal plus this integral, so the walk settles at the goal whatever
+    reference that takes."""
+    return integral + gain * (goal - speed)
 
 
 def foot_placement(base, gain_d, gain_v, d, v):
@@ -218,17 +248,64 @@ class SimbiconController(LeafSystem):
         self._com_port = self.DeclareVectorInputPort("center_of_mass", 6)
         # [stance (0 right, 1 left), when its step began (s), the swing foot has lifted (1/0)]
         self._step = self.DeclareDiscreteState([float(SIDES.index(params.first_stance)), 0.0, 0.0])
+        # The centre of mass at the first sample: [x, y (m; the line it keeps to), forward
+        # speed (m/s; the speed loop's goal starts there)], NaN before it.
+        self._start = self.DeclareDiscreteState(np.full(3, math.nan))
+        # [x, y (m) of the centre of mass when this step began; x, y (m) and time (s) when the
+        # step before began], NaN before they did: the stride the speed loop measures.
+        self._stride = self.DeclareDiscreteState(np.full(5, math.nan))
+        self._speed_integral = self.DeclareDiscreteState([0.0])  # m/s
         self.DeclarePeriodicDiscreteUpdateEvent(plant.time_step(), 0.0, self._update_step)
         self.DeclareVectorOutputPort("activation", 2 * walker.n, self._calc_activation)
 
     def _update_step(self, context, discrete_state):
+        p, t = self._p, context.get_time()
         stance, since, lifted = context.get_discrete_state(self._step).get_value()
+        com = self._com_port.Eval(context)
+        heading = self._heading(context)
+        first = self._first_sample(context)
+        discrete_state.set_value(self._start, first)
+        x, y, *before = context.get_discrete_state(self._stride).get_value()
+        start = np.array([x, y]) if not math.isnan(x) else com[:2]
         swing_contact = self._contact_port.Eval(context)[1 - int(stance)] > 0.5
-        stance, since, lifted = step_update(int(stance), since, lifted > 0.5, t=context.get_time(),
-                                            swing_contact=swing_contact, step_time_min=self._p.step_time_min,
-                                            step_time_max=self._p.step_time_max)
-        discrete_state.set_value(self._step, [float(stance), since, float(lifted)])
+        new_stance, new_since, lifted = step_update(int(stance), since, lifted > 0.5, t=t, swing_contact=swing_contact,
+                                                    step_time_min=p.step_time_min, step_time_max=p.step_time_max)
+        if new_since != since:
+            if p.speed_target is not None:  # over the stride that ends here (the first step alone)
+                stride_start, stride_began = (start, since) if math.isnan(before[2]) else (before[:2], before[2])
+                speed = travel_speed(com[:2] - stride_start, t - stride_began, heading)
+                integral = context.get_discrete_state(self._speed_integral).GetAtIndex(0)
+                discrete_state.set_value(self._speed_integral, [speed_loop(
+                    integral, goal=self._speed_goal(t, first[2]), speed=speed, gain=p.speed_ki)])
+            before = [*start, since]
+            start = com[:2]
+        discrete_state.set_value(self._step, [float(new_stance), new_since, float(lifted)])
+        discrete_state.set_value(self._stride, [*start, *before])
         return EventStatus.Succeeded()
+
+    def _first_sample(self, context):
+        """The centre of mass's [x, y, forward speed] at the first sample (its own, before the
+        first update has kept it)."""
+        first = context.get_discrete_state(self._start).get_value()
+        if not math.isnan(first[0]):
+            return first
+        com = self._com_port.Eval(context)
+        return np.array([com[0], com[1], np.dot(com[3:5], self._heading(context))])
+
+    def _heading(self, context):
+        """The HAT's heading: a unit vector in the world's x-y plane."""
+        yaw = RollPitchYaw(self._poses_port.Eval(context)[self._hat].rotation()).yaw_angle()
+        return np.array([math.cos(yaw), math.sin(yaw)])
+
+    def _speed_goal(self, t, first_speed):
+        return speed_goal(t, start=first_speed, target=self._p.speed_target, ramp=self._p.speed_ramp)
+
+    def _speed_reference(self, context):
+        """The law's speed reference (m/s): speed_reference, or the loop's goal plus its integral."""
+        if self._p.speed_target is None:
+            return self._p.speed_reference
+        integral = context.get_discrete_state(self._speed_integral).GetAtIndex(0)
+        return self._speed_goal(context.get_time(), self._first_sample(context)[2]) + integral
 
     def _calc_activation(self, context, output):
         p, walker = self._p, self._walker
@@ -254,8 +331,10 @@ class SimbiconController(LeafSystem):
         flexion, adduction, rotation = self._hip[swing]
         width = p.step_width if swing == 1 else -p.step_width  # outward: -y for the right foot
         forward = foot_placement(p.swing_hip_early if early else p.swing_hip_late, p.cd, p.cv, d_forward,
-                                 v_forward - p.speed_reference)
-        sideways = foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways)
+                                 v_forward - self._speed_reference(context))
+        # Back toward the line the walk began on: the law's sideways velocity less -line_gain·offset.
+        off_line = heading[1] @ (com[:2] - self._first_sample(context)[:2])
+        sideways = foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways + p.line_gain * off_line)
         flexion_target, adduction_target = swing_hip_angles(forward, sideways, swing=swing,
                                                             pelvis_pitch=pelvis.pitch_angle(),
                                                             pelvis_roll=pelvis.roll_angle())

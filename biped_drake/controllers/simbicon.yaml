@@ -22,11 +22,22 @@ cv: 0.2  # rad·s/m
 # scripts/hand_free/simbicon.yaml, 0 walks 1.00 m/s, 0.3 1.14, 0.45 1.24; 0.6 falls at
 # 3.9 s and -0.3 walks backward (-0.83 m/s; 40 s walks, docs/hand_free.md).
 speed_reference: 0.0
+# The speed loop (off when speed_target is null): after each step the law's reference moves
+# by speed_ki times the error, the goal less the centre of mass's mean speed over the
+# stride that ended, so the walk settles at the goal whatever the map above. The goal rises
+# from 0 to speed_target at speed_ramp: a reference far from the walk's speed at the start
+# places the first feet too far behind or ahead, and it falls.
+speed_target: null  # m/s
+speed_ki: 0.1
+speed_ramp: 0.25  # m/s^2
 # Sideways the same law on the swing thigh's world angle toward the heading's left (+y),
 # with d and v sideways, and a constant step_width outward (away from the stance foot).
 lateral_cd: 0.5  # rad/m
 lateral_cv: 0.3  # rad·s/m
 step_width: 0.0  # rad
+# 1/s: the walk keeps to the line it began on, the law's sideways velocity taken less
+# -line_gain times the centre of mass's offset from that line (0: no line, it may drift).
+line_gain: 0.0
 swing_knee_early: 1.1
 swing_knee_late: 0.05
 swing_ankle: 0.1
