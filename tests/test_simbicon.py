@@ -114,6 +114,22 @@ def test_the_travel_speed_is_the_paths_not_its_projection_on_the_heading():
     assert simbicon.travel_speed(np.array([-0.6, 0.0]), 0.5, turned) == pytest.approx(-1.2)  # walking backward
 
 
+GAITS = [{"speed": 0.5, "params": {"step_time_min": 0.5, "cd": 0.4}}, {"speed": 1.3, "params": {"step_time_min": 0.3}}]
+
+
+def test_a_gait_between_two_speeds_is_their_params_interpolated():
+    p = simbicon.load_params({"speed_target": 1.0, "cd": 0.8, "gaits": GAITS})
+    assert [g.speed for g in p.gaits] == [0.5, 1.3]
+    at = simbicon.gait_at(p, 0.9)  # halfway
+    assert at.step_time_min == pytest.approx(0.4)
+    assert at.cd == pytest.approx(0.6)  # the 1.3 m/s gait does not name cd: it takes p's 0.8
+    assert simbicon.gait_at(p, 0.2).step_time_min == pytest.approx(0.5)  # held below the first
+    assert simbicon.gait_at(p, 2.0).cd == pytest.approx(0.8)  # and beyond the last
+    assert simbicon.gait_at(p, 0.9).hip_kp == p.hip_kp  # what no gait names is p's
+    no_gaits = simbicon.load_params({})
+    assert simbicon.gait_at(no_gaits, 0.9) is no_gaits
+
+
 def test_pd():
     assert simbicon.pd(300.0, 30.0, 0.5, 0.3, 2.0) == pytest.approx(300 * 0.2 - 60)
 
@@ -132,6 +148,15 @@ def test_pd():
     ({"speed_ki": -0.1}, "controller.params.speed_ki must be >= 0"),
     ({"speed_target": float("inf")}, "controller.params.speed_target must be finite"),
     ({"speed_target": 1.0, "speed_reference": 0.2}, "set speed_target"),
+    ({"gaits": GAITS}, "gaits: a gait is chosen by the speed loop's goal; set speed_target"),
+    ({"speed_target": 1.0, "gaits": GAITS[::-1]}, "gaits: the speeds must be finite and increasing"),
+    ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"cdd": 0.1}}]}, "gaits[0].params.cdd: not a param"),
+    ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"speed_ki": 0.1}}]}, "speed_ki: not a param"),
+    ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"hip_kp": -5.0}}]},
+     "gaits: hip_kp must be >= 0, got -5.0 at 1.0 m/s"),
+    ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"step_time_min": 0.9}}]},
+     "step_time_max (0.7) must be >= step_time_min (0.9) at 1.0 m/s"),
+    ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "spede": 2}]}, "spede"),
 ])
 def test_bad_params_are_one_line_errors(params, message):
     with pytest.raises(ConfigError, match="^controller.params") as e:
@@ -229,6 +254,19 @@ def test_at_a_swap_the_speed_loop_takes_the_strides_mean_speed(walker, plant, sc
     stride_start = com[:2] - 0.64 * heading
     context.SetDiscreteState(stride, [*behind, *stride_start, -0.4])
     assert system.EvalUniquePeriodicDiscreteUpdate(context).get_vector(integral).value() == pytest.approx([-0.05])
+
+
+def test_the_system_takes_the_gait_at_the_loops_goal(walker, plant, scenario):
+    """At the start the goal is the start's 0.5 m/s: the system with gaits gives what one
+    built with the 0.5 m/s gait's params gives."""
+    x = initial_state(plant, scenario)[0]
+    with_gaits = simbicon.make(walker, speed_target=1.3, gaits=GAITS)
+    as_first = simbicon.make(walker, speed_target=1.3, step_time_min=0.5, cd=0.4)
+    plain = simbicon.make(walker, speed_target=1.3)
+    out = [system.GetOutputPort("activation").Eval(_context_at(system, plant, x, contact=[0.0, 1.0])[0])
+           for system in (with_gaits, as_first, plain)]
+    np.testing.assert_array_equal(out[0], out[1])
+    assert not np.array_equal(out[0], out[2])  # cd matters here: the gait is not ignored
 
 
 def test_the_first_sample_keeps_the_start_line_and_speed(walker, plant, scenario):

@@ -38,7 +38,7 @@ walks the 100 s on hydroelastic feet, whose contact patch holds the yaw, and fal
 import dataclasses
 import math
 from pathlib import Path
-from typing import Optional
+from typing import Dict, List, Optional
 
 import numpy as np
 import yaml
@@ -53,6 +53,14 @@ SIDES = ("right", "left")
 HIP_DOFS = ("flexion", "adduction", "rotation")
 DEFAULTS_PATH = Path(__file__).with_name("simbicon.yaml")
 _default = defaults_in(DEFAULTS_PATH)
+
+
+@dataclasses.dataclass
+class Gait:
+    """One row of `gaits`: the params that differ at one speed of the loop's goal."""
+
+    speed: float = 0.0  # m/s
+    params: Dict[str, float] = dataclasses.field(default_factory=dict)
 
 
 @dataclasses.dataclass
@@ -95,6 +103,7 @@ class SimbiconParams:
     ankle_kd: float = _default("ankle_kd")
     swing_ankle_kd: float = _default("swing_ankle_kd")
     stiffness: float = _default("stiffness")
+    gaits: List[Gait] = _default("gaits")
 
 
 _POSITIVE = ("step_time_min", "step_time_max", "stiffness", "speed_ramp")
@@ -124,12 +133,60 @@ def load_params(params) -> SimbiconParams:
         raise ConfigError(f"{where}.step_time_max ({p.step_time_max}) must be >= step_time_min ({p.step_time_min})")
     if p.speed_target is not None and p.speed_reference != 0.0:
         raise ConfigError(f"{where}: set speed_target (the loop moves the reference) or speed_reference, not both")
+    _check_gaits(p, where)
     if p.first_stance not in SIDES:
         raise ConfigError(f"{where}.first_stance must be 'right' or 'left', got {p.first_stance!r}")
     return p
 
 
+# Params a gait may change: the numbers of the step, the targets and the gains, not the
+# speed loop's, which chooses the gait.
+GAIT_PARAMS = tuple(f.name for f in dataclasses.fields(SimbiconParams)
+                    if f.type is float and not f.name.startswith("speed_"))
+
+
+def _check_gaits(p, where):
+    if not p.gaits:
+        return
+    if p.speed_target is None:
+        raise ConfigError(f"{where}.gaits: a gait is chosen by the speed loop's goal; set speed_target")
+    speeds = [g.speed for g in p.gaits]
+    if not all(math.isfinite(v) for v in speeds) or any(b <= a for a, b in zip(speeds, speeds[1:])):
+        raise ConfigError(f"{where}.gaits: the speeds must be finite and increasing, got {speeds}")
+    for i, gait in enumerate(p.gaits):
+        for name, value in gait.params.items():
+            if name not in GAIT_PARAMS:
+                raise ConfigError(f"{where}.gaits[{i}].params.{name}: not a param a gait may change; "
+                                  f"one of {', '.join(GAIT_PARAMS)}")
+            if not math.isfinite(value):
+                raise ConfigError(f"{where}.gaits[{i}].params.{name} must be finite, got {value}")
+    for speed in speeds:  # between two gaits each param is between theirs
+        at = gait_at(p, speed)
+        for name in _POSITIVE:
+            if not getattr(at, name) > 0:
+                raise ConfigError(f"{where}.gaits: {name} must be > 0, got {getattr(at, name)} at {speed} m/s")
+        for name in _NON_NEGATIVE:
+            if getattr(at, name) < 0:
+                raise ConfigError(f"{where}.gaits: {name} must be >= 0, got {getattr(at, name)} at {speed} m/s")
+        if at.step_time_max < at.step_time_min:
+            raise ConfigError(f"{where}.gaits: step_time_max ({at.step_time_max}) must be >= step_time_min "
+                              f"({at.step_time_min}) at {speed} m/s")
+
+
 # ------------------------------------------------------------------------- the laws
+
+
+def gait_at(p, speed):
+    """The params at `speed` (m/s): each param a gait names interpolated linearly between
+    the gaits' speeds and held beyond the first and the last; a gait that does not name it
+    takes its value in `p`."""
+    if not p.gaits:
+        return p
+    speeds = [g.speed for g in p.gaits]
+    names = {name for g in p.gaits for name in g.params}
+    return dataclasses.replace(p, **{name: float(np.interp(speed, speeds, [g.params.get(name, getattr(p, name))
+                                                                          for g in p.gaits]))
+                                     for name in names})
 
 
 def step_update(stance, since, lifted, *, t, swing_contact, step_time_min, step_time_max):
@@ -236,9 +293,7 @@ class SimbiconController(LeafSystem):
         hip_joints = [[plant.GetJointByName(f"{s}_hip_{d}") for d in HIP_DOFS] for s in SIDES]
         self._hip_axes = [[(j.frame_on_parent().body().index(), j.frame_on_parent().GetFixedPoseInBodyFrame(),
                             j.revolute_axis()) for j in leg] for leg in hip_joints]
-        # The trunk holds the start's heading (world +x), leaned forward by torso_lean.
-        self._R_RefW = RollPitchYaw(0.0, params.torso_lean, 0.0).ToRotationMatrix().inverse()
-        self._stiffness = np.full(walker.n, params.stiffness)
+        self._gait = (None, *self._with_trunk_reference(params))  # the last gait_at: (speed, params, trunk ref)
 
         self._state_port = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
         self._contact_port = self.DeclareVectorInputPort("contact", 2)
@@ -259,7 +314,7 @@ class SimbiconController(LeafSystem):
         self.DeclareVectorOutputPort("activation", 2 * walker.n, self._calc_activation)
 
     def _update_step(self, context, discrete_state):
-        p, t = self._p, context.get_time()
+        (p, _), t = self._params(context), context.get_time()
         stance, since, lifted = context.get_discrete_state(self._step).get_value()
         com = self._com_port.Eval(context)
         heading = self._heading(context)
@@ -300,6 +355,19 @@ class SimbiconController(LeafSystem):
     def _speed_goal(self, t, first_speed):
         return speed_goal(t, start=first_speed, target=self._p.speed_target, ramp=self._p.speed_ramp)
 
+    @staticmethod
+    def _with_trunk_reference(p):
+        """(p, R_RefW): the trunk holds the start's heading (world +x), leaned forward by torso_lean."""
+        return p, RollPitchYaw(0.0, p.torso_lean, 0.0).ToRotationMatrix().inverse()
+
+    def _params(self, context):
+        """(params, R_RefW) of the gait at the speed loop's goal (as given with no gaits)."""
+        if self._p.gaits:
+            goal = self._speed_goal(context.get_time(), self._first_sample(context)[2])
+            if goal != self._gait[0]:
+                self._gait = (goal, *self._with_trunk_reference(gait_at(self._p, goal)))
+        return self._gait[1:]
+
     def _speed_reference(self, context):
         """The law's speed reference (m/s): speed_reference, or the loop's goal plus its integral."""
         if self._p.speed_target is None:
@@ -308,7 +376,7 @@ class SimbiconController(LeafSystem):
         return self._speed_goal(context.get_time(), self._first_sample(context)[2]) + integral
 
     def _calc_activation(self, context, output):
-        p, walker = self._p, self._walker
+        (p, R_RefW), walker = self._params(context), self._walker
         stance, since, _ = context.get_discrete_state(self._step).get_value()
         stance = int(stance)
         swing = 1 - stance
@@ -348,13 +416,13 @@ class SimbiconController(LeafSystem):
                 (self._ankle[stance], p.stance_ankle, p.ankle_kp, p.ankle_kd)):
             moment[joint] = pd(kp, kd, target, theta[joint], omega[joint])
 
-        error = np.array(rotation_vector((R_WH @ self._R_RefW).matrix()))
+        error = np.array(rotation_vector((R_WH @ R_RefW).matrix()))
         rate = self._velocities_port.Eval(context)[self._hat].rotational()
         axes = [np.array([(poses[body] @ X_BF).rotation() @ axis for body, X_BF, axis in leg]).T
                 for leg in self._hip_axes]
         moment[self._hip[stance]] = stance_hip_moments(-p.torso_kp * error - p.torso_kd * rate, axes[swing],
                                                        moment[self._hip[swing]], axes[stance])
-        output.SetFromVector(walker.moment_activation(moment, theta, omega, self._stiffness))
+        output.SetFromVector(walker.moment_activation(moment, theta, omega, np.full(walker.n, p.stiffness)))
 
 
 @control.controller_factory(params=SimbiconParams)

@@ -67,3 +67,10 @@ swing_ankle_kd: 0.5
 # N·m/rad: the stiffness each joint's actuators hold while they give the asked moment
 # (walker.moment_activation; lowered or raised where the caps or the net moment ask it).
 stiffness: 300.0
+
+# Gaits by speed: each a speed (m/s) and the params that differ there, interpolated
+# linearly between the speeds listed by the speed loop's goal (so speed_target must be set)
+# and held beyond the first and the last: a person's cadence and stride change with the
+# speed, and one set of targets walks only near one speed. Empty: the params above at
+# every speed.
+gaits: []
