@@ -151,7 +151,7 @@ def test_pd():
     ({"gaits": GAITS}, "gaits: a gait is chosen by the speed loop's goal; set speed_target"),
     ({"speed_target": 1.0, "gaits": GAITS[::-1]}, "gaits: the speeds must be finite and increasing"),
     ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"cdd": 0.1}}]}, "gaits[0].params.cdd: not a param"),
-    ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"speed_ki": 0.1}}]}, "speed_ki: not a param"),
+    ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"speed_ramp": 0.1}}]}, "speed_ramp: not a param"),
     ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"hip_kp": -5.0}}]},
      "gaits: hip_kp must be >= 0, got -5.0 at 1.0 m/s"),
     ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"step_time_min": 0.9}}]},

@@ -139,10 +139,10 @@ def load_params(params) -> SimbiconParams:
     return p
 
 
-# Params a gait may change: the numbers of the step, the targets and the gains, not the
-# speed loop's, which chooses the gait.
+# Params a gait may change: the numbers of the step, the targets and the gains (the speed
+# loop's too), not the speed loop's goal, which chooses the gait.
 GAIT_PARAMS = tuple(f.name for f in dataclasses.fields(SimbiconParams)
-                    if f.type is float and not f.name.startswith("speed_"))
+                    if f.type is float and f.name not in ("speed_reference", "speed_ramp"))
 
 
 def _check_gaits(p, where):
