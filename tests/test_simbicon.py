@@ -240,17 +240,17 @@ def test_at_a_swap_the_speed_loop_takes_the_strides_mean_speed(walker, plant, sc
     # The lifted right foot lands.
     context, com, heading = _context_at(system, plant, initial_state(plant, scenario)[0], contact=[1.0, 1.0])
     behind = com[:2] - 0.3 * heading
-    step, start, stride, integral = range(4)  # the discrete state's groups, in the order declared
+    step, first_speed, stride, integral = range(4)  # the discrete state's groups, in the order declared
     context.SetTime(0.4)
     context.SetDiscreteState(step, [1.0, 0.0, 1.0])
-    context.SetDiscreteState(start, [0.0, 0.0, 0.5])
+    context.SetDiscreteState(first_speed, [0.5])
     context.SetDiscreteState(stride, [*behind, np.nan, np.nan, np.nan])
     context.SetDiscreteState(integral, [0.05])
     after = system.EvalUniquePeriodicDiscreteUpdate(context)
     assert after.get_vector(step).value() == pytest.approx([0.0, 0.4, 0.0])
     assert after.get_vector(stride).value() == pytest.approx([com[0], com[1], *behind, 0.0])
     assert after.get_vector(integral).value() == pytest.approx([-0.025])
-    assert after.get_vector(start).value() == pytest.approx([0.0, 0.0, 0.5])  # kept from the first sample
+    assert after.get_vector(first_speed).value() == pytest.approx([0.5])  # kept from the first sample
     stride_start = com[:2] - 0.64 * heading
     context.SetDiscreteState(stride, [*behind, *stride_start, -0.4])
     assert system.EvalUniquePeriodicDiscreteUpdate(context).get_vector(integral).value() == pytest.approx([-0.05])
@@ -269,13 +269,12 @@ def test_the_system_takes_the_gait_at_the_loops_goal(walker, plant, scenario):
     assert not np.array_equal(out[0], out[2])  # cd matters here: the gait is not ignored
 
 
-def test_the_first_sample_keeps_the_start_line_and_speed(walker, plant, scenario):
-    """At t = 0 the centre of mass's x, y and forward speed are kept: the line the walk
-    keeps to and the speed the loop's goal ramps from."""
+def test_the_first_sample_keeps_the_start_speed(walker, plant, scenario):
+    """At t = 0 the centre of mass's forward speed is kept: the loop's goal ramps from it."""
     system = simbicon.make(walker, speed_target=1.0)
     context, com, heading = _context_at(system, plant, initial_state(plant, scenario)[0], contact=[0.0, 1.0])
     first = system.EvalUniquePeriodicDiscreteUpdate(context).get_vector(1).value()
-    assert first == pytest.approx([com[0], com[1], heading @ com[3:5]])
+    assert first == pytest.approx([heading @ com[3:5]])
     assert heading @ com[3:5] == pytest.approx(scenario.initial_state.forward_speed, rel=0.05)
 
 

@@ -15,6 +15,11 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
   faster; not at that speed: docs/hand_free.md measures the map); sideways the
   same law, plus a step width (`foot_placement`). The world angles become hip angles
   through the pelvis's tilt (`swing_hip_angles`).
+- **Speed.** With `speed_target` set, an integral loop over strides moves the law's
+  speed reference until the centre of mass's mean speed over each stride is the goal
+  (`speed_loop`, `travel_speed`), the goal ramping from the start's speed (`speed_goal`);
+  `gaits` lists the params that differ by speed, interpolated at the goal (`gait_at`),
+  since a cadence and stride fit for one speed walk only near it.
 - **Trunk through the stance hip.** The HAT's world orientation error is servoed by a
   moment on the pelvis that only the stance hip gives: it takes the swing hip's reaction
   too, τ_stance = -(m_trunk + m_swing) through the hip's three joint axes
@@ -81,7 +86,6 @@ class SimbiconParams:
     speed_ramp: float = _default("speed_ramp")
     lateral_cd: float = _default("lateral_cd")
     lateral_cv: float = _default("lateral_cv")
-    line_gain: float = _default("line_gain")
     step_width: float = _default("step_width")
     swing_knee_early: float = _default("swing_knee_early")
     swing_knee_late: float = _default("swing_knee_late")
@@ -107,9 +111,8 @@ class SimbiconParams:
 
 
 _POSITIVE = ("step_time_min", "step_time_max", "stiffness", "speed_ramp")
-_NON_NEGATIVE = ("speed_ki", "line_gain", "early_time", "torso_kp", "torso_kd", "lumbar_kp", "lumbar_kd", "hip_kp",
-                 "hip_kd", "hip_rotation_kp", "hip_rotation_kd", "knee_kp", "knee_kd", "ankle_kp", "ankle_kd",
-                 "swing_ankle_kd")
+_NON_NEGATIVE = ("speed_ki", "early_time", "torso_kp", "torso_kd", "lumbar_kp", "lumbar_kd", "hip_kp", "hip_kd",
+                 "hip_rotation_kp", "hip_rotation_kd", "knee_kp", "knee_kd", "ankle_kp", "ankle_kd", "swing_ankle_kd")
 
 
 def load_params(params) -> SimbiconParams:
@@ -303,9 +306,9 @@ class SimbiconController(LeafSystem):
         self._com_port = self.DeclareVectorInputPort("center_of_mass", 6)
         # [stance (0 right, 1 left), when its step began (s), the swing foot has lifted (1/0)]
         self._step = self.DeclareDiscreteState([float(SIDES.index(params.first_stance)), 0.0, 0.0])
-        # The centre of mass at the first sample: [x, y (m; the line it keeps to), forward
-        # speed (m/s; the speed loop's goal starts there)], NaN before it.
-        self._start = self.DeclareDiscreteState(np.full(3, math.nan))
+        # The centre of mass's forward speed at the first sample (m/s; the speed loop's goal
+        # starts there), NaN before it.
+        self._first_speed = self.DeclareDiscreteState([math.nan])
         # [x, y (m) of the centre of mass when this step began; x, y (m) and time (s) when the
         # step before began], NaN before they did: the stride the speed loop measures.
         self._stride = self.DeclareDiscreteState(np.full(5, math.nan))
@@ -318,8 +321,8 @@ class SimbiconController(LeafSystem):
         stance, since, lifted = context.get_discrete_state(self._step).get_value()
         com = self._com_port.Eval(context)
         heading = self._heading(context)
-        first = self._first_sample(context)
-        discrete_state.set_value(self._start, first)
+        first_speed = self._first_sample_speed(context)
+        discrete_state.set_value(self._first_speed, [first_speed])
         x, y, *before = context.get_discrete_state(self._stride).get_value()
         start = np.array([x, y]) if not math.isnan(x) else com[:2]
         swing_contact = self._contact_port.Eval(context)[1 - int(stance)] > 0.5
@@ -331,21 +334,20 @@ class SimbiconController(LeafSystem):
                 speed = travel_speed(com[:2] - stride_start, t - stride_began, heading)
                 integral = context.get_discrete_state(self._speed_integral).GetAtIndex(0)
                 discrete_state.set_value(self._speed_integral, [speed_loop(
-                    integral, goal=self._speed_goal(t, first[2]), speed=speed, gain=p.speed_ki)])
+                    integral, goal=self._speed_goal(t, first_speed), speed=speed, gain=p.speed_ki)])
             before = [*start, since]
             start = com[:2]
         discrete_state.set_value(self._step, [float(new_stance), new_since, float(lifted)])
         discrete_state.set_value(self._stride, [*start, *before])
         return EventStatus.Succeeded()
 
-    def _first_sample(self, context):
-        """The centre of mass's [x, y, forward speed] at the first sample (its own, before the
+    def _first_sample_speed(self, context):
+        """The centre of mass's forward speed (m/s) at the first sample (its own, before the
         first update has kept it)."""
-        first = context.get_discrete_state(self._start).get_value()
-        if not math.isnan(first[0]):
-            return first
-        com = self._com_port.Eval(context)
-        return np.array([com[0], com[1], np.dot(com[3:5], self._heading(context))])
+        first_speed = context.get_discrete_state(self._first_speed).GetAtIndex(0)
+        if not math.isnan(first_speed):
+            return first_speed
+        return float(np.dot(self._com_port.Eval(context)[3:5], self._heading(context)))
 
     def _heading(self, context):
         """The HAT's heading: a unit vector in the world's x-y plane."""
@@ -363,7 +365,7 @@ class SimbiconController(LeafSystem):
     def _params(self, context):
         """(params, R_RefW) of the gait at the speed loop's goal (as given with no gaits)."""
         if self._p.gaits:
-            goal = self._speed_goal(context.get_time(), self._first_sample(context)[2])
+            goal = self._speed_goal(context.get_time(), self._first_sample_speed(context))
             if goal != self._gait[0]:
                 self._gait = (goal, *self._with_trunk_reference(gait_at(self._p, goal)))
         return self._gait[1:]
@@ -373,7 +375,7 @@ class SimbiconController(LeafSystem):
         if self._p.speed_target is None:
             return self._p.speed_reference
         integral = context.get_discrete_state(self._speed_integral).GetAtIndex(0)
-        return self._speed_goal(context.get_time(), self._first_sample(context)[2]) + integral
+        return self._speed_goal(context.get_time(), self._first_sample_speed(context)) + integral
 
     def _calc_activation(self, context, output):
         (p, R_RefW), walker = self._params(context), self._walker
@@ -400,9 +402,7 @@ class SimbiconController(LeafSystem):
         width = p.step_width if swing == 1 else -p.step_width  # outward: -y for the right foot
         forward = foot_placement(p.swing_hip_early if early else p.swing_hip_late, p.cd, p.cv, d_forward,
                                  v_forward - self._speed_reference(context))
-        # Back toward the line the walk began on: the law's sideways velocity less -line_gain·offset.
-        off_line = heading[1] @ (com[:2] - self._first_sample(context)[:2])
-        sideways = foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways + p.line_gain * off_line)
+        sideways = foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways)
         flexion_target, adduction_target = swing_hip_angles(forward, sideways, swing=swing,
                                                             pelvis_pitch=pelvis.pitch_angle(),
                                                             pelvis_roll=pelvis.roll_angle())

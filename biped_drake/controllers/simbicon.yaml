@@ -35,9 +35,6 @@ speed_ramp: 0.25  # m/s^2
 lateral_cd: 0.5  # rad/m
 lateral_cv: 0.3  # rad·s/m
 step_width: 0.0  # rad
-# 1/s: the walk keeps to the line it began on, the law's sideways velocity taken less
-# -line_gain times the centre of mass's offset from that line (0: no line, it may drift).
-line_gain: 0.0
 swing_knee_early: 1.1
 swing_knee_late: 0.05
 swing_ankle: 0.1
