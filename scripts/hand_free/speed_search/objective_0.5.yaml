@@ -1,0 +1,9 @@
+# Survival and time walked first, then the speed and a person's stride at 0.5 m/s (0.8 m);
+# a walk that ends less than 5 m ahead is penalised.
+terms:
+  - {metric: time_walked_s, weight: -10.0}
+  - {metric: survived, weight: -100.0}
+  - {metric: speed_m_per_s, weight: 50.0, target: 0.5}
+  - {metric: stride_mean_m, weight: 100.0, target: 0.8}
+constraints:
+  - {metric: distance_m, min: 5.0, penalty: 300.0}
