@@ -1,17 +1,18 @@
 """The walk against how much of the external hand it gets: issue #21's table.
 
     python scripts/hand_scale_table.py [--scales 1 0.5 0.2 0.1 0] [--controllers open_loop balance]
-                                       [--speeds 0.5 0.7 ...] [--config FILE] [--duration 100]
-                                       [--workers 2] [--out out/hand_scale]
+                                       [--speeds 0.5 0.7 ...] [--hand scenario|shipped] [--config FILE]
+                                       [--duration 100] [--workers 2] [--out out/hand_scale]
 
-For each HAT controller gain scale (every gain of `hat_controller` times it), each
+For each HAT controller gain scale (every gain of the scenario's `hat_controller`, or with
+`--hand shipped` of the shipped defaults' for a scenario with no hand, times it), each
 controller and each `--speeds` target (none: the scenario's own; a target sets the HAT's
 `forward_v_ref`, and a controller's `speed_target` where its params have one), one walk
 of `--duration` on the scenario: when it fell, if it did, and which
 checks of `biped-drake check` it failed, the hand's effort (RMS per axis, its work), the cost of transport, each
 joint's peak activation (`actuator_peak_N_m`) and the peak moments its actuators gave
-(`joint_moment_peak_N_m`, flexing and extending, stiffness and damping included), the cadence and speed, the RMS to
-normal gait and the vertical ground reaction force's two peaks in body weights (normal
+(`joint_moment_peak_N_m`, flexing and extending, stiffness and damping included), the cadence, stride and speed,
+the RMS to normal gait and the vertical ground reaction force's two peaks in body weights (normal
 walking: 1.1-1.2). Writes table.md and table.csv into `--out` (`biped_drake.tables`) and
 prints the table.
 """
@@ -75,7 +76,8 @@ def walk(job):
         "controller": name, "hat_scale": scale, "speed_target_m_per_s": speed,
         "fell": f"at {m['fall_time_s']:.2f} s" if m["fell"] else "no",
         "checks_failed": walk_checks.failed_checks(result.log, result.scenario.duration),
-        "strides": s["stride_length_m"]["count"], "speed_m_per_s": s["speed_m_per_s"],
+        "strides": s["stride_length_m"]["count"], "stride_m": s["stride_length_m"]["mean"],
+        "speed_m_per_s": s["speed_m_per_s"],
         "cadence_steps_per_min": s["cadence_steps_per_min"],
         "hat_moment_x_rms": effort["moment_x"]["mean"], "hat_moment_y_rms": effort["moment_y"]["mean"],
         "hat_moment_z_rms": effort["moment_z"]["mean"],

@@ -1,6 +1,7 @@
 """The hand-free walker at a speed (scripts/hand_free/speeds.yaml) as docs/hand_free.md
 describes it, and scripts/hand_scale_table.py's speeds and shipped hand."""
 
+import dataclasses
 import importlib.util
 from pathlib import Path
 
@@ -25,11 +26,15 @@ def test_the_speeds_walker_has_no_hand_and_three_gaits():
 
 
 def test_its_09_gait_is_the_hand_free_walkers_with_cv_03():
-    """As the scenario's header says: simbicon.yaml's searched params, cv 0.3, the loop's gain 0.3."""
-    shipped = load_scenario(ROOT / "scripts" / "hand_free" / "simbicon.yaml").controller.params
-    gait = simbicon.load_params(load_scenario(SPEEDS).controller.params).gaits[1].params
-    assert gait.pop("cv") == 0.3 and gait.pop("speed_ki") == 0.3
-    assert gait == {name: pytest.approx(shipped[name]) for name in gait}
+    """As the scenario's header says: at 0.9 m/s every param is simbicon.yaml's but cv 0.3,
+    the loop's gain 0.3 and what sets the loop."""
+    shipped = simbicon.load_params(load_scenario(ROOT / "scripts" / "hand_free" / "simbicon.yaml").controller.params)
+    at = simbicon.gait_at(simbicon.load_params(load_scenario(SPEEDS).controller.params), 0.9)
+    assert at.cv == 0.3 and at.speed_ki == 0.3
+    loop = {"cv", "speed_ki", "speed_target", "speed_ramp", "gaits"}
+    for field in dataclasses.fields(at):
+        if field.name not in loop:
+            assert getattr(at, field.name) == pytest.approx(getattr(shipped, field.name)), field.name
 
 
 def test_a_speed_sets_the_hands_damper_and_the_loops_target():
@@ -44,3 +49,20 @@ def test_a_speed_sets_the_hands_damper_and_the_loops_target():
     # A controller with no speed_target keeps the damper's speed alone.
     open_loop = table.at_speed(with_field(load_scenario(), "duration", 1.0), 0.9)
     assert open_loop.hat_controller.forward_v_ref == 0.9 and "speed_target" not in open_loop.controller.params
+
+
+def test_the_table_puts_the_shipped_hand_on_a_scenario_with_none(tmp_path):
+    """`--hand shipped` on the hand-free scenario: half the shipped gains do work on the
+    HAT within 0.3 s; scale 0 does none."""
+    import csv
+    import subprocess
+    import sys
+
+    out = tmp_path / "table"
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "hand_scale_table.py"), "--config", str(SPEEDS),
+                        "--controllers", "simbicon", "--hand", "shipped", "--scales", "0", "0.5", "--speeds", "0.7",
+                        "--duration", "0.3", "--workers", "1", "--out", str(out)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rows = {float(row["hat_scale"]): row for row in csv.DictReader((out / "table.csv").open())}
+    assert float(rows[0.0]["hat_work_J"]) == 0.0 < float(rows[0.5]["hat_work_J"])
+    assert {row["speed_target_m_per_s"] for row in rows.values()} == {"0.7"}

@@ -157,6 +157,7 @@ def test_pd():
     ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"step_time_min": 0.9}}]},
      "step_time_max (0.7) must be >= step_time_min (0.9) at 1.0 m/s"),
     ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "spede": 2}]}, "spede"),
+    ({"speed_target": 1.0, "gaits": [{"params": {"cv": 0.3}}]}, "gaits[0].speed: every gait needs its speed"),
 ])
 def test_bad_params_are_one_line_errors(params, message):
     with pytest.raises(ConfigError, match="^controller.params") as e:
@@ -267,6 +268,14 @@ def test_the_system_takes_the_gait_at_the_loops_goal(walker, plant, scenario):
            for system in (with_gaits, as_first, plain)]
     np.testing.assert_array_equal(out[0], out[1])
     assert not np.array_equal(out[0], out[2])  # cd matters here: the gait is not ignored
+    # At 1.6 s the goal has ramped (0.25 m/s²) to 0.9 m/s, halfway between the gaits.
+    cd = 0.4 + 0.5 * (simbicon.SimbiconParams().cd - 0.4)  # the 1.3 m/s gait takes the params' cd
+    halfway = simbicon.make(walker, speed_target=1.3, step_time_min=0.4, cd=cd)
+    contexts = [_context_at(system, plant, x, contact=[0.0, 1.0])[0] for system in (with_gaits, halfway)]
+    for context in contexts:
+        context.SetTime(1.6)
+    np.testing.assert_allclose(with_gaits.GetOutputPort("activation").Eval(contexts[0]),
+                               halfway.GetOutputPort("activation").Eval(contexts[1]), rtol=1e-9, atol=1e-9)
 
 
 def test_the_first_sample_keeps_the_start_speed(walker, plant, scenario):

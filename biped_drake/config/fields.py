@@ -78,7 +78,8 @@ def numeric_kind(obj, path):
 
 
 def _declared_type(obj, container, path, key):
-    """The type a dataclass field declares, or a controller param's params dataclass, or None."""
+    """The type the dataclass `container` declares for `key`, or that the controller's params
+    dataclass declares for the param `key`, or None."""
     if dc.is_dataclass(container):
         return {f.name: f.type for f in dc.fields(container)}.get(key)
     if isinstance(obj, Scenario) and obj.controller.factory and path == f"controller.params.{key}":

@@ -64,7 +64,7 @@ _default = defaults_in(DEFAULTS_PATH)
 class Gait:
     """One row of `gaits`: the params that differ at one speed of the loop's goal."""
 
-    speed: float = 0.0  # m/s
+    speed: float = math.nan  # m/s; required
     params: Dict[str, float] = dataclasses.field(default_factory=dict)
 
 
@@ -126,14 +126,7 @@ def load_params(params) -> SimbiconParams:
         value = getattr(p, field.name)
         if isinstance(value, float) and not math.isfinite(value):
             raise ConfigError(f"{where}.{field.name} must be finite, got {value}")
-    for name in _POSITIVE:
-        if not getattr(p, name) > 0:
-            raise ConfigError(f"{where}.{name} must be > 0, got {getattr(p, name)}")
-    for name in _NON_NEGATIVE:
-        if getattr(p, name) < 0:
-            raise ConfigError(f"{where}.{name} must be >= 0, got {getattr(p, name)}")
-    if p.step_time_max < p.step_time_min:
-        raise ConfigError(f"{where}.step_time_max ({p.step_time_max}) must be >= step_time_min ({p.step_time_min})")
+    _check_ranges(p, f"{where}.")
     if p.speed_target is not None and p.speed_reference != 0.0:
         raise ConfigError(f"{where}: set speed_target (the loop moves the reference) or speed_reference, not both")
     _check_gaits(p, where)
@@ -148,12 +141,27 @@ GAIT_PARAMS = tuple(f.name for f in dataclasses.fields(SimbiconParams)
                     if f.type is float and f.name not in ("speed_reference", "speed_ramp"))
 
 
+def _check_ranges(p, prefix, suffix=""):
+    for name in _POSITIVE:
+        if not getattr(p, name) > 0:
+            raise ConfigError(f"{prefix}{name} must be > 0, got {getattr(p, name)}{suffix}")
+    for name in _NON_NEGATIVE:
+        if getattr(p, name) < 0:
+            raise ConfigError(f"{prefix}{name} must be >= 0, got {getattr(p, name)}{suffix}")
+    if p.step_time_max < p.step_time_min:
+        raise ConfigError(f"{prefix}step_time_max ({p.step_time_max}) must be >= step_time_min "
+                          f"({p.step_time_min}){suffix}")
+
+
 def _check_gaits(p, where):
     if not p.gaits:
         return
     if p.speed_target is None:
         raise ConfigError(f"{where}.gaits: a gait is chosen by the speed loop's goal; set speed_target")
     speeds = [g.speed for g in p.gaits]
+    for i, speed in enumerate(speeds):
+        if math.isnan(speed):
+            raise ConfigError(f"{where}.gaits[{i}].speed: every gait needs its speed (m/s)")
     if not all(math.isfinite(v) for v in speeds) or any(b <= a for a, b in zip(speeds, speeds[1:])):
         raise ConfigError(f"{where}.gaits: the speeds must be finite and increasing, got {speeds}")
     for i, gait in enumerate(p.gaits):
@@ -164,16 +172,7 @@ def _check_gaits(p, where):
             if not math.isfinite(value):
                 raise ConfigError(f"{where}.gaits[{i}].params.{name} must be finite, got {value}")
     for speed in speeds:  # between two gaits each param is between theirs
-        at = gait_at(p, speed)
-        for name in _POSITIVE:
-            if not getattr(at, name) > 0:
-                raise ConfigError(f"{where}.gaits: {name} must be > 0, got {getattr(at, name)} at {speed} m/s")
-        for name in _NON_NEGATIVE:
-            if getattr(at, name) < 0:
-                raise ConfigError(f"{where}.gaits: {name} must be >= 0, got {getattr(at, name)} at {speed} m/s")
-        if at.step_time_max < at.step_time_min:
-            raise ConfigError(f"{where}.gaits: step_time_max ({at.step_time_max}) must be >= step_time_min "
-                              f"({at.step_time_min}) at {speed} m/s")
+        _check_ranges(gait_at(p, speed), f"{where}.gaits: ", f" at {speed} m/s")
 
 
 # ------------------------------------------------------------------------- the laws
@@ -210,10 +209,11 @@ def speed_goal(t, *, start, target, ramp):
 
 
 def travel_speed(displacement, duration, heading):
-    """The centre of mass's mean speed (m/s) over a stride: its x-y `displacement` (m) over
-    `duration` (s), negative if it moved against the HAT's `heading` (a unit x-y vector). The
-    path's length, not its projection on the heading: the trunk yaws ±14° within a stride,
-    and a projection on its heading at the end would read the walk 3 % slow."""
+    """The centre of mass's mean speed (m/s) over a stride: the length of its x-y
+    `displacement` (m, the straight line from the stride's start to its end) over `duration`
+    (s), negative if it moved against the HAT's `heading` (a unit x-y vector). Not the
+    displacement's projection on the heading: the trunk yaws ±14° within a stride, and a
+    projection on its heading at the end would read the walk 3 % slow."""
     speed = math.hypot(*displacement) / duration
     return speed if np.dot(displacement, heading) >= 0 else -speed
 
@@ -319,27 +319,30 @@ class SimbiconController(LeafSystem):
     def _update_step(self, context, discrete_state):
         (p, _), t = self._params(context), context.get_time()
         stance, since, lifted = context.get_discrete_state(self._step).get_value()
-        com = self._com_port.Eval(context)
-        heading = self._heading(context)
+        swing_contact = self._contact_port.Eval(context)[1 - int(stance)] > 0.5
+        new_stance, new_since, lifted = step_update(int(stance), since, lifted > 0.5, t=t, swing_contact=swing_contact,
+                                                    step_time_min=p.step_time_min, step_time_max=p.step_time_max)
+        discrete_state.set_value(self._step, [float(new_stance), new_since, float(lifted)])
+        if p.speed_target is not None:
+            self._update_speed_loop(context, discrete_state, p, since, swapped=new_since != since)
+        return EventStatus.Succeeded()
+
+    def _update_speed_loop(self, context, discrete_state, p, since, *, swapped):
+        """Keeps the first sample's speed and where each step began; at a swap, the
+        integral's step over the stride that ends here (the first step alone)."""
+        t, com = context.get_time(), self._com_port.Eval(context)
         first_speed = self._first_sample_speed(context)
         discrete_state.set_value(self._first_speed, [first_speed])
         x, y, *before = context.get_discrete_state(self._stride).get_value()
         start = np.array([x, y]) if not math.isnan(x) else com[:2]
-        swing_contact = self._contact_port.Eval(context)[1 - int(stance)] > 0.5
-        new_stance, new_since, lifted = step_update(int(stance), since, lifted > 0.5, t=t, swing_contact=swing_contact,
-                                                    step_time_min=p.step_time_min, step_time_max=p.step_time_max)
-        if new_since != since:
-            if p.speed_target is not None:  # over the stride that ends here (the first step alone)
-                stride_start, stride_began = (start, since) if math.isnan(before[2]) else (before[:2], before[2])
-                speed = travel_speed(com[:2] - stride_start, t - stride_began, heading)
-                integral = context.get_discrete_state(self._speed_integral).GetAtIndex(0)
-                discrete_state.set_value(self._speed_integral, [speed_loop(
-                    integral, goal=self._speed_goal(t, first_speed), speed=speed, gain=p.speed_ki)])
-            before = [*start, since]
-            start = com[:2]
-        discrete_state.set_value(self._step, [float(new_stance), new_since, float(lifted)])
+        if swapped:
+            stride_start, stride_began = (start, since) if math.isnan(before[2]) else (before[:2], before[2])
+            speed = travel_speed(com[:2] - stride_start, t - stride_began, self._heading(context))
+            integral = context.get_discrete_state(self._speed_integral).GetAtIndex(0)
+            discrete_state.set_value(self._speed_integral, [speed_loop(
+                integral, goal=self._speed_goal(t, first_speed), speed=speed, gain=p.speed_ki)])
+            before, start = [*start, since], com[:2]
         discrete_state.set_value(self._stride, [*start, *before])
-        return EventStatus.Succeeded()
 
     def _first_sample_speed(self, context):
         """The centre of mass's forward speed (m/s) at the first sample (its own, before the

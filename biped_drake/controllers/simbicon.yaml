@@ -24,9 +24,11 @@ cv: 0.2  # rad·s/m
 speed_reference: 0.0
 # The speed loop (off when speed_target is null): after each step the law's reference moves
 # by speed_ki times the error, the goal less the centre of mass's mean speed over the
-# stride that ended, so the walk settles at the goal whatever the map above. The goal rises
-# from 0 to speed_target at speed_ramp: a reference far from the walk's speed at the start
-# places the first feet too far behind or ahead, and it falls.
+# stride that ended, so the walk settles at the goal whatever the map above. The goal moves
+# from the start's forward speed toward speed_target at speed_ramp: a reference far from the
+# walk's speed at the start places the first feet too far behind or ahead, and it falls.
+# (While it ramps, a stride's mean speed lags the goal at its end by ramp x stride time / 2,
+# so the integral overshoots by some 0.1 m/s and unwinds after the ramp.)
 speed_target: null  # m/s
 speed_ki: 0.1
 speed_ramp: 0.25  # m/s^2
