@@ -28,7 +28,8 @@ speed_reference: 0.0
 # from the start's forward speed toward speed_target at speed_ramp: a reference far from the
 # walk's speed at the start places the first feet too far behind or ahead, and it falls.
 # (While it ramps, a stride's mean speed lags the goal at its end by ramp x stride time / 2,
-# so the integral overshoots by some 0.1 m/s and unwinds after the ramp.)
+# and the integral winds up: scripts/hand_free/speeds.yaml's 1.3 m/s walk goes 1.48 m/s in
+# the 2 s after its ramp ends, and 1.3 ± 0.05 from 4 s later.)
 speed_target: null  # m/s
 speed_ki: 0.1
 speed_ramp: 0.25  # m/s^2
