@@ -281,12 +281,14 @@ def test_the_pages_quote_the_paper_runs_figures():
 # open_loop_suite.json (no controller), balance_suite.json (--controller balance), both on
 # the shipped suite, balance_heldout.json (--suite scripts/heldout_suite.yaml) and
 # linear_policy_suite.json and linear_policy_heldout.json (--config
-# scripts/linear_policy/median_best.yaml), and open_loop_four_way.json and
-# balance_four_way.json (--suite four_way).
+# scripts/linear_policy/median_best.yaml), open_loop_four_way.json and
+# balance_four_way.json (--suite four_way), simbicon_*.json (--config
+# scripts/hand_free/simbicon.yaml) and speeds_*_suite.json (--config
+# scripts/hand_free/speeds.yaml, at its 1.3 m/s and --set controller.params.speed_target=0.9).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
-                           "simbicon_heldout")}
+                           "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite")}
 
 
 def _card(name):
@@ -346,6 +348,14 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
     ("docs/hand_free.md", lambda: "| held-out (43) | {} (the balance controller with the hand: {}) | {} |".format(
         _card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"],
         _largest(_card("simbicon_heldout")))),
+    ("docs/hand_free.md", lambda: "| shipped (45), 0.9 m/s | {} | {} |".format(
+        _card("speeds_0.9_suite")["survived"], _largest(_card("speeds_0.9_suite")))),
+    ("docs/hand_free.md", lambda: "| shipped (45), 1.3 m/s | {} | {} |".format(
+        _card("speeds_1.3_suite")["survived"], _largest(_card("speeds_1.3_suite")))),
+    ("README.md", lambda: "it survives {} of the shipped suite's 45 trials at 0.9 m/s and {} at 1.3 m/s (the 1.0 m/s "
+                          "walker: {})".format(_card("speeds_0.9_suite")["survived"],
+                                               _card("speeds_1.3_suite")["survived"],
+                                               _card("simbicon_suite")["survived"])),
     ("README.md", lambda: "On the held-out suite it survives {} of 43 (the balance controller with the hand: "
                           "{})".format(_card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"])),
 ]
