@@ -31,6 +31,8 @@ speed_reference: 0.0
 # and the integral winds up: scripts/hand_free/speeds.yaml's 1.3 m/s walk goes 1.48 m/s in
 # the 2 s after its ramp ends, and 1.3 ± 0.05 from 4 s later.)
 speed_target: null  # m/s
+# Per step. 0.3 swung simbicon.yaml's walk (cv 0.3) held to 0.5 m/s between 1.0 and -0.1
+# m/s about every 9 s (stride CV 78 % over 100 s); 0.1 held it (8 % over 40 s).
 speed_ki: 0.1
 speed_ramp: 0.25  # m/s^2
 # Sideways the same law on the swing thigh's world angle toward the heading's left (+y),
