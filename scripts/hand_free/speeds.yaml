@@ -2,8 +2,8 @@
 # from 0.5 to 1.3 (docs/hand_free.md, "A person's speed"). As simbicon.yaml (every HAT gain
 # 0, a 75 kg man's strength, hydroelastic feet), with the speed loop on and three gaits:
 # 0.9 m/s is simbicon.yaml's params with cv 0.3 (its walk held to a speed), 0.5 and 1.3
-# m/s the best of two `optimize` searches from there (scripts/hand_free/speed_search/),
-# interpolated between. `--set controller.params.speed_target=0.7` walks 0.7 m/s.
+# m/s from two `optimize` searches from there (scripts/hand_free/speed_search/; which of
+# their candidates: docs/hand_free.md), interpolated between. `--set controller.params.speed_target=0.7` walks 0.7 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
 hat_controller:
