@@ -289,7 +289,7 @@ def test_the_pages_quote_the_paper_runs_figures():
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
-                           "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_1.3_heldout")}
+                           "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_0.9_heldout", "speeds_1.3_heldout")}
 
 
 def _card(name):
@@ -353,6 +353,11 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
         _card("speeds_0.9_suite")["survived"], _largest(_card("speeds_0.9_suite")))),
     ("docs/hand_free.md", lambda: "| shipped (45), 1.3 m/s | {} | {} |".format(
         _card("speeds_1.3_suite")["survived"], _largest(_card("speeds_1.3_suite")))),
+    ("docs/hand_free.md", lambda: "| held-out (43), 0.9 m/s | {} | {} |".format(
+        _card("speeds_0.9_heldout")["survived"], _largest(_card("speeds_0.9_heldout")))),
+    ("README.md", lambda: "and {} and {} of the held-out suite's 43 (the 1.0 m/s walker: {})".format(
+        _card("speeds_0.9_heldout")["survived"], _card("speeds_1.3_heldout")["survived"],
+        _card("simbicon_heldout")["survived"])),
     ("docs/hand_free.md", lambda: "| held-out (43), 1.3 m/s | {} | {} |".format(
         _card("speeds_1.3_heldout")["survived"], _largest(_card("speeds_1.3_heldout")))),
     ("README.md", lambda: "it survives {} of the shipped suite's 45 trials at 0.9 m/s and {} at 1.3 m/s (the 1.0 m/s "
