@@ -289,7 +289,8 @@ def test_the_pages_quote_the_paper_runs_figures():
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
-                           "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_0.9_heldout", "speeds_1.3_heldout")}
+                           "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_0.9_heldout",
+                           "speeds_1.3_heldout")}
 
 
 def _card(name):
