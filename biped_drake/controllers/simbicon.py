@@ -296,7 +296,7 @@ class SimbiconController(LeafSystem):
         hip_joints = [[plant.GetJointByName(f"{s}_hip_{d}") for d in HIP_DOFS] for s in SIDES]
         self._hip_axes = [[(j.frame_on_parent().body().index(), j.frame_on_parent().GetFixedPoseInBodyFrame(),
                             j.revolute_axis()) for j in leg] for leg in hip_joints]
-        self._gait = (None, *self._with_trunk_reference(params))  # the last gait_at: (speed, params, trunk ref)
+        self._gait = (None, *self._derived(params))  # the last gait's (speed, params, what they fix)
 
         self._state_port = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
         self._contact_port = self.DeclareVectorInputPort("contact", 2)
@@ -317,22 +317,22 @@ class SimbiconController(LeafSystem):
         self.DeclareVectorOutputPort("activation", 2 * walker.n, self._calc_activation)
 
     def _update_step(self, context, discrete_state):
-        (p, _), t = self._params(context), context.get_time()
+        goal, t = self._goal(context), context.get_time()
+        p = self._gait_at(goal)[0]
         stance, since, lifted = context.get_discrete_state(self._step).get_value()
         swing_contact = self._contact_port.Eval(context)[1 - int(stance)] > 0.5
         new_stance, new_since, lifted = step_update(int(stance), since, lifted > 0.5, t=t, swing_contact=swing_contact,
                                                     step_time_min=p.step_time_min, step_time_max=p.step_time_max)
         discrete_state.set_value(self._step, [float(new_stance), new_since, float(lifted)])
         if p.speed_target is not None:
-            self._update_speed_loop(context, discrete_state, p, since, swapped=new_since != since)
+            self._update_speed_loop(context, discrete_state, p, since, goal, swapped=new_since != since)
         return EventStatus.Succeeded()
 
-    def _update_speed_loop(self, context, discrete_state, p, since, *, swapped):
+    def _update_speed_loop(self, context, discrete_state, p, since, goal, *, swapped):
         """Keeps the first sample's speed and where each step began; at a swap, the
         integral's step over the stride that ends here (the first step alone)."""
         t, com = context.get_time(), self._com_port.Eval(context)
-        first_speed = self._first_sample_speed(context)
-        discrete_state.set_value(self._first_speed, [first_speed])
+        discrete_state.set_value(self._first_speed, [self._first_sample_speed(context)])
         x, y, *before = context.get_discrete_state(self._stride).get_value()
         start = np.array([x, y]) if not math.isnan(x) else com[:2]
         if swapped:
@@ -340,7 +340,7 @@ class SimbiconController(LeafSystem):
             speed = travel_speed(com[:2] - stride_start, t - stride_began, self._heading(context))
             integral = context.get_discrete_state(self._speed_integral).GetAtIndex(0)
             discrete_state.set_value(self._speed_integral, [speed_loop(
-                integral, goal=self._speed_goal(t, first_speed), speed=speed, gain=p.speed_ki)])
+                integral, goal=goal, speed=speed, gain=p.speed_ki)])
             before, start = [*start, since], com[:2]
         discrete_state.set_value(self._stride, [*start, *before])
 
@@ -357,31 +357,35 @@ class SimbiconController(LeafSystem):
         yaw = RollPitchYaw(self._poses_port.Eval(context)[self._hat].rotation()).yaw_angle()
         return np.array([math.cos(yaw), math.sin(yaw)])
 
-    def _speed_goal(self, t, first_speed):
-        return speed_goal(t, start=first_speed, target=self._p.speed_target, ramp=self._p.speed_ramp)
+    def _goal(self, context):
+        """The speed loop's goal (m/s) now, or None with the loop off."""
+        if self._p.speed_target is None:
+            return None
+        return speed_goal(context.get_time(), start=self._first_sample_speed(context), target=self._p.speed_target,
+                          ramp=self._p.speed_ramp)
 
-    @staticmethod
-    def _with_trunk_reference(p):
-        """(p, R_RefW): the trunk holds the start's heading (world +x), leaned forward by torso_lean."""
-        return p, RollPitchYaw(0.0, p.torso_lean, 0.0).ToRotationMatrix().inverse()
+    def _derived(self, p):
+        """(p, R_RefW, the stiffness per joint): the trunk holds the start's heading (world +x),
+        leaned forward by torso_lean."""
+        return p, RollPitchYaw(0.0, p.torso_lean, 0.0).ToRotationMatrix().inverse(), np.full(self._walker.n,
+                                                                                                p.stiffness)
 
-    def _params(self, context):
-        """(params, R_RefW) of the gait at the speed loop's goal (as given with no gaits)."""
-        if self._p.gaits:
-            goal = self._speed_goal(context.get_time(), self._first_sample_speed(context))
-            if goal != self._gait[0]:
-                self._gait = (goal, *self._with_trunk_reference(gait_at(self._p, goal)))
+    def _gait_at(self, goal):
+        """(params, R_RefW, stiffness) of the gait at the loop's `goal` (as given with no gaits),
+        computed again only when the goal moves."""
+        if self._p.gaits and goal != self._gait[0]:
+            self._gait = (goal, *self._derived(gait_at(self._p, goal)))
         return self._gait[1:]
 
-    def _speed_reference(self, context):
+    def _speed_reference(self, context, goal):
         """The law's speed reference (m/s): speed_reference, or the loop's goal plus its integral."""
-        if self._p.speed_target is None:
+        if goal is None:
             return self._p.speed_reference
-        integral = context.get_discrete_state(self._speed_integral).GetAtIndex(0)
-        return self._speed_goal(context.get_time(), self._first_sample_speed(context)) + integral
+        return goal + context.get_discrete_state(self._speed_integral).GetAtIndex(0)
 
     def _calc_activation(self, context, output):
-        (p, R_RefW), walker = self._params(context), self._walker
+        goal, walker = self._goal(context), self._walker
+        p, R_RefW, stiffness = self._gait_at(goal)
         stance, since, _ = context.get_discrete_state(self._step).get_value()
         stance = int(stance)
         swing = 1 - stance
@@ -404,7 +408,7 @@ class SimbiconController(LeafSystem):
         flexion, adduction, rotation = self._hip[swing]
         width = p.step_width if swing == 1 else -p.step_width  # outward: -y for the right foot
         forward = foot_placement(p.swing_hip_early if early else p.swing_hip_late, p.cd, p.cv, d_forward,
-                                 v_forward - self._speed_reference(context))
+                                 v_forward - self._speed_reference(context, goal))
         sideways = foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways)
         flexion_target, adduction_target = swing_hip_angles(forward, sideways, swing=swing,
                                                             pelvis_pitch=pelvis.pitch_angle(),
@@ -425,7 +429,7 @@ class SimbiconController(LeafSystem):
                 for leg in self._hip_axes]
         moment[self._hip[stance]] = stance_hip_moments(-p.torso_kp * error - p.torso_kd * rate, axes[swing],
                                                        moment[self._hip[swing]], axes[stance])
-        output.SetFromVector(walker.moment_activation(moment, theta, omega, np.full(walker.n, p.stiffness)))
+        output.SetFromVector(walker.moment_activation(moment, theta, omega, stiffness))
 
 
 @control.controller_factory(params=SimbiconParams)
