@@ -135,6 +135,7 @@ METRICS = (
     Metric("speed_m_per_s", "m/s", "speed", lambda run: run.summary["speed_m_per_s"], on_page=True),
     Metric("stride_mean_m", "m", "stride", lambda run: run.summary["stride_length_m"]["mean"], on_page=True),
     Metric("stride_cv", "", "stride CV", lambda run: run.summary["stride_cv"], on_page=True),
+    Metric("lateral_drift_m", "m", "lateral drift", lambda run: run.summary["lateral_drift_m"]),
     Metric("step_asymmetry_m", "m", "step asymmetry (right - left)", _step_asymmetry),
     Metric("push_applied", "", "push applied", _push_applied, on_page=True),
     Metric("push_recovery_cycles", "cycles", "recovered in",

@@ -1,14 +1,17 @@
 """The walk against how much of the external hand it gets: issue #21's table.
 
     python scripts/hand_scale_table.py [--scales 1 0.5 0.2 0.1 0] [--controllers open_loop balance]
-                                       [--speeds 0.5 0.7 ...] [--hand scenario|shipped] [--config FILE]
+                                       [--speeds 0.5 0.7 ...] [--hand scenario|shipped]
+                                       [--hand-pitch upright|walker] [--config FILE]
                                        [--duration 100] [--workers 2] [--out out/hand_scale]
 
 For each HAT controller gain scale (every gain of the scenario's `hat_controller`, or with
 `--hand shipped` of the shipped defaults' for a scenario with no hand, times it), each
 controller and each `--speeds` target (none: the scenario's own; a target sets the HAT's
-`forward_v_ref`, and a controller's `speed_target` where its params have one), one walk
-of `--duration` on the scenario: when it fell, if it did, and which
+`forward_v_ref`, and a controller's `speed_target` where its params have one; with
+`--hand-pitch walker` the hand's pitch reference is the trunk lean the `simbicon`
+controller holds at that speed, its `torso_lean` there, where the shipped hand holds the
+HAT upright), one walk of `--duration` on the scenario: when it fell, if it did, and which
 checks of `biped-drake check` it failed, the hand's effort (RMS per axis, its work), the cost of transport, each
 joint's peak activation (`actuator_peak_N_m`) and the peak moments its actuators gave
 (`joint_moment_peak_N_m`, flexing and extending, stiffness and damping included), the cadence, stride and speed,
@@ -25,6 +28,7 @@ from pathlib import Path
 import numpy as np
 from biped_drake import model, run, scorecard_metrics, tables, walk_checks
 from biped_drake.config import ConfigError, dump_scenario, load_scenario, load_scenario_text, with_field
+from biped_drake.controllers import simbicon
 
 HAT_GAINS = ("rotation_kp", "rotation_kd", "lateral_kp", "lateral_kd", "forward_kv")
 CONTROLLERS = {"open_loop": "", "balance": "balance", "stride": "stride", "simbicon": "simbicon"}
@@ -60,6 +64,20 @@ def at_speed(scenario, speed):
     return scenario
 
 
+def at_walkers_lean(scenario, speed):
+    """`scenario` with the hand's pitch reference at the trunk lean (rad) its `simbicon`
+    controller holds at `speed` (m/s; None: at its `speed_target`, or its own params): the
+    hand then holds the posture the walker keeps, as its damper holds the walker's speed."""
+    if scenario.controller.factory != "simbicon":
+        name = repr(scenario.controller.factory) if scenario.controller.factory else "none (the schedule)"
+        raise ConfigError(f"--hand-pitch walker takes the simbicon controller's torso_lean; the controller is {name}")
+    p = simbicon.load_params(scenario.controller.params)
+    speed = p.speed_target if speed is None else speed
+    lean = (simbicon.gait_at(p, speed) if speed is not None else p).torso_lean
+    roll, _, yaw = scenario.hat_controller.reference_rpy
+    return with_field(scenario, "hat_controller.reference_rpy", [roll, lean, yaw])
+
+
 def walk(job):
     """Worker: (scenario YAML, scale, controller name, speed target) -> the table's row."""
     scenario_yaml, scale, name, speed = job
@@ -74,6 +92,7 @@ def walk(job):
     rms = s.get("rms_to_normal_deg", {})
     row = {
         "controller": name, "hat_scale": scale, "speed_target_m_per_s": speed,
+        "hat_pitch_reference_rad": result.scenario.hat_controller.reference_rpy[1],
         "fell": f"at {m['fall_time_s']:.2f} s" if m["fell"] else "no",
         "checks_failed": walk_checks.failed_checks(result.log, result.scenario.duration),
         "strides": s["stride_length_m"]["count"], "stride_m": s["stride_length_m"]["mean"],
@@ -102,6 +121,9 @@ def main():
                         help="m/s: targets (the HAT's forward_v_ref; a controller's speed_target)")
     parser.add_argument("--hand", choices=("scenario", "shipped"), default="scenario",
                         help="whose HAT gains the scales multiply: the scenario's, or the shipped defaults'")
+    parser.add_argument("--hand-pitch", choices=("upright", "walker"), default="upright",
+                        help="the hand's pitch reference: the scenario's (upright as shipped), or the simbicon "
+                             "walker's own trunk lean at each speed")
     parser.add_argument("--config", type=Path, help="scenario YAML over the shipped defaults")
     parser.add_argument("--duration", type=float, default=100.0)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
@@ -113,7 +135,11 @@ def main():
             raise ConfigError(f"--scales must each be in [0, 10], got {args.scales}")
         base = with_field(load_scenario(args.config), "duration", args.duration)
         hand = (load_scenario() if args.hand == "shipped" else base).hat_controller
-        return [(dump_scenario(at_speed(scaled(base, scale, CONTROLLERS[name], hand), speed)), scale, name, speed)
+        def scenario(name, speed, scale):
+            walk = at_speed(scaled(base, scale, CONTROLLERS[name], hand), speed)
+            return at_walkers_lean(walk, speed) if args.hand_pitch == "walker" else walk
+
+        return [(dump_scenario(scenario(name, speed, scale)), scale, name, speed)
                 for name in args.controllers for speed in args.speeds for scale in args.scales]
 
     return tables.main(jobs, walk, args, "hand_scale_table")

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from biped_drake.config import load_scenario, with_field
+from biped_drake.config import ConfigError, load_scenario, with_field
 from biped_drake.controllers import simbicon
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -66,3 +66,19 @@ def test_the_table_puts_the_shipped_hand_on_a_scenario_with_none(tmp_path):
     rows = {float(row["hat_scale"]): row for row in csv.DictReader((out / "table.csv").open())}
     assert float(rows[0.0]["hat_work_J"]) == 0.0 < float(rows[0.5]["hat_work_J"])
     assert {row["speed_target_m_per_s"] for row in rows.values()} == {"0.7"}
+
+
+def test_the_hands_pitch_at_the_walkers_lean():
+    """`--hand-pitch walker`: the hand's pitch reference is the gait's torso_lean at the
+    speed (interpolated between gaits, held beyond), its roll and yaw the scenario's."""
+    base = load_scenario(SPEEDS)
+    gaits = {g.speed: g.params["torso_lean"] for g in simbicon.load_params(base.controller.params).gaits}
+    assert table.at_walkers_lean(base, 0.5).hat_controller.reference_rpy == [0.0, gaits[0.5], 0.0]
+    middle = table.at_walkers_lean(base, 0.7).hat_controller.reference_rpy[1]
+    assert middle == pytest.approx(0.5 * (gaits[0.5] + gaits[0.9]))
+    assert table.at_walkers_lean(base, 2.0).hat_controller.reference_rpy[1] == gaits[1.3]
+    assert table.at_walkers_lean(base, None).hat_controller.reference_rpy[1] == gaits[1.3]  # its speed_target
+    rolled = with_field(base, "hat_controller.reference_rpy", [0.1, 0.0, -0.2])
+    assert table.at_walkers_lean(rolled, 0.9).hat_controller.reference_rpy == [0.1, gaits[0.9], -0.2]
+    with pytest.raises(ConfigError, match="simbicon controller's torso_lean; the controller is none"):
+        table.at_walkers_lean(load_scenario(), 0.9)

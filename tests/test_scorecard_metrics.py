@@ -99,3 +99,13 @@ def test_hat_work_sits_beside_survival_on_the_page():
     by_name = {m.name: m for m in scorecard_metrics.METRICS}
     assert by_name["hat_work_J"].on_page and by_name["hat_work_J"].unit == "J"
     assert by_name["hat_work_J_per_m"].unit == "J/m"
+
+
+def test_lateral_drift_is_the_pelvis_farthest_from_its_start_sideways(walks):
+    """What `biped-drake check` bounds at 0.5 m, a column for a search to weigh: the pelvis's
+    largest |y - y0| over the walk, worked out from the log."""
+    scenario, result = walks["shipped"]
+    y = result.log["q"][:, list(result.log["position_names"]).index("pelvis_y")]
+    drift = scorecard_metrics.row(scorecard_metrics.TrialRun(result.metrics, result.log, scenario))["lateral_drift_m"]
+    assert drift == pytest.approx(np.abs(y - y[0]).max()) and drift > 0
+    assert {m.name: m.unit for m in scorecard_metrics.METRICS}["lateral_drift_m"] == "m"

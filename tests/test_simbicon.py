@@ -114,6 +114,14 @@ def test_the_travel_speed_is_the_paths_not_its_projection_on_the_heading():
     assert simbicon.travel_speed(np.array([-0.6, 0.0]), 0.5, turned) == pytest.approx(-1.2)  # walking backward
 
 
+def test_the_line_turns_the_heading_back_toward_it_within_its_most():
+    assert simbicon.line_heading(0.3, gain=0.1, most=0.1) == pytest.approx(-0.03)  # left of it: turn right
+    assert simbicon.line_heading(-0.2, gain=0.1, most=0.1) == pytest.approx(0.02)
+    assert simbicon.line_heading(-2.0, gain=0.1, most=0.1) == pytest.approx(0.1)  # at most
+    assert simbicon.line_heading(5.0, gain=0.1, most=0.05) == pytest.approx(-0.05)
+    assert simbicon.line_heading(0.7, gain=0.0, most=0.1) == 0.0
+
+
 GAITS = [{"speed": 0.5, "params": {"step_time_min": 0.5, "cd": 0.4}}, {"speed": 1.3, "params": {"step_time_min": 0.3}}]
 
 
@@ -146,6 +154,7 @@ def test_pd():
     ({"cd": float("nan")}, "controller.params.cd must be finite"),
     ({"speed_ramp": 0.0}, "controller.params.speed_ramp must be > 0"),
     ({"speed_ki": -0.1}, "controller.params.speed_ki must be >= 0"),
+    ({"line_gain": -0.1}, "controller.params.line_gain must be >= 0"),
     ({"speed_target": float("inf")}, "controller.params.speed_target must be finite"),
     ({"speed_target": 1.0, "speed_reference": 0.2}, "set speed_target"),
     ({"gaits": GAITS}, "gaits: a gait is chosen by the speed loop's goal; set speed_target"),
@@ -276,6 +285,55 @@ def test_the_system_takes_the_gait_at_the_loops_goal(walker, plant, scenario):
         context.SetTime(1.6)
     np.testing.assert_allclose(with_gaits.GetOutputPort("activation").Eval(contexts[0]),
                                halfway.GetOutputPort("activation").Eval(contexts[1]), rtol=1e-9, atol=1e-9)
+
+
+def test_the_line_is_the_first_samples_and_each_swap_steers_toward_it(walker, plant, scenario):
+    """With line_gain 0.2: the first sample keeps the centre of mass's y as the line; at a
+    swap 0.25 m to its left the heading target is -0.05 rad, and between swaps it holds."""
+    system = simbicon.make(walker, line_gain=0.2)
+    context, com, _ = _context_at(system, plant, initial_state(plant, scenario)[0], contact=[0.0, 1.0])
+    step, line = 0, 4  # the discrete state's groups, in the order declared
+    assert system.EvalUniquePeriodicDiscreteUpdate(context).get_vector(line).value() == pytest.approx([com[1], 0.0])
+    context.SetDiscreteState(line, [com[1] - 0.25, 0.03])
+    context.SetTime(0.2)  # within the shortest step: no swap
+    assert system.EvalUniquePeriodicDiscreteUpdate(context).get_vector(line).value() == pytest.approx(
+        [com[1] - 0.25, 0.03])
+    context, _, _ = _context_at(system, plant, initial_state(plant, scenario)[0], contact=[1.0, 1.0])
+    context.SetDiscreteState(step, [1.0, 0.0, 1.0])  # the lifted right foot lands
+    context.SetDiscreteState(line, [com[1] - 0.25, 0.03])
+    context.SetTime(0.4)
+    after = system.EvalUniquePeriodicDiscreteUpdate(context)
+    assert after.get_vector(step).value()[0] == 0.0
+    assert after.get_vector(line).value() == pytest.approx([com[1] - 0.25, -0.05])
+
+
+def test_the_heading_target_turns_the_trunks_reference_about_the_vertical(walker, plant, scenario):
+    """The whole body yawed by 0.2 rad about world z with the heading target at 0.2 asks
+    what the body unturned asks with the target at 0: the trunk's reference turned with it."""
+    system = simbicon.make(walker, line_gain=0.1)
+    x = initial_state(plant, scenario)[0]
+    nq = plant.num_positions()
+    turn = RollPitchYaw(0.0, 0.0, 0.2).ToQuaternion()
+    R = turn.rotation()
+    names = plant.GetPositionNames(add_model_instance_prefix=False)
+    assert names[:7] == ["pelvis_qw", "pelvis_qx", "pelvis_qy", "pelvis_qz", "pelvis_x", "pelvis_y", "pelvis_z"]
+    turned = x.copy()
+    q = x[:4]
+    turned[:4] = [turn.w() * q[0] - turn.z() * q[3], turn.w() * q[1] - turn.z() * q[2],
+                  turn.w() * q[2] + turn.z() * q[1], turn.w() * q[3] + turn.z() * q[0]]  # turn ⊗ q
+    turned[4:7] = R @ x[4:7]
+    turned[nq:nq + 3], turned[nq + 3:nq + 6] = R @ x[nq:nq + 3], R @ x[nq + 3:nq + 6]  # world ω and v
+    context, _, heading = _context_at(system, plant, turned, contact=[0.0, 1.0])
+    assert heading == pytest.approx([np.cos(0.2), np.sin(0.2)], abs=0.02)
+    context.SetDiscreteState(4, [0.0, 0.2])
+    straight, _, _ = _context_at(system, plant, x, contact=[0.0, 1.0])
+    asked = [system.GetOutputPort("activation").Eval(c) for c in (context, straight)]
+    np.testing.assert_allclose(asked[0], asked[1], rtol=1e-7, atol=1e-7)
+    # The turned body held to world +x instead: its stance (left) hip is asked to turn it back.
+    context.SetDiscreteState(4, [0.0, 0.0])
+    theta_ref = [walker.setpoints(a)[0] for a in (system.GetOutputPort("activation").Eval(context), asked[1])]
+    rotation = walker.index("left_hip_rotation")
+    assert abs(theta_ref[0][rotation] - theta_ref[1][rotation]) > 0.05
 
 
 def test_the_first_sample_keeps_the_start_speed(walker, plant, scenario):

@@ -20,6 +20,10 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
   (`speed_loop`, `travel_speed`), the goal ramping from the start's speed (`speed_goal`);
   `gaits` lists the params that differ by speed, interpolated at the goal (`gait_at`),
   since a cadence and stride fit for one speed walk only near it.
+- **A line.** With `line_gain` > 0, at each swap the trunk's heading target turns toward
+  the start's line by that gain times the centre of mass's sideways offset from it
+  (`line_heading`), and the walk steers back as a person does; without it nothing in the
+  laws refers to where the walk started, and its sideways position wanders.
 - **Trunk through the stance hip.** The HAT's world orientation error is servoed by a
   moment on the pelvis that only the stance hip gives: it takes the swing hip's reaction
   too, τ_stance = -(m_trunk + m_swing) through the hip's three joint axes
@@ -84,6 +88,8 @@ class SimbiconParams:
     speed_target: Optional[float] = _default("speed_target")
     speed_ki: float = _default("speed_ki")
     speed_ramp: float = _default("speed_ramp")
+    line_gain: float = _default("line_gain")
+    line_yaw_max: float = _default("line_yaw_max")
     lateral_cd: float = _default("lateral_cd")
     lateral_cv: float = _default("lateral_cv")
     step_width: float = _default("step_width")
@@ -111,8 +117,9 @@ class SimbiconParams:
 
 
 _POSITIVE = ("step_time_min", "step_time_max", "stiffness", "speed_ramp")
-_NON_NEGATIVE = ("speed_ki", "early_time", "torso_kp", "torso_kd", "lumbar_kp", "lumbar_kd", "hip_kp", "hip_kd",
-                 "hip_rotation_kp", "hip_rotation_kd", "knee_kp", "knee_kd", "ankle_kp", "ankle_kd", "swing_ankle_kd")
+_NON_NEGATIVE = ("speed_ki", "line_gain", "line_yaw_max", "early_time", "torso_kp", "torso_kd", "lumbar_kp",
+                 "lumbar_kd", "hip_kp", "hip_kd", "hip_rotation_kp", "hip_rotation_kd", "knee_kp", "knee_kd",
+                 "ankle_kp", "ankle_kd", "swing_ankle_kd")
 
 
 def load_params(params) -> SimbiconParams:
@@ -226,6 +233,13 @@ def speed_loop(integral, *, goal, speed, gain):
     return integral + gain * (goal - speed)
 
 
+def line_heading(offset, *, gain, most):
+    """The trunk's heading target (rad of yaw, world +x at 0) that steers the walk back to
+    the start's line from a sideways `offset` (m, the centre of mass's y less the line's):
+    -gain·offset, within ±most."""
+    return max(-most, min(most, -gain * offset))
+
+
 def foot_placement(base, gain_d, gain_v, d, v):
     """SIMBICON's swing target (rad): base + cd·d + cv·v, with d the centre of mass's
     offset from the stance ankle (m) and v its velocity (m/s)."""
@@ -296,7 +310,8 @@ class SimbiconController(LeafSystem):
         hip_joints = [[plant.GetJointByName(f"{s}_hip_{d}") for d in HIP_DOFS] for s in SIDES]
         self._hip_axes = [[(j.frame_on_parent().body().index(), j.frame_on_parent().GetFixedPoseInBodyFrame(),
                             j.revolute_axis()) for j in leg] for leg in hip_joints]
-        self._gait = (None, *self._derived(params))  # the last gait's (speed, params, what they fix)
+        # The last gait's ((speed, heading), params, what they fix).
+        self._gait = ((None, 0.0), *self._derived(params))
 
         self._state_port = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
         self._contact_port = self.DeclareVectorInputPort("contact", 2)
@@ -313,12 +328,15 @@ class SimbiconController(LeafSystem):
         # step before began], NaN before they did: the stride the speed loop measures.
         self._stride = self.DeclareDiscreteState(np.full(5, math.nan))
         self._speed_integral = self.DeclareDiscreteState([0.0])  # m/s
+        # [the start's line: the centre of mass's y (m) at the first sample, NaN before it;
+        # the trunk's heading target (rad)]
+        self._line = self.DeclareDiscreteState([math.nan, 0.0])
         self.DeclarePeriodicDiscreteUpdateEvent(plant.time_step(), 0.0, self._update_step)
         self.DeclareVectorOutputPort("activation", 2 * walker.n, self._calc_activation)
 
     def _update_step(self, context, discrete_state):
         goal, t = self._goal(context), context.get_time()
-        p = self._gait_at(goal)[0]
+        p = self._gait_at(goal, context.get_discrete_state(self._line).GetAtIndex(1))[0]
         stance, since, lifted = context.get_discrete_state(self._step).get_value()
         swing_contact = self._contact_port.Eval(context)[1 - int(stance)] > 0.5
         new_stance, new_since, lifted = step_update(int(stance), since, lifted > 0.5, t=t, swing_contact=swing_contact,
@@ -326,7 +344,18 @@ class SimbiconController(LeafSystem):
         discrete_state.set_value(self._step, [float(new_stance), new_since, float(lifted)])
         if p.speed_target is not None:
             self._update_speed_loop(context, discrete_state, p, since, goal, swapped=new_since != since)
+        if p.line_gain > 0:
+            self._update_line(context, discrete_state, p, swapped=new_since != since)
         return EventStatus.Succeeded()
+
+    def _update_line(self, context, discrete_state, p, *, swapped):
+        """Keeps the start's line; at a swap, the next step's heading toward it."""
+        line, heading = context.get_discrete_state(self._line).get_value()
+        y = self._com_port.Eval(context)[1]
+        line = y if math.isnan(line) else line
+        if swapped:
+            heading = line_heading(y - line, gain=p.line_gain, most=p.line_yaw_max)
+        discrete_state.set_value(self._line, [line, heading])
 
     def _update_speed_loop(self, context, discrete_state, p, since, goal, *, swapped):
         """Keeps the first sample's speed and where each step began; at a swap, the
@@ -364,17 +393,18 @@ class SimbiconController(LeafSystem):
         return speed_goal(context.get_time(), start=self._first_sample_speed(context), target=self._p.speed_target,
                           ramp=self._p.speed_ramp)
 
-    def _derived(self, p):
-        """(p, R_RefW, the stiffness per joint): the trunk holds the start's heading (world +x),
-        leaned forward by torso_lean."""
-        return p, RollPitchYaw(0.0, p.torso_lean, 0.0).ToRotationMatrix().inverse(), np.full(self._walker.n,
-                                                                                                p.stiffness)
+    def _derived(self, p, heading=0.0):
+        """(p, R_RefW, the stiffness per joint): the trunk holds the `heading` (rad of yaw; the
+        start's, world +x, unless the line steers it), leaned forward by torso_lean."""
+        return p, RollPitchYaw(0.0, p.torso_lean, heading).ToRotationMatrix().inverse(), np.full(self._walker.n,
+                                                                                                    p.stiffness)
 
-    def _gait_at(self, goal):
-        """(params, R_RefW, stiffness) of the gait at the loop's `goal` (as given with no gaits),
-        computed again only when the goal moves."""
-        if self._p.gaits and goal != self._gait[0]:
-            self._gait = (goal, *self._derived(gait_at(self._p, goal)))
+    def _gait_at(self, goal, heading=0.0):
+        """(params, R_RefW, stiffness) of the gait at the loop's `goal` (as given with no gaits)
+        and the trunk's `heading`, computed again only when either moves."""
+        key = (goal if self._p.gaits else None, heading)
+        if key != self._gait[0]:
+            self._gait = (key, *self._derived(gait_at(self._p, goal), heading))
         return self._gait[1:]
 
     def _speed_reference(self, context, goal):
@@ -385,7 +415,7 @@ class SimbiconController(LeafSystem):
 
     def _calc_activation(self, context, output):
         goal, walker = self._goal(context), self._walker
-        p, R_RefW, stiffness = self._gait_at(goal)
+        p, R_RefW, stiffness = self._gait_at(goal, context.get_discrete_state(self._line).GetAtIndex(1))
         stance, since, _ = context.get_discrete_state(self._step).get_value()
         stance = int(stance)
         swing = 1 - stance

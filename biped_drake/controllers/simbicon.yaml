@@ -35,6 +35,12 @@ speed_target: null  # m/s
 # m/s about every 9 s (stride CV 78 % over 100 s); 0.1 held it (8 % over 40 s).
 speed_ki: 0.1
 speed_ramp: 0.25  # m/s^2
+# Holding a line: at each step the trunk's heading target turns toward the start's line
+# (world y of the centre of mass at the first sample) by line_gain times the centre of
+# mass's sideways offset from it, at most line_yaw_max either way, so the walk steers back
+# as a person does, not crabbing. 0: off, the heading held at the start's (world +x).
+line_gain: 0.0  # rad/m
+line_yaw_max: 0.1  # rad
 # Sideways the same law on the swing thigh's world angle toward the heading's left (+y),
 # with d and v sideways, and a constant step_width outward (away from the stance foot).
 lateral_cd: 0.5  # rad/m
