@@ -17,21 +17,22 @@ table = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(table)
 
 
-def test_the_speeds_walker_has_no_hand_and_three_gaits():
+def test_the_speeds_walker_has_no_hand_and_four_gaits():
     scenario = load_scenario(SPEEDS)
     assert all(getattr(scenario.hat_controller, gain) == 0.0 for gain in table.HAT_GAINS)
     p = simbicon.load_params(scenario.controller.params)
     assert p.speed_target == 1.3
-    assert [g.speed for g in p.gaits] == [0.5, 0.9, 1.3]
+    assert [g.speed for g in p.gaits] == [0.5, 0.7, 0.9, 1.3]
+    assert p.line_gain > 0  # it holds its line
 
 
 def test_its_09_gait_is_the_hand_free_walkers_with_cv_03():
     """As the scenario's header says: at 0.9 m/s every param is simbicon.yaml's but cv 0.3,
-    the loop's gain 0.3 and what sets the loop."""
+    the loop's gain 0.3, what sets the loop and the line's gain."""
     shipped = simbicon.load_params(load_scenario(ROOT / "scripts" / "hand_free" / "simbicon.yaml").controller.params)
     at = simbicon.gait_at(simbicon.load_params(load_scenario(SPEEDS).controller.params), 0.9)
     assert at.cv == 0.3 and at.speed_ki == 0.3
-    loop = {"cv", "speed_ki", "speed_target", "speed_ramp", "gaits"}
+    loop = {"cv", "speed_ki", "speed_target", "speed_ramp", "gaits", "line_gain"}
     for field in dataclasses.fields(at):
         if field.name not in loop:
             assert getattr(at, field.name) == pytest.approx(getattr(shipped, field.name)), field.name
@@ -74,11 +75,33 @@ def test_the_hands_pitch_at_the_walkers_lean():
     base = load_scenario(SPEEDS)
     gaits = {g.speed: g.params["torso_lean"] for g in simbicon.load_params(base.controller.params).gaits}
     assert table.at_walkers_lean(base, 0.5).hat_controller.reference_rpy == [0.0, gaits[0.5], 0.0]
-    middle = table.at_walkers_lean(base, 0.7).hat_controller.reference_rpy[1]
-    assert middle == pytest.approx(0.5 * (gaits[0.5] + gaits[0.9]))
+    middle = table.at_walkers_lean(base, 0.8).hat_controller.reference_rpy[1]
+    assert middle == pytest.approx(0.5 * (gaits[0.7] + gaits[0.9]))
     assert table.at_walkers_lean(base, 2.0).hat_controller.reference_rpy[1] == gaits[1.3]
     assert table.at_walkers_lean(base, None).hat_controller.reference_rpy[1] == gaits[1.3]  # its speed_target
     rolled = with_field(base, "hat_controller.reference_rpy", [0.1, 0.0, -0.2])
     assert table.at_walkers_lean(rolled, 0.9).hat_controller.reference_rpy == [0.1, gaits[0.9], -0.2]
     with pytest.raises(ConfigError, match="simbicon controller's torso_lean; the controller is none"):
         table.at_walkers_lean(load_scenario(), 0.9)
+
+
+SEARCHES = ROOT / "scripts" / "hand_free" / "speed_search"
+
+
+@pytest.mark.parametrize("start, space, objective, suite", [
+    ("start_0.5", "space_0.5", "objective_0.5", "suite"),
+    ("start_0.5_stage2", "space_0.5", "objective_0.5_stage2", "suite"),
+    ("start_0.7", "space_0.7", "objective_0.7", "suite"),
+    ("start_1.3", "space_1.3", "objective_1.3", "suite"),
+    ("start_1.3_robust", "space_1.3_robust", "objective_1.3_robust", "suite_1.3_robust"),
+])
+def test_each_speed_search_docs_hand_free_quotes_loads(start, space, objective, suite):
+    """The inputs of every search docs/hand_free.md names still load as `optimize` reads
+    them, each start inside its space."""
+    from biped_drake import evaluate, objective as objectives, optimize
+
+    scenario = load_scenario(SEARCHES / f"{start}.yaml")
+    assert scenario.controller.factory == "simbicon" and scenario.controller.params["speed_target"] in (0.5, 0.7, 1.3)
+    assert optimize.load_space(SEARCHES / f"{space}.yaml", scenario).parameters
+    assert objectives.load_objective(SEARCHES / f"{objective}.yaml").terms
+    assert evaluate.load_suite(SEARCHES / f"{suite}.yaml").trials

@@ -305,6 +305,15 @@ def test_the_line_is_the_first_samples_and_each_swap_steers_toward_it(walker, pl
     after = system.EvalUniquePeriodicDiscreteUpdate(context)
     assert after.get_vector(step).value()[0] == 0.0
     assert after.get_vector(line).value() == pytest.approx([com[1] - 0.25, -0.05])
+    # With the gain 0 (a gait's, say) the line is still kept, and a swap heads world +x.
+    off = simbicon.make(walker)
+    context, _, _ = _context_at(off, plant, initial_state(plant, scenario)[0], contact=[1.0, 1.0])
+    assert off.EvalUniquePeriodicDiscreteUpdate(context).get_vector(line).value() == pytest.approx([com[1], 0.0])
+    context.SetDiscreteState(step, [1.0, 0.0, 1.0])
+    context.SetDiscreteState(line, [com[1] - 0.25, 0.03])
+    context.SetTime(0.4)
+    assert off.EvalUniquePeriodicDiscreteUpdate(context).get_vector(line).value() == pytest.approx(
+        [com[1] - 0.25, 0.0])
 
 
 def test_the_heading_target_turns_the_trunks_reference_about_the_vertical(walker, plant, scenario):

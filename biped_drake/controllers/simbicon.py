@@ -344,12 +344,12 @@ class SimbiconController(LeafSystem):
         discrete_state.set_value(self._step, [float(new_stance), new_since, float(lifted)])
         if p.speed_target is not None:
             self._update_speed_loop(context, discrete_state, p, since, goal, swapped=new_since != since)
-        if p.line_gain > 0:
-            self._update_line(context, discrete_state, p, swapped=new_since != since)
+        self._update_line(context, discrete_state, p, swapped=new_since != since)
         return EventStatus.Succeeded()
 
     def _update_line(self, context, discrete_state, p, *, swapped):
-        """Keeps the start's line; at a swap, the next step's heading toward it."""
+        """Keeps the start's line (a gait may turn the steering on later); at a swap, the
+        next step's heading toward it (world +x with line_gain 0)."""
         line, heading = context.get_discrete_state(self._line).get_value()
         y = self._com_port.Eval(context)[1]
         line = y if math.isnan(line) else line
