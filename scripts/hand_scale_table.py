@@ -9,15 +9,16 @@ For each HAT controller gain scale (every gain of the scenario's `hat_controller
 `--hand shipped` of the shipped defaults' for a scenario with no hand, times it), each
 controller and each `--speeds` target (none: the scenario's own; a target sets the HAT's
 `forward_v_ref`, and a controller's `speed_target` where its params have one; with
-`--hand-pitch walker` the hand's pitch reference is the trunk lean the `simbicon`
-controller holds at that speed, its `torso_lean` there, where the shipped hand holds the
-HAT upright), one walk of `--duration` on the scenario: when it fell, if it did, and which
-checks of `biped-drake check` it failed, the hand's effort (RMS per axis, its work), the cost of transport, each
-joint's peak activation (`actuator_peak_N_m`) and the peak moments its actuators gave
-(`joint_moment_peak_N_m`, flexing and extending, stiffness and damping included), the cadence, stride and speed,
-the RMS to normal gait and the vertical ground reaction force's two peaks in body weights (normal
-walking: 1.1-1.2). Writes table.md and table.csv into `--out` (`biped_drake.tables`) and
-prints the table.
+`--hand-pitch walker` the hand's pitch reference is the trunk lean the `simbicon` controller
+holds at that speed, its `torso_lean` there, where the shipped hand holds the HAT upright;
+the table's `hat_pitch_reference_rad` says which), one walk of `--duration` on the scenario:
+when it fell, if it did, and which checks of `biped-drake check` it failed, the hand's
+effort (RMS per axis, its work), the cost of transport, each joint's peak activation
+(`actuator_peak_N_m`) and the peak moments its actuators gave (`joint_moment_peak_N_m`,
+flexing and extending, stiffness and damping included), the cadence, stride and speed, the
+RMS to normal gait and the vertical ground reaction force's two peaks in body weights
+(normal walking: 1.1-1.2). Writes table.md and table.csv into `--out` (`biped_drake.tables`)
+and prints the table.
 """
 
 import argparse
@@ -66,14 +67,15 @@ def at_speed(scenario, speed):
 
 def at_walkers_lean(scenario, speed):
     """`scenario` with the hand's pitch reference at the trunk lean (rad) its `simbicon`
-    controller holds at `speed` (m/s; None: at its `speed_target`, or its own params): the
-    hand then holds the posture the walker keeps, as its damper holds the walker's speed."""
+    controller's gait has at `speed` (m/s; None: at its `speed_target`), as the hand's damper
+    is toward the walker's speed. Its roll and yaw stay the scenario's, and while the walk's
+    goal ramps up to `speed` the walker's lean is its gaits' on the way."""
     if scenario.controller.factory != "simbicon":
         name = repr(scenario.controller.factory) if scenario.controller.factory else "none (the schedule)"
         raise ConfigError(f"--hand-pitch walker takes the simbicon controller's torso_lean; the controller is {name}")
     p = simbicon.load_params(scenario.controller.params)
     speed = p.speed_target if speed is None else speed
-    lean = (simbicon.gait_at(p, speed) if speed is not None else p).torso_lean
+    lean = simbicon.gait_at(p, speed).torso_lean
     roll, _, yaw = scenario.hat_controller.reference_rpy
     return with_field(scenario, "hat_controller.reference_rpy", [roll, lean, yaw])
 
@@ -135,9 +137,10 @@ def main():
             raise ConfigError(f"--scales must each be in [0, 10], got {args.scales}")
         base = with_field(load_scenario(args.config), "duration", args.duration)
         hand = (load_scenario() if args.hand == "shipped" else base).hat_controller
+
         def scenario(name, speed, scale):
-            walk = at_speed(scaled(base, scale, CONTROLLERS[name], hand), speed)
-            return at_walkers_lean(walk, speed) if args.hand_pitch == "walker" else walk
+            at_scale = at_speed(scaled(base, scale, CONTROLLERS[name], hand), speed)
+            return at_walkers_lean(at_scale, speed) if args.hand_pitch == "walker" else at_scale
 
         return [(dump_scenario(scenario(name, speed, scale)), scale, name, speed)
                 for name in args.controllers for speed in args.speeds for scale in args.scales]

@@ -61,12 +61,15 @@ def test_the_table_puts_the_shipped_hand_on_a_scenario_with_none(tmp_path):
 
     out = tmp_path / "table"
     r = subprocess.run([sys.executable, str(ROOT / "scripts" / "hand_scale_table.py"), "--config", str(SPEEDS),
-                        "--controllers", "simbicon", "--hand", "shipped", "--scales", "0", "0.5", "--speeds", "0.7",
+                        "--controllers", "simbicon", "--hand", "shipped", "--hand-pitch", "walker", "--scales", "0",
+                        "0.5", "--speeds", "0.7",
                         "--duration", "0.3", "--workers", "1", "--out", str(out)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     rows = {float(row["hat_scale"]): row for row in csv.DictReader((out / "table.csv").open())}
     assert float(rows[0.0]["hat_work_J"]) == 0.0 < float(rows[0.5]["hat_work_J"])
     assert {row["speed_target_m_per_s"] for row in rows.values()} == {"0.7"}
+    lean = simbicon.gait_at(simbicon.load_params(load_scenario(SPEEDS).controller.params), 0.7).torso_lean
+    assert {float(row["hat_pitch_reference_rad"]) for row in rows.values()} == {lean}
 
 
 def test_the_hands_pitch_at_the_walkers_lean():
@@ -78,7 +81,8 @@ def test_the_hands_pitch_at_the_walkers_lean():
     middle = table.at_walkers_lean(base, 0.8).hat_controller.reference_rpy[1]
     assert middle == pytest.approx(0.5 * (gaits[0.7] + gaits[0.9]))
     assert table.at_walkers_lean(base, 2.0).hat_controller.reference_rpy[1] == gaits[1.3]
-    assert table.at_walkers_lean(base, None).hat_controller.reference_rpy[1] == gaits[1.3]  # its speed_target
+    at_07 = with_field(base, "controller.params.speed_target", 0.7)
+    assert table.at_walkers_lean(at_07, None).hat_controller.reference_rpy[1] == gaits[0.7]  # its speed_target
     rolled = with_field(base, "hat_controller.reference_rpy", [0.1, 0.0, -0.2])
     assert table.at_walkers_lean(rolled, 0.9).hat_controller.reference_rpy == [0.1, gaits[0.9], -0.2]
     with pytest.raises(ConfigError, match="simbicon controller's torso_lean; the controller is none"):
@@ -95,9 +99,9 @@ SEARCHES = ROOT / "scripts" / "hand_free" / "speed_search"
     ("start_1.3", "space_1.3", "objective_1.3", "suite"),
     ("start_1.3_robust", "space_1.3_robust", "objective_1.3_robust", "suite_1.3_robust"),
 ])
-def test_each_speed_search_docs_hand_free_quotes_loads(start, space, objective, suite):
-    """The inputs of every search docs/hand_free.md names still load as `optimize` reads
-    them, each start inside its space."""
+def test_each_speed_search_loads(start, space, objective, suite):
+    """The inputs of every search in speed_search/ (docs/hand_free.md gives each one's
+    command) still load as `optimize` reads them, each start inside its space."""
     from biped_drake import evaluate, objective as objectives, optimize
 
     scenario = load_scenario(SEARCHES / f"{start}.yaml")

@@ -3,6 +3,7 @@ LeafSystem's output
 against PD moments worked out by hand, bad params as one-line errors, and a short walk
 with no hand on the HAT."""
 
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -119,7 +120,7 @@ def test_the_line_turns_the_heading_back_toward_it_within_its_most():
     assert simbicon.line_heading(-0.2, gain=0.1, most=0.1) == pytest.approx(0.02)
     assert simbicon.line_heading(-2.0, gain=0.1, most=0.1) == pytest.approx(0.1)  # at most
     assert simbicon.line_heading(5.0, gain=0.1, most=0.05) == pytest.approx(-0.05)
-    assert simbicon.line_heading(0.7, gain=0.0, most=0.1) == 0.0
+    assert math.copysign(1.0, simbicon.line_heading(0.7, gain=0.0, most=0.1)) == 1.0  # +0.0: as with no line
 
 
 GAITS = [{"speed": 0.5, "params": {"step_time_min": 0.5, "cd": 0.4}}, {"speed": 1.3, "params": {"step_time_min": 0.3}}]
@@ -155,6 +156,8 @@ def test_pd():
     ({"speed_ramp": 0.0}, "controller.params.speed_ramp must be > 0"),
     ({"speed_ki": -0.1}, "controller.params.speed_ki must be >= 0"),
     ({"line_gain": -0.1}, "controller.params.line_gain must be >= 0"),
+    ({"line_yaw_max": -0.1}, "controller.params.line_yaw_max must be >= 0"),
+    ({"line_yaw_max": 2.0}, "controller.params.line_yaw_max must be < 1.5708 rad"),
     ({"speed_target": float("inf")}, "controller.params.speed_target must be finite"),
     ({"speed_target": 1.0, "speed_reference": 0.2}, "set speed_target"),
     ({"gaits": GAITS}, "gaits: a gait is chosen by the speed loop's goal; set speed_target"),
@@ -318,8 +321,9 @@ def test_the_line_is_the_first_samples_and_each_swap_steers_toward_it(walker, pl
 
 def test_the_heading_target_turns_the_trunks_reference_about_the_vertical(walker, plant, scenario):
     """The whole body yawed by 0.2 rad about world z with the heading target at 0.2 asks
-    what the body unturned asks with the target at 0: the trunk's reference turned with it."""
-    system = simbicon.make(walker, line_gain=0.1)
+    what the body unturned asks with the target at 0: the trunk's reference, its lean with
+    it (about the turned trunk's own side axis), turned about the vertical."""
+    system = simbicon.make(walker, line_gain=0.1, torso_lean=0.08)
     x = initial_state(plant, scenario)[0]
     nq = plant.num_positions()
     turn = RollPitchYaw(0.0, 0.0, 0.2).ToQuaternion()
@@ -334,12 +338,13 @@ def test_the_heading_target_turns_the_trunks_reference_about_the_vertical(walker
     turned[nq:nq + 3], turned[nq + 3:nq + 6] = R @ x[nq:nq + 3], R @ x[nq + 3:nq + 6]  # world ω and v
     context, _, heading = _context_at(system, plant, turned, contact=[0.0, 1.0])
     assert heading == pytest.approx([np.cos(0.2), np.sin(0.2)], abs=0.02)
-    context.SetDiscreteState(4, [0.0, 0.2])
+    line = 4  # the discrete state's group
+    context.SetDiscreteState(line, [0.0, 0.2])
     straight, _, _ = _context_at(system, plant, x, contact=[0.0, 1.0])
     asked = [system.GetOutputPort("activation").Eval(c) for c in (context, straight)]
     np.testing.assert_allclose(asked[0], asked[1], rtol=1e-7, atol=1e-7)
     # The turned body held to world +x instead: its stance (left) hip is asked to turn it back.
-    context.SetDiscreteState(4, [0.0, 0.0])
+    context.SetDiscreteState(line, [0.0, 0.0])
     theta_ref = [walker.setpoints(a)[0] for a in (system.GetOutputPort("activation").Eval(context), asked[1])]
     rotation = walker.index("left_hip_rotation")
     assert abs(theta_ref[0][rotation] - theta_ref[1][rotation]) > 0.05

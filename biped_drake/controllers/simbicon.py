@@ -137,6 +137,9 @@ def load_params(params) -> SimbiconParams:
     if p.speed_target is not None and p.speed_reference != 0.0:
         raise ConfigError(f"{where}: set speed_target (the loop moves the reference) or speed_reference, not both")
     _check_gaits(p, where)
+    if not p.line_yaw_max < math.pi / 2:
+        raise ConfigError(f"{where}.line_yaw_max must be < {math.pi / 2:.4f} rad (further, the walk heads away from "
+                          f"its line), got {p.line_yaw_max}")
     if p.first_stance not in SIDES:
         raise ConfigError(f"{where}.first_stance must be 'right' or 'left', got {p.first_stance!r}")
     return p
@@ -236,7 +239,9 @@ def speed_loop(integral, *, goal, speed, gain):
 def line_heading(offset, *, gain, most):
     """The trunk's heading target (rad of yaw, world +x at 0) that steers the walk back to
     the start's line from a sideways `offset` (m, the centre of mass's y less the line's):
-    -gain·offset, within ±most."""
+    -gain·offset, within ±most; exactly 0 (not -0.0) with the gain 0."""
+    if gain == 0.0:
+        return 0.0
     return max(-most, min(most, -gain * offset))
 
 
@@ -311,7 +316,7 @@ class SimbiconController(LeafSystem):
         self._hip_axes = [[(j.frame_on_parent().body().index(), j.frame_on_parent().GetFixedPoseInBodyFrame(),
                             j.revolute_axis()) for j in leg] for leg in hip_joints]
         # The last gait's ((speed, heading), params, what they fix).
-        self._gait = ((None, 0.0), *self._derived(params))
+        self._gait = ((None, 0.0), *self._derived(params, 0.0))
 
         self._state_port = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
         self._contact_port = self.DeclareVectorInputPort("contact", 2)
@@ -393,13 +398,13 @@ class SimbiconController(LeafSystem):
         return speed_goal(context.get_time(), start=self._first_sample_speed(context), target=self._p.speed_target,
                           ramp=self._p.speed_ramp)
 
-    def _derived(self, p, heading=0.0):
+    def _derived(self, p, heading):
         """(p, R_RefW, the stiffness per joint): the trunk holds the `heading` (rad of yaw; the
         start's, world +x, unless the line steers it), leaned forward by torso_lean."""
-        return p, RollPitchYaw(0.0, p.torso_lean, heading).ToRotationMatrix().inverse(), np.full(self._walker.n,
-                                                                                                    p.stiffness)
+        R_RefW = RollPitchYaw(0.0, p.torso_lean, heading).ToRotationMatrix().inverse()
+        return p, R_RefW, np.full(self._walker.n, p.stiffness)
 
-    def _gait_at(self, goal, heading=0.0):
+    def _gait_at(self, goal, heading):
         """(params, R_RefW, stiffness) of the gait at the loop's `goal` (as given with no gaits)
         and the trunk's `heading`, computed again only when either moves."""
         key = (goal if self._p.gaits else None, heading)

@@ -1,5 +1,5 @@
 # The start of the second 0.5 m/s search (docs/hand_free.md, "A person's speed"): the
-# first one's gait (speeds.yaml's at 0.5 m/s), which walks strides of 0.52 m.
+# first one's gait (speeds.yaml's at 0.5 m/s as it was then), which walks strides of 0.52 m.
 plant: {contact_model: hydroelastic_with_fallback}
 hat_controller: {rotation_kp: 0.0, rotation_kd: 0.0, lateral_kp: 0.0, lateral_kd: 0.0, forward_kv: 0.0}
 actuation: {strength: adult_75kg}
