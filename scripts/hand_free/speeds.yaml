@@ -4,7 +4,9 @@
 # (line_gain 0.05 rad/m) and four gaits, interpolated between: 0.9 m/s is simbicon.yaml's
 # params with cv 0.3 (its walk held to a speed); 0.5, 0.7 and 1.3 m/s come from `optimize`
 # searches (scripts/hand_free/speed_search/; which of their candidates: docs/hand_free.md),
-# 1.3 m/s's second one for robustness under sensor noise and pushes, its line's gain too.
+# 1.3 m/s's second one for robustness under sensor noise and pushes, its line's gain too;
+# the 0.5 m/s gait's speed_ki is 0.2, not its search's 0.1: its walk's fast start (0.8
+# m/s) then reaches the target in 6-8 s, not 12-14.
 # `--set controller.params.speed_target=0.7` walks 0.7 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
@@ -31,7 +33,7 @@ controller:
         lateral_cv: 0.383774439, step_width: 0.00282596487, torso_lean: 0.0342811721, stance_knee: 0.167160986,
         stance_ankle: -0.0329202923, swing_ankle: 0.191273784, early_time: 0.361816338, step_time_min: 0.379047384,
         swing_knee_early: 1.24561043, hip_kp: 469.317593, ankle_kp: 264.507935, hip_rotation_kp: 98.8297029, hip_rotation_kd: 4.93239655,
-        torso_kp: 489.118725, torso_kd: 136.1354, speed_ki: 0.1, step_time_max: 1.0}
+        torso_kp: 489.118725, torso_kd: 136.1354, speed_ki: 0.2, step_time_max: 1.0}
     - speed: 0.7
       params: {swing_hip_early: 0.583141217, swing_hip_late: 0.00161694168, cd: 0.901541007, cv: 0.387485832,
         lateral_cd: 0.309767932, lateral_cv: 0.372164631, step_width: -0.0118849686, torso_lean: 0.0372579984,
