@@ -28,8 +28,8 @@ speed_reference: 0.0
 # from the start's forward speed toward speed_target at speed_ramp: a reference far from the
 # walk's speed at the start places the first feet too far behind or ahead, and it falls.
 # (While it ramps, a stride's mean speed lags the goal at its end by ramp x stride time / 2,
-# and the integral winds up: scripts/hand_free/speeds.yaml's 1.3 m/s walk goes 1.48 m/s in
-# the 2 s after its ramp ends, and 1.20-1.38 m/s (2 s means) from 4 s later.)
+# and the integral winds up: scripts/hand_free/speeds.yaml's 1.3 m/s walk goes 1.52 m/s in
+# the 2 s after its ramp ends, then 1.23-1.31 m/s (2 s means, to 20 s).)
 speed_target: null  # m/s
 # Per step. 0.3 swung simbicon.yaml's walk (cv 0.3) held to 0.5 m/s between 1.0 and -0.1
 # m/s about every 9 s (stride CV 78 % over 100 s); 0.1 held it (8 % over 40 s).
