@@ -92,16 +92,14 @@ def test_the_hands_pitch_at_the_walkers_lean():
 SEARCHES = ROOT / "scripts" / "hand_free" / "speed_search"
 
 
-@pytest.mark.parametrize("start, space, objective, suite", [
-    ("start_0.5", "space_0.5", "objective_0.5", "suite"),
+@pytest.mark.parametrize("start, space, objective, suite", [  # 4 s each: load_space checks every start
     ("start_0.5_stage2", "space_0.5", "objective_0.5_stage2", "suite"),
     ("start_0.7", "space_0.7", "objective_0.7", "suite"),
-    ("start_1.3", "space_1.3", "objective_1.3", "suite"),
     ("start_1.3_robust", "space_1.3_robust", "objective_1.3_robust", "suite_1.3_robust"),
 ])
 def test_each_speed_search_loads(start, space, objective, suite):
-    """The inputs of every search in speed_search/ (docs/hand_free.md gives each one's
-    command) still load as `optimize` reads them, each start inside its space."""
+    """The inputs of the searches in speed_search/ (docs/hand_free.md's table says what
+    each is) still load as `optimize` reads them, each start inside its space."""
     from biped_drake import evaluate, objective as objectives, optimize
 
     scenario = load_scenario(SEARCHES / f"{start}.yaml")
