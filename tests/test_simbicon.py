@@ -158,6 +158,8 @@ def test_pd():
     ({"line_gain": -0.1}, "controller.params.line_gain must be >= 0"),
     ({"line_yaw_max": -0.1}, "controller.params.line_yaw_max must be >= 0"),
     ({"line_yaw_max": 2.0}, "controller.params.line_yaw_max must be < 1.5708 rad"),
+    ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"line_yaw_max": 2.0}}]},
+     "gaits: line_yaw_max must be < 1.5708 rad (further, the walk heads away from its line), got 2.0 at 1.0 m/s"),
     ({"speed_target": float("inf")}, "controller.params.speed_target must be finite"),
     ({"speed_target": 1.0, "speed_reference": 0.2}, "set speed_target"),
     ({"gaits": GAITS}, "gaits: a gait is chosen by the speed loop's goal; set speed_target"),

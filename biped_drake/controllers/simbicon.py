@@ -137,9 +137,6 @@ def load_params(params) -> SimbiconParams:
     if p.speed_target is not None and p.speed_reference != 0.0:
         raise ConfigError(f"{where}: set speed_target (the loop moves the reference) or speed_reference, not both")
     _check_gaits(p, where)
-    if not p.line_yaw_max < math.pi / 2:
-        raise ConfigError(f"{where}.line_yaw_max must be < {math.pi / 2:.4f} rad (further, the walk heads away from "
-                          f"its line), got {p.line_yaw_max}")
     if p.first_stance not in SIDES:
         raise ConfigError(f"{where}.first_stance must be 'right' or 'left', got {p.first_stance!r}")
     return p
@@ -161,6 +158,9 @@ def _check_ranges(p, prefix, suffix=""):
     if p.step_time_max < p.step_time_min:
         raise ConfigError(f"{prefix}step_time_max ({p.step_time_max}) must be >= step_time_min "
                           f"({p.step_time_min}){suffix}")
+    if not p.line_yaw_max < math.pi / 2:
+        raise ConfigError(f"{prefix}line_yaw_max must be < {math.pi / 2:.4f} rad (further, the walk heads away from "
+                          f"its line), got {p.line_yaw_max}{suffix}")
 
 
 def _check_gaits(p, where):
@@ -347,9 +347,10 @@ class SimbiconController(LeafSystem):
         new_stance, new_since, lifted = step_update(int(stance), since, lifted > 0.5, t=t, swing_contact=swing_contact,
                                                     step_time_min=p.step_time_min, step_time_max=p.step_time_max)
         discrete_state.set_value(self._step, [float(new_stance), new_since, float(lifted)])
+        swapped = new_since != since
         if p.speed_target is not None:
-            self._update_speed_loop(context, discrete_state, p, since, goal, swapped=new_since != since)
-        self._update_line(context, discrete_state, p, swapped=new_since != since)
+            self._update_speed_loop(context, discrete_state, p, since, goal, swapped=swapped)
+        self._update_line(context, discrete_state, p, swapped=swapped)
         return EventStatus.Succeeded()
 
     def _update_line(self, context, discrete_state, p, *, swapped):
