@@ -8,7 +8,9 @@ below `off_N` as long. Cycles run from right heel strike to right heel strike; a
 is how far a foot's ankle (its frame origin) moved along x between two of its successive
 strikes, and a step the striking foot's ankle x minus the other's. The first
 `skip_cycles` cycles are transient and left out of the summary. The flight and
-lowest-point checks stay geometric, on the collision ellipsoids' lowest points.
+lowest-point checks stay geometric, on the collision ellipsoids' lowest points, and so
+does the legs' overlap: the walk's contact lets the legs pass through each other, the
+replay measures by how much (`model.leg_overlaps`).
 """
 
 import numpy as np
@@ -92,6 +94,7 @@ def analyze(log, body_weight_N, skip_cycles=2):
             "right_toe_off_percent": gait_cycles.summarize(toe_off[np.isfinite(toe_off)]),
             "flight_fraction_after_3s": flight,
             "lowest_non_foot_point_m": float(lowest_other),
+            "leg_overlap_m": float(model.leg_overlaps(q).max(initial=0.0)),
             # The right foot's two humps, in body weights: normal walking's are near 1.1-1.2.
             "vertical_grf_peaks_body_weight": {
                 "first": gait_cycles.summarize(grf_first / body_weight_N),

@@ -42,6 +42,9 @@ SEGMENT_NAMES = (
 )
 FOOT_NAMES = ("right_foot", "left_foot")
 SIDES = ("right", "left")
+# The rigid parts of a leg that must not pass through the other leg's: the thighs' ellipsoids
+# stand for soft tissue, which people's thighs press together.
+HARD_LEG_SEGMENTS = ("shank", "foot")
 
 
 def _leg_chain(side):
@@ -188,6 +191,37 @@ def replay_points(q, sdf_path=None, up=(0.0, 0.0, 1.0)):
         p_WG = origins[name] + rotations[name] @ X_BG.translation()
         lowest[name] = ellipsoid_lowest_points(R_WG, p_WG, axes, up)
     return lowest, origins
+
+
+def leg_overlaps(q, sdf_path=None, segments=HARD_LEG_SEGMENTS):
+    """(N,): at each of positions q (N x nq), the deepest overlap (m) of a right-leg
+    segment's collision ellipsoid with a left-leg one's, among `segments` ("shank", "foot",
+    "thigh"), 0 where they do not touch. The walk's contact ignores the body's own pairs
+    (`contact.py`), so legs that cross pass through each other: this says by how much."""
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
+    add_biped(plant, sdf_path)
+    plant.Finalize()
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    plant_context = plant.GetMyContextFromRoot(context)
+    query_port = scene_graph.get_query_output_port()
+    scene_context = scene_graph.GetMyContextFromRoot(context)
+    inspector = scene_graph.model_inspector()
+    side = {}
+    for name in segments:
+        for s in SIDES:
+            frame_id = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName(f"{s}_{name}").index())
+            for geometry_id in inspector.GetGeometries(frame_id, Role.kProximity):
+                side[geometry_id] = s
+    depths = np.zeros(len(q))
+    for i, qi in enumerate(q):
+        plant.SetPositions(plant_context, qi)
+        for pair in query_port.Eval(scene_context).ComputePointPairPenetration():
+            a, b = side.get(pair.id_A), side.get(pair.id_B)
+            if a and b and a != b:
+                depths[i] = max(depths[i], pair.depth)
+    return depths
 
 
 def ellipsoid_lowest_points(R_WG, p_WG, semi_axes, up=(0.0, 0.0, 1.0)):

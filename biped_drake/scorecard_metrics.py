@@ -136,6 +136,8 @@ METRICS = (
     Metric("stride_mean_m", "m", "stride", lambda run: run.summary["stride_length_m"]["mean"], on_page=True),
     Metric("stride_cv", "", "stride CV", lambda run: run.summary["stride_cv"], on_page=True),
     Metric("lateral_drift_m", "m", "lateral drift", lambda run: run.summary["lateral_drift_m"]),
+    # A walk whose feet pass through each other is not one a body could walk.
+    Metric("leg_overlap_m", "m", "legs' overlap", lambda run: run.summary["leg_overlap_m"]),
     Metric("step_asymmetry_m", "m", "step asymmetry (right - left)", _step_asymmetry),
     Metric("push_applied", "", "push applied", _push_applied, on_page=True),
     Metric("push_recovery_cycles", "cycles", "recovered in",

@@ -222,6 +222,8 @@ def checks(log, min_strides, duration, gait=None, period=None):
         ("no fall: pelvis above 60 % of its start", z.min() >= 0.6 * z[0], f"lowest {100 * z.min() / z[0]:.0f} %"),
         ("only the feet more than 5 mm into the ground", s["lowest_non_foot_point_m"] > -0.005,
          f"lowest other segment point {1000 * s['lowest_non_foot_point_m']:.1f} mm"),
+        ("the legs do not pass through each other: shanks and feet within 5 mm", s["leg_overlap_m"] <= 0.005,
+         f"deepest overlap {1000 * s['leg_overlap_m']:.1f} mm"),
         ("no flight phase after 3 s", s["flight_fraction_after_3s"] == 0.0,
          f"{100 * s['flight_fraction_after_3s']:.2f} % of samples with both feet above 5 mm"),
         (f"at least {min_strides} complete strides", g["strides"] >= min_strides, f"{g['strides']} strides"),

@@ -92,3 +92,35 @@ def test_ellipsoid_lowest_point_by_hand(angle):
     p = model.ellipsoid_lowest_point(X, np.array([a, b, c]))
     assert p[2] == pytest.approx(0.5 - np.hypot(a * np.sin(angle), c * np.cos(angle)))
     assert p[1] == pytest.approx(2.0)
+
+
+def _adducted(plant, angle):
+    """Positions of the standing pose with both hips adducted by `angle` (rad)."""
+    context = plant.CreateDefaultContext()
+    for side in model.SIDES:
+        plant.GetJointByName(f"{side}_hip_adduction").set_angle(context, angle)
+    return context, plant.GetPositions(context)
+
+
+@pytest.mark.parametrize("angle", [0.05, 0.08])
+def test_leg_overlaps_of_feet_crossing_by_hand(plant, angle):
+    """Both hips adducted alike put the feet mirror images across the midline y = 0: they
+    overlap by twice how far the right foot's ellipsoid reaches past it, its centre's y plus
+    its extent along y, sqrt(sum_k (R_1k a_k)^2) for its rotation R and semi-axes a (while
+    the overlap is shallow: deeper, moving them apart vertically is the shorter way)."""
+    context, q = _adducted(plant, angle)
+    X_FG, axes = model.foot_ellipsoids()["right_foot"]
+    X_WG = plant.GetBodyByName("right_foot").EvalPoseInWorld(context) @ X_FG
+    reach = X_WG.translation()[1] + np.sqrt(np.sum((X_WG.rotation().matrix()[1] * axes) ** 2))
+    assert reach > 0  # the feet do cross at these angles
+    depth = model.leg_overlaps(q[None], segments=("foot",))
+    assert depth == pytest.approx([2 * reach], rel=1e-3)
+    assert model.leg_overlaps(q[None]) >= depth  # the shanks count too
+
+
+def test_legs_apart_do_not_overlap(plant):
+    """Standing, or the feet just short of the midline: no overlap; the thighs, left out by
+    default, touch only when asked."""
+    standing = model.leg_overlaps(np.array([_adducted(plant, 0.0)[1], _adducted(plant, 0.03)[1]]))
+    np.testing.assert_array_equal(standing, [0.0, 0.0])
+    assert model.leg_overlaps(_adducted(plant, 0.4)[1][None], segments=("thigh",))[0] > 0

@@ -195,6 +195,24 @@ def test_a_walk_on_its_controllers_own_clock_is_held_to_a_steady_cycle(short_log
         assert check[1] is passed and check[2] == f"{100 * sd / 0.7:.2f} % of 0.7000 s"
 
 
+def test_legs_that_pass_through_each_other_fail_their_check(short_log):
+    """The walk's contact lets the legs cross; the replay does not: its last sample's joints
+    straight but both hips adducted 0.08 rad put the feet 68.8 mm into each other
+    (tests/test_model.py works it out by hand)."""
+    from biped_drake import walk_checks
+
+    log, _ = short_log
+    label = "the legs do not pass through each other: shanks and feet within 5 mm"
+    (before,) = [c for c in walk_checks.checks(log, 1, 1.0) if c[0] == label]
+    assert before[1] and before[2] == "deepest overlap 0.0 mm"
+    names = list(log["position_names"])
+    q = log["q"].copy()
+    q[-1, names.index("lumbar_extension_q"):] = 0.0
+    q[-1, [names.index(f"{side}_hip_adduction_q") for side in ("right", "left")]] = 0.08
+    (after,) = [c for c in walk_checks.checks({**log, "q": q}, 1, 1.0) if c[0] == label]
+    assert not after[1] and after[2] == "deepest overlap 68.8 mm"
+
+
 @pytest.mark.parametrize("case", sorted(BAD_FILES))
 def test_bad_log_file(case, tmp_path, capfd):
     write, needle = BAD_FILES[case]
