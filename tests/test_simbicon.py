@@ -126,6 +126,23 @@ def test_the_line_turns_the_heading_back_toward_it_within_its_most():
 GAITS = [{"speed": 0.5, "params": {"step_time_min": 0.5, "cd": 0.4}}, {"speed": 1.3, "params": {"step_time_min": 0.3}}]
 
 
+def test_foot_clearance_keeps_the_swing_ankle_outward_of_the_stance_ankle():
+    """The left hip at y 0.1 m, the right (stance) ankle at 0.05, 0.1 m clearance and a 0.9 m
+    leg: the ankle must land at 0.15 or more, so the thigh at asin(0.05 / 0.9) = 0.05558 rad
+    toward +y at least; a target further out is kept. The right leg mirrored."""
+    bound = math.asin(0.05 / 0.9)
+    kept = dict(hip=0.1, stance_ankle=0.05, clearance=0.1, reach=0.9)
+    assert simbicon.foot_clearance(0.0, outward=1, **kept) == pytest.approx(bound)
+    assert simbicon.foot_clearance(-0.3, outward=1, **kept) == pytest.approx(bound)
+    assert simbicon.foot_clearance(0.2, outward=1, **kept) == 0.2
+    mirrored = dict(hip=-0.1, stance_ankle=-0.05, clearance=0.1, reach=0.9)
+    assert simbicon.foot_clearance(0.0, outward=-1, **mirrored) == pytest.approx(-bound)
+    assert simbicon.foot_clearance(-0.2, outward=-1, **mirrored) == -0.2
+    # Out of the leg's reach: the thigh sideways, as far as it goes.
+    assert simbicon.foot_clearance(0.0, outward=1, hip=0.0, stance_ankle=1.0, clearance=0.1,
+                                   reach=0.9) == pytest.approx(math.pi / 2)
+
+
 def test_a_gait_between_two_speeds_is_their_params_interpolated():
     p = simbicon.load_params({"speed_target": 1.0, "cd": 0.8, "gaits": GAITS})
     assert [g.speed for g in p.gaits] == [0.5, 1.3]
@@ -161,6 +178,8 @@ def test_pd():
     ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"line_yaw_max": 2.0}}]},
      "gaits: line_yaw_max must be < 1.5708 rad (further, the walk heads away from its line), got 2.0 at 1.0 m/s"),
     ({"speed_target": float("inf")}, "controller.params.speed_target must be finite"),
+    ({"foot_clearance": -0.01}, "controller.params.foot_clearance must be >= 0 m (or null: off), got -0.01"),
+    ({"foot_clearance": float("nan")}, "controller.params.foot_clearance must be finite"),
     ({"speed_target": 1.0, "speed_reference": 0.2}, "set speed_target"),
     ({"gaits": GAITS}, "gaits: a gait is chosen by the speed loop's goal; set speed_target"),
     ({"speed_target": 1.0, "gaits": GAITS[::-1]}, "gaits: the speeds must be finite and increasing"),
@@ -244,6 +263,40 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
     assert given[knee] == pytest.approx(p.knee_kp * (p.swing_knee_early - theta[knee]) - p.knee_kd * 1.5, abs=1e-3)
     assert given[ankle] == pytest.approx(p.ankle_kp * (p.swing_ankle - theta[ankle]) + p.swing_ankle_kd * 2.0,
                                          abs=1e-3)
+
+
+def test_the_swing_hip_is_kept_from_crossing_the_stance_foot(walker, plant, scenario):
+    """At the start (left stance) with the centre of mass moving 1 m/s to the left, the law
+    swings the right foot toward the left one; with foot_clearance 0.1 m the right hip's
+    adduction is asked toward the bound: the thigh's world angle at which the right ankle
+    lands 0.1 m right of the left ankle, from the hip's and the ankles' positions."""
+    x, context_plant = initial_state(plant, scenario)
+    nq = plant.num_positions()
+    x[nq + plant.GetVelocityNames(add_model_instance_prefix=False).index("pelvis_vy")] = 1.0
+    plant.SetPositionsAndVelocities(context_plant, x)
+    hip = plant.GetJointByName("right_hip_flexion").frame_on_parent().CalcPoseInWorld(context_plant).translation()
+    right, left = (plant.GetBodyByName(f"{side}_foot").EvalPoseInWorld(context_plant).translation()
+                   for side in ("right", "left"))
+    pelvis = RollPitchYaw(plant.GetBodyByName("pelvis").EvalPoseInWorld(context_plant).rotation())
+    hat_yaw = RollPitchYaw(plant.GetBodyByName("hat").EvalPoseInWorld(context_plant).rotation()).yaw_angle()
+    assert abs(hat_yaw) < 1e-12  # so y is the heading frame's lateral axis
+    bound = math.asin((left[1] - 0.1 - hip[1]) / np.linalg.norm(right - hip))
+    theta, omega = x[walker.q_index], x[walker.rate_index]
+    adduction = walker.index("right_hip_adduction")
+    asked = {}
+    for clearance in (None, 0.1):
+        system = simbicon.make(walker, foot_clearance=clearance)
+        context, _, _ = _context_at(system, plant, x, contact=[0.0, 1.0])
+        activation = system.GetOutputPort("activation").Eval(context)
+        theta_ref, _ = walker.setpoints(activation)
+        asked[clearance] = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:],
+                                           theta=theta, omega=omega, theta_ref=theta_ref, p=walker.actuator)[adduction]
+    p = system._p
+    _, target = simbicon.swing_hip_angles(0.0, bound, swing=0, pelvis_pitch=pelvis.pitch_angle(),
+                                          pelvis_roll=pelvis.roll_angle())
+    expected = p.hip_kp * (target - theta[adduction]) - p.hip_kd * omega[adduction]
+    assert asked[0.1] == pytest.approx(expected, abs=1e-3)
+    assert asked[None] > asked[0.1] + 50  # the law alone adducts it, toward the left foot
 
 
 def test_at_a_swap_the_speed_loop_takes_the_strides_mean_speed(walker, plant, scenario):

@@ -93,6 +93,7 @@ class SimbiconParams:
     lateral_cd: float = _default("lateral_cd")
     lateral_cv: float = _default("lateral_cv")
     step_width: float = _default("step_width")
+    foot_clearance: Optional[float] = _default("foot_clearance")
     swing_knee_early: float = _default("swing_knee_early")
     swing_knee_late: float = _default("swing_knee_late")
     swing_ankle: float = _default("swing_ankle")
@@ -158,6 +159,8 @@ def _check_ranges(p, prefix, suffix=""):
     if p.step_time_max < p.step_time_min:
         raise ConfigError(f"{prefix}step_time_max ({p.step_time_max}) must be >= step_time_min "
                           f"({p.step_time_min}){suffix}")
+    if p.foot_clearance is not None and not p.foot_clearance >= 0:
+        raise ConfigError(f"{prefix}foot_clearance must be >= 0 m (or null: off), got {p.foot_clearance}{suffix}")
     if not p.line_yaw_max < math.pi / 2:
         raise ConfigError(f"{prefix}line_yaw_max must be < {math.pi / 2:.4f} rad (further, the walk heads away from "
                           f"its line), got {p.line_yaw_max}{suffix}")
@@ -249,6 +252,15 @@ def foot_placement(base, gain_d, gain_v, d, v):
     """SIMBICON's swing target (rad): base + cd·d + cv·v, with d the centre of mass's
     offset from the stance ankle (m) and v its velocity (m/s)."""
     return base + gain_d * d + gain_v * v
+
+
+def foot_clearance(sideways, *, outward, hip, stance_ankle, clearance, reach):
+    """The swing thigh's sideways target (rad toward +y) kept where the swing ankle lands at
+    least `clearance` (m) outward of the stance ankle: a leg of `reach` (m, hip to ankle)
+    from the swing hip at lateral position `hip` (m) puts its ankle at hip + reach·sin(angle).
+    `outward` is +1 for the left leg (+y), -1 for the right; positions along +y (m)."""
+    bound = math.asin(float(np.clip((stance_ankle + outward * clearance - hip) / reach, -1.0, 1.0)))
+    return max(sideways, bound) if outward > 0 else min(sideways, bound)
 
 
 def swing_hip_angles(forward, sideways, *, swing, pelvis_pitch, pelvis_roll):
@@ -446,6 +458,12 @@ class SimbiconController(LeafSystem):
         forward = foot_placement(p.swing_hip_early if early else p.swing_hip_late, p.cd, p.cv, d_forward,
                                  v_forward - self._speed_reference(context, goal))
         sideways = foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways)
+        if p.foot_clearance is not None:
+            hip = (poses[self._hip_axes[swing][0][0]] @ self._hip_axes[swing][0][1]).translation()
+            ankle = poses[self._feet[swing]].translation()
+            sideways = foot_clearance(sideways, outward=1 if swing == 1 else -1, hip=(heading @ hip[:2])[1],
+                                      stance_ankle=(heading @ poses[self._feet[stance]].translation()[:2])[1],
+                                      clearance=p.foot_clearance, reach=np.linalg.norm(ankle - hip))
         flexion_target, adduction_target = swing_hip_angles(forward, sideways, swing=swing,
                                                             pelvis_pitch=pelvis.pitch_angle(),
                                                             pelvis_roll=pelvis.roll_angle())

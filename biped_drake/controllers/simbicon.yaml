@@ -46,6 +46,13 @@ line_yaw_max: 0.1  # rad
 lateral_cd: 0.5  # rad/m
 lateral_cv: 0.3  # rad·s/m
 step_width: 0.0  # rad
+# m, or null: off. The walk's contact lets the legs pass through each other (`biped-drake
+# check` fails a walk whose shanks or feet overlap), and the law above crosses them when the
+# centre of mass moves toward the stance side: with it set, the target is kept where the
+# swing ankle lands at least this far outward of the stance ankle (foot_clearance). The
+# feet are 0.096 m wide; people step 0.13 leg lengths apart, about 0.12 m (Donelan, Kram
+# & Kuo 2001, Proc R Soc B 268:1985).
+foot_clearance: null
 swing_knee_early: 1.1
 swing_knee_late: 0.05
 swing_ankle: 0.1
