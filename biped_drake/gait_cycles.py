@@ -50,6 +50,21 @@ def in_contact(t, force_z, thresholds=_THRESHOLDS):
     return np.cumsum(change) > 0
 
 
+def stance_turns(heading, strikes, offs, first=0):
+    """Per stance from strike index `first` on: how far (deg) the foot turned about the
+    vertical while on the ground, the range of its `heading` (n,) rad (unwrapped here) from
+    each strike to its toe-off; a stance still on at the end runs to the last sample."""
+    turns = []
+    unwrapped = np.unwrap(np.asarray(heading, dtype=float))
+    for a in strikes:
+        if a < first:
+            continue
+        later = offs[offs > a]
+        b = int(later[0]) if len(later) else len(unwrapped)
+        turns.append(math.degrees(float(np.ptp(unwrapped[a:b]))))
+    return np.array(turns)
+
+
 def strides(t, strikes, x, skip=0):
     """Per complete cycle of one foot: (start index, end index, cycle time s, stride
     length m: the travel of x, its ankle's world x, from strike to strike), skipping the

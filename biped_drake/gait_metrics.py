@@ -46,7 +46,7 @@ def analyze(log, body_weight_N, skip_cycles=2):
     right_ankle, left_ankle = origins["right_foot"][:, 0], origins["left_foot"][:, 0]
     right_fz, left_fz = log["right_foot_force"][:, 2], log["left_foot_force"][:, 2]
     rs, right_offs = gait_cycles.contact_events(t, right_fz)
-    ls, _ = gait_cycles.contact_events(t, left_fz)
+    ls, left_offs = gait_cycles.contact_events(t, left_fz)
     strides = gait_cycles.strides(t, rs, right_ankle, skip=skip_cycles)
     left_strides = gait_cycles.strides(t, ls, left_ankle, skip=skip_cycles)
     cycles = [(a, b) for a, b, _, _ in strides]
@@ -59,6 +59,11 @@ def analyze(log, body_weight_N, skip_cycles=2):
     right_steps = gait_cycles.step_lengths(rs[skip_cycles:], right_ankle, left_ankle)
     left_steps = gait_cycles.step_lengths(ls[skip_cycles:], left_ankle, right_ankle)
     toe_off = gait_cycles.event_percent(right_offs, cycles)
+    # How far each foot turned on the ground in its stances after 3 s (as the flight check).
+    headings = model.foot_headings(q)
+    first = int(np.searchsorted(t, 3.0))
+    turns = np.concatenate([gait_cycles.stance_turns(headings["right_foot"], rs, right_offs, first),
+                            gait_cycles.stance_turns(headings["left_foot"], ls, left_offs, first)])
     grf_first, grf_second = gait_cycles.stance_force_peaks(right_fz, rs[skip_cycles:], right_offs)
     in_r = gait_cycles.in_contact(t, right_fz)
     in_l = gait_cycles.in_contact(t, left_fz)
@@ -95,6 +100,7 @@ def analyze(log, body_weight_N, skip_cycles=2):
             "flight_fraction_after_3s": flight,
             "lowest_non_foot_point_m": float(lowest_other),
             "leg_overlap_m": float(model.leg_overlaps(q).max(initial=0.0)),
+            "stance_foot_turn_deg": float(turns.max(initial=0.0)),
             # The right foot's two humps, in body weights: normal walking's are near 1.1-1.2.
             "vertical_grf_peaks_body_weight": {
                 "first": gait_cycles.summarize(grf_first / body_weight_N),

@@ -19,6 +19,7 @@ So the left leg's coordinates mirror the right's and one parameter set serves bo
 """
 
 import functools
+import math
 from importlib import resources
 from pathlib import Path
 
@@ -26,7 +27,7 @@ import numpy as np
 from pydrake.geometry import Role
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import RevoluteJoint
 from pydrake.systems.framework import DiagramBuilder
 
@@ -222,6 +223,23 @@ def leg_overlaps(q, sdf_path=None, segments=HARD_LEG_SEGMENTS):
             if a and b and a != b:
                 depths[i] = max(depths[i], pair.depth)
     return depths
+
+
+def foot_headings(q, sdf_path=None):
+    """{foot: (N,)} at each of positions q (N x nq): the heading (rad, about world z from +x)
+    of the foot ellipsoid's long axis, the way its toes point."""
+    plant = MultibodyPlant(0.0)
+    add_biped(plant, sdf_path)
+    plant.Finalize()
+    context = plant.CreateDefaultContext()
+    feet = {foot: (plant.GetBodyByName(foot), X_BG.rotation()) for foot, (X_BG, _) in foot_ellipsoids(sdf_path).items()}
+    headings = {foot: np.zeros(len(q)) for foot in feet}
+    for i, qi in enumerate(q):
+        plant.SetPositions(context, qi)
+        for foot, (body, R_BG) in feet.items():
+            toes = (body.EvalPoseInWorld(context).rotation() @ R_BG).matrix()[:, 0]
+            headings[foot][i] = math.atan2(toes[1], toes[0])
+    return headings
 
 
 def ellipsoid_lowest_points(R_WG, p_WG, semi_axes, up=(0.0, 0.0, 1.0)):

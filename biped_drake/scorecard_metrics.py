@@ -138,6 +138,7 @@ METRICS = (
     Metric("lateral_drift_m", "m", "lateral drift", lambda run: run.summary["lateral_drift_m"]),
     # A walk whose feet pass through each other is not one a body could walk.
     Metric("leg_overlap_m", "m", "legs' overlap", lambda run: run.summary["leg_overlap_m"]),
+    Metric("stance_foot_turn_deg", "deg", "a stance foot's turn", lambda run: run.summary["stance_foot_turn_deg"]),
     Metric("step_asymmetry_m", "m", "step asymmetry (right - left)", _step_asymmetry),
     Metric("push_applied", "", "push applied", _push_applied, on_page=True),
     Metric("push_recovery_cycles", "cycles", "recovered in",

@@ -224,6 +224,8 @@ def checks(log, min_strides, duration, gait=None, period=None):
          f"lowest other segment point {1000 * s['lowest_non_foot_point_m']:.1f} mm"),
         ("the legs do not pass through each other: shanks and feet within 5 mm", s["leg_overlap_m"] <= 0.005,
          f"deepest overlap {1000 * s['leg_overlap_m']:.1f} mm"),
+        ("a foot on the ground turns at most 20° about the vertical (after 3 s)", s["stance_foot_turn_deg"] <= 20.0,
+         f"most {s['stance_foot_turn_deg']:.1f}° in a stance"),
         ("no flight phase after 3 s", s["flight_fraction_after_3s"] == 0.0,
          f"{100 * s['flight_fraction_after_3s']:.2f} % of samples with both feet above 5 mm"),
         (f"at least {min_strides} complete strides", g["strides"] >= min_strides, f"{g['strides']} strides"),

@@ -81,3 +81,14 @@ def test_stance_force_peaks_are_each_half_of_stance_s_largest_force():
     np.testing.assert_array_equal(second, [850.0, 650.0])
     # A strike with no toe-off after it ends the list.
     assert [len(a) for a in gait_cycles.stance_force_peaks(fz, np.array([1, 9]), np.array([7]))] == [1, 1]
+
+
+def test_stance_turns_are_each_stances_heading_range():
+    """Strikes at 1, 5, 9 with toe-offs at 4 and 8, the last stance open at the end: the
+    heading's range over [1, 4), [5, 8) and [9, 12), in degrees, unwrapped across ±π; the
+    stance before `first` left out."""
+    heading = np.array([0.0, 0.0, 0.1, 0.3, 2.0, 3.1, -3.1, 3.0, 0.0, 1.0, 1.0, 1.2])
+    strikes, offs = np.array([1, 5, 9]), np.array([4, 8])
+    turns = gait_cycles.stance_turns(heading, strikes, offs)
+    np.testing.assert_allclose(turns, np.degrees([0.3, 2 * np.pi - 3.1 - 3.0, 0.2]))
+    np.testing.assert_allclose(gait_cycles.stance_turns(heading, strikes, offs, first=2), turns[1:])

@@ -81,3 +81,19 @@ def test_strides_and_steps_between_the_ankles(synthetic):
     np.testing.assert_allclose(g["right_step_length_m"], ahead, atol=1e-9)
     np.testing.assert_allclose(g["left_step_length_m"], -ahead, atol=1e-9)
     assert g["summary"]["stride_cv"] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_stance_foot_that_turns_after_3_s_is_measured(synthetic):
+    """The right hip, straight, rotated from 0 to 0.3 rad over the right stance that begins
+    at 3.7 s: its foot turns 0.3 rad (17.2°) on the ground. A turn of 1 rad in the stance
+    from 2.5 s, before 3 s, undone in the swing, is not counted."""
+    log, g = synthetic
+    assert g["summary"]["stance_foot_turn_deg"] == pytest.approx(0.0, abs=1e-9)
+    t = log["t"]
+    names = list(log["position_names"])
+    q = log["q"].copy()
+    q[:, names.index("right_hip_flexion_q")] = 0.0
+    rotation = np.interp(t, [2.5, 3.2, 3.3, 3.7, 4.3], [0.0, 1.0, 0.0, 0.0, 0.3])
+    q[:, names.index("right_hip_rotation_q")] = rotation
+    turned = gait_metrics.analyze({**log, "q": q}, 700.0, skip_cycles=0)
+    assert turned["summary"]["stance_foot_turn_deg"] == pytest.approx(np.degrees(0.3), abs=1e-6)

@@ -124,3 +124,15 @@ def test_legs_apart_do_not_overlap(plant):
     standing = model.leg_overlaps(np.array([_adducted(plant, 0.0)[1], _adducted(plant, 0.03)[1]]))
     np.testing.assert_array_equal(standing, [0.0, 0.0])
     assert model.leg_overlaps(_adducted(plant, 0.4)[1][None], segments=("thigh",))[0] > 0
+
+
+def test_foot_headings_turn_with_the_hips_rotation(plant):
+    """Legs straight, the hip's rotation axis is vertical: an internal rotation of 0.3 rad
+    turns the right foot's toes 0.3 rad toward +y (the midline) and the left's 0.3 toward -y."""
+    context = plant.CreateDefaultContext()
+    for side in model.SIDES:
+        plant.GetJointByName(f"{side}_hip_rotation").set_angle(context, 0.3)
+    headings = model.foot_headings(np.array([plant.GetPositions(plant.CreateDefaultContext()),
+                                             plant.GetPositions(context)]))
+    np.testing.assert_allclose(headings["right_foot"], [0.0, 0.3], atol=1e-12)
+    np.testing.assert_allclose(headings["left_foot"], [0.0, -0.3], atol=1e-12)

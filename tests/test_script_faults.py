@@ -213,6 +213,18 @@ def test_legs_that_pass_through_each_other_fail_their_check(short_log):
     assert not after[1] and after[2] == "deepest overlap 68.8 mm"
 
 
+def test_a_foot_that_spins_on_the_ground_fails_its_check(short_log):
+    from biped_drake import walk_checks
+
+    log, _ = short_log
+    gait = walk_checks.whole_gait(log)
+    label = "a foot on the ground turns at most 20° about the vertical (after 3 s)"
+    for turn, passed in ((20.0, True), (20.5, False)):
+        gait["summary"]["stance_foot_turn_deg"] = turn
+        (check,) = [c for c in walk_checks.checks(log, 1, 1.0, gait=gait) if c[0] == label]
+        assert check[1] is passed and check[2] == f"most {turn:.1f}° in a stance"
+
+
 @pytest.mark.parametrize("case", sorted(BAD_FILES))
 def test_bad_log_file(case, tmp_path, capfd):
     write, needle = BAD_FILES[case]
@@ -231,7 +243,7 @@ def test_a_log_without_a_complete_cycle_fails_its_checks(short_log):
     result = run_python(CHECK_WALK, short_log[1], "--duration", "1")
     assert result.returncode == 1 and result.stderr == "", result.stderr
     lines = result.stdout.splitlines()
-    assert len(lines) == 11 and lines[0].startswith("PASS  logged 1 s")
+    assert len(lines) == 13 and lines[0].startswith("PASS  logged 1 s")
     assert [line for line in lines if "no complete cycle" in line] == [
         "FAIL  mean cycle 1.85 ± 0.05 s: no complete cycle", "FAIL  mean stride >= 0.6 m: no complete cycle",
         "FAIL  stride CV <= 10 %: no complete cycle"]

@@ -25,6 +25,7 @@ def test_default_walks_without_flight(walk):
     assert s["flight_fraction_after_3s"] == 0.0
     assert s["lowest_non_foot_point_m"] > -0.005  # only the feet touch the ground
     assert s["leg_overlap_m"] == 0.0  # nor does one leg pass through the other
+    assert s["stance_foot_turn_deg"] < 10.0  # nor a foot spin on the ground
     assert s["cycle_time_s"]["mean"] == pytest.approx(1.85, abs=0.05)
     assert s["hat_force_x_mean_N"] <= 0.0  # the HAT brakes, never propels
     assert s["forward_progress_m"] > 2.5
