@@ -126,6 +126,24 @@ def test_the_line_turns_the_heading_back_toward_it_within_its_most():
 GAITS = [{"speed": 0.5, "params": {"step_time_min": 0.5, "cd": 0.4}}, {"speed": 1.3, "params": {"step_time_min": 0.3}}]
 
 
+def test_holding_the_stance_hips_rotation_the_trunks_pitch_and_roll_still_reach_the_pelvis():
+    """Stance axes flexion x, adduction y and a rotation axis tilted to (0.6, 0, 0.8), the
+    swing hip's axes the world's with moments (1, 2, 3), a trunk moment (10, 20, 30) and
+    the rotation joint's own 5 N·m: the flexion and adduction solve the x and y rows,
+    -(trunk + swing) - 5·(0.6, 0, 0.8) = (-14, -22, ·), and the pelvis then gets the
+    trunk's x and y, 10 and 20 N·m (the z is what the legs leave)."""
+    stance_axes = np.column_stack([[1.0, 0, 0], [0, 1.0, 0], [0.6, 0, 0.8]])
+    swing = np.array([1.0, 2.0, 3.0])
+    tau = simbicon.stance_hip_moments_holding_rotation(np.array([10.0, 20.0, 30.0]), np.eye(3), swing,
+                                                       stance_axes, 5.0)
+    np.testing.assert_allclose(tau, [-14.0, -22.0, 5.0])
+    on_pelvis = -(stance_axes @ tau) - swing
+    np.testing.assert_allclose(on_pelvis[:2], [10.0, 20.0])
+    # Its toes: the right hip's internal rotation turns them left (+z), the left's right.
+    assert simbicon.swing_hip_rotation_target(0.2, swing=0) == 0.2
+    assert simbicon.swing_hip_rotation_target(0.2, swing=1) == -0.2
+
+
 def test_foot_clearance_keeps_the_swing_ankle_outward_of_the_stance_ankle():
     """The left hip at y 0.1 m, the right (stance) ankle at 0.05, 0.1 m clearance and a 0.9 m
     leg: the ankle must land at 0.15 or more, so the thigh at asin(0.05 / 0.9) = 0.05558 rad
@@ -169,6 +187,7 @@ def test_pd():
     ({"stiffness": 0.0}, "controller.params.stiffness must be > 0"),
     ({"step_time_min": 0.5, "step_time_max": 0.4}, "step_time_max (0.4) must be >= step_time_min (0.5)"),
     ({"first_stance": "middle"}, "first_stance must be 'right' or 'left'"),
+    ({"stance_hip_yaw": "foot"}, "controller.params.stance_hip_yaw must be one of trunk, leg, got 'foot'"),
     ({"cd": float("nan")}, "controller.params.cd must be finite"),
     ({"speed_ramp": 0.0}, "controller.params.speed_ramp must be > 0"),
     ({"speed_ki": -0.1}, "controller.params.speed_ki must be >= 0"),
@@ -374,23 +393,29 @@ def test_the_line_is_the_first_samples_and_each_swap_steers_toward_it(walker, pl
         [com[1] - 0.25, 0.0])
 
 
-def test_the_heading_target_turns_the_trunks_reference_about_the_vertical(walker, plant, scenario):
-    """The whole body yawed by 0.2 rad about world z with the heading target at 0.2 asks
-    what the body unturned asks with the target at 0: the trunk's reference, its lean with
-    it (about the turned trunk's own side axis), turned about the vertical."""
-    system = simbicon.make(walker, line_gain=0.1, torso_lean=0.08)
-    x = initial_state(plant, scenario)[0]
+def _turned(plant, x, yaw):
+    """The sensed state `x` with the whole body turned by `yaw` (rad) about world z."""
     nq = plant.num_positions()
-    turn = RollPitchYaw(0.0, 0.0, 0.2).ToQuaternion()
+    turn = RollPitchYaw(0.0, 0.0, yaw).ToQuaternion()
     R = turn.rotation()
-    names = plant.GetPositionNames(add_model_instance_prefix=False)
-    assert names[:7] == ["pelvis_qw", "pelvis_qx", "pelvis_qy", "pelvis_qz", "pelvis_x", "pelvis_y", "pelvis_z"]
     turned = x.copy()
     q = x[:4]
     turned[:4] = [turn.w() * q[0] - turn.z() * q[3], turn.w() * q[1] - turn.z() * q[2],
                   turn.w() * q[2] + turn.z() * q[1], turn.w() * q[3] + turn.z() * q[0]]  # turn ⊗ q
     turned[4:7] = R @ x[4:7]
     turned[nq:nq + 3], turned[nq + 3:nq + 6] = R @ x[nq:nq + 3], R @ x[nq + 3:nq + 6]  # world ω and v
+    return turned
+
+
+def test_the_heading_target_turns_the_trunks_reference_about_the_vertical(walker, plant, scenario):
+    """The whole body yawed by 0.2 rad about world z with the heading target at 0.2 asks
+    what the body unturned asks with the target at 0: the trunk's reference, its lean with
+    it (about the turned trunk's own side axis), turned about the vertical."""
+    system = simbicon.make(walker, line_gain=0.1, torso_lean=0.08)
+    x = initial_state(plant, scenario)[0]
+    names = plant.GetPositionNames(add_model_instance_prefix=False)
+    assert names[:7] == ["pelvis_qw", "pelvis_qx", "pelvis_qy", "pelvis_qz", "pelvis_x", "pelvis_y", "pelvis_z"]
+    turned = _turned(plant, x, 0.2)
     context, _, heading = _context_at(system, plant, turned, contact=[0.0, 1.0])
     assert heading == pytest.approx([np.cos(0.2), np.sin(0.2)], abs=0.02)
     line = 4  # the discrete state's group
@@ -403,6 +428,29 @@ def test_the_heading_target_turns_the_trunks_reference_about_the_vertical(walker
     theta_ref = [walker.setpoints(a)[0] for a in (system.GetOutputPort("activation").Eval(context), asked[1])]
     rotation = walker.index("left_hip_rotation")
     assert abs(theta_ref[0][rotation] - theta_ref[1][rotation]) > 0.05
+
+
+def test_with_the_leg_holding_its_rotation_the_swing_foot_steers(walker, plant, scenario):
+    """stance_hip_yaw leg, the body turned 0.2 rad left of its heading target (world +x) at
+    the start (left stance): the swing (right) hip is asked to rotate toward -0.2 rad, its
+    toes back to +x, and the stance (left) hip to hold its rotation at 0, each by the PD of
+    hip_rotation_kp and _kd; the trunk's servo no longer reaches the stance hip's rotation."""
+    system = simbicon.make(walker, stance_hip_yaw="leg")
+    x = _turned(plant, initial_state(plant, scenario)[0], 0.2)
+    nq = plant.num_positions()
+    names = plant.GetVelocityNames(add_model_instance_prefix=False)
+    x[nq + names.index("left_hip_rotation_w")] = 0.5
+    context, _, _ = _context_at(system, plant, x, contact=[0.0, 1.0])
+    activation = system.GetOutputPort("activation").Eval(context)
+    theta, omega = x[walker.q_index], x[walker.rate_index]
+    theta_ref, _ = walker.setpoints(activation)
+    given = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:], theta=theta,
+                            omega=omega, theta_ref=theta_ref, p=walker.actuator)
+    p = system._p
+    right, left = walker.index("right_hip_rotation"), walker.index("left_hip_rotation")
+    assert given[right] == pytest.approx(p.hip_rotation_kp * (-0.2 - theta[right]) - p.hip_rotation_kd * omega[right],
+                                         abs=1e-3)
+    assert given[left] == pytest.approx(p.hip_rotation_kp * (0.0 - theta[left]) - p.hip_rotation_kd * 0.5, abs=1e-3)
 
 
 def test_the_first_sample_keeps_the_start_speed(walker, plant, scenario):

@@ -60,6 +60,7 @@ from biped_drake.hat_control import rotation_vector
 
 SIDES = ("right", "left")
 HIP_DOFS = ("flexion", "adduction", "rotation")
+STANCE_HIP_YAW = ("trunk", "leg")  # simbicon.yaml says what each does
 DEFAULTS_PATH = Path(__file__).with_name("simbicon.yaml")
 _default = defaults_in(DEFAULTS_PATH)
 
@@ -102,6 +103,7 @@ class SimbiconParams:
     torso_lean: float = _default("torso_lean")
     torso_kp: float = _default("torso_kp")
     torso_kd: float = _default("torso_kd")
+    stance_hip_yaw: str = _default("stance_hip_yaw")
     lumbar_kp: float = _default("lumbar_kp")
     lumbar_kd: float = _default("lumbar_kd")
     hip_kp: float = _default("hip_kp")
@@ -138,6 +140,9 @@ def load_params(params) -> SimbiconParams:
     if p.speed_target is not None and p.speed_reference != 0.0:
         raise ConfigError(f"{where}: set speed_target (the loop moves the reference) or speed_reference, not both")
     _check_gaits(p, where)
+    if p.stance_hip_yaw not in STANCE_HIP_YAW:
+        raise ConfigError(f"{where}.stance_hip_yaw must be one of {', '.join(STANCE_HIP_YAW)}, "
+                          f"got {p.stance_hip_yaw!r}")
     if p.first_stance not in SIDES:
         raise ConfigError(f"{where}.first_stance must be 'right' or 'left', got {p.first_stance!r}")
     return p
@@ -280,6 +285,24 @@ def stance_hip_moments(trunk_moment, swing_axes, swing_moments, stance_axes):
     put `trunk_moment` (world, N·m) on the pelvis. A hip's joint moments τ put A·τ on the
     thigh and -A·τ on the pelvis, so the stance hip's A_st·τ_st = -(m + A_sw·τ_sw)."""
     return np.linalg.solve(stance_axes, -(trunk_moment + swing_axes @ swing_moments))
+
+
+def stance_hip_moments_holding_rotation(trunk_moment, swing_axes, swing_moments, stance_axes, rotation_moment):
+    """The stance hip's three joint moments (N·m) when its rotation joint gives
+    `rotation_moment` (its own hold) instead of the trunk's yaw: the flexion and adduction
+    put the x and y (world) components of `trunk_moment` on the pelvis, with the swing
+    hip's reaction and the rotation joint's own (`stance_hip_moments`' balance, its z row
+    left out)."""
+    rest = -(trunk_moment + swing_axes @ swing_moments) - stance_axes[:, 2] * rotation_moment
+    flexion, adduction = np.linalg.solve(stance_axes[:2, :2], rest[:2])
+    return np.array([flexion, adduction, rotation_moment])
+
+
+def swing_hip_rotation_target(heading_error, *, swing):
+    """The swing hip's rotation (rad, internal +) that turns its foot's toes by
+    `heading_error` (rad, +: toward the left, about world z) from the pelvis's heading:
+    internal rotation turns the right foot's toes left and the left foot's right."""
+    return heading_error if swing == 0 else -heading_error
 
 
 def pd(kp, kd, target, angle, rate):
@@ -469,7 +492,12 @@ class SimbiconController(LeafSystem):
                                                             pelvis_roll=pelvis.roll_angle())
         moment[flexion] = pd(p.hip_kp, p.hip_kd, flexion_target, theta[flexion], omega[flexion])
         moment[adduction] = pd(p.hip_kp, p.hip_kd, adduction_target, theta[adduction], omega[adduction])
-        moment[rotation] = pd(p.hip_rotation_kp, p.hip_rotation_kd, 0.0, theta[rotation], omega[rotation])
+        toes = 0.0
+        if p.stance_hip_yaw == "leg":
+            heading_target = context.get_discrete_state(self._line).GetAtIndex(1)
+            toes = swing_hip_rotation_target(math.remainder(heading_target - pelvis.yaw_angle(), 2 * math.pi),
+                                             swing=swing)
+        moment[rotation] = pd(p.hip_rotation_kp, p.hip_rotation_kd, toes, theta[rotation], omega[rotation])
         for joint, target, kp, kd in (
                 (self._knee[swing], p.swing_knee_early if early else p.swing_knee_late, p.knee_kp, p.knee_kd),
                 (self._ankle[swing], p.swing_ankle, p.ankle_kp, p.swing_ankle_kd),
@@ -481,8 +509,14 @@ class SimbiconController(LeafSystem):
         rate = self._velocities_port.Eval(context)[self._hat].rotational()
         axes = [np.array([(poses[body] @ X_BF).rotation() @ axis for body, X_BF, axis in leg]).T
                 for leg in self._hip_axes]
-        moment[self._hip[stance]] = stance_hip_moments(-p.torso_kp * error - p.torso_kd * rate, axes[swing],
-                                                       moment[self._hip[swing]], axes[stance])
+        trunk = -p.torso_kp * error - p.torso_kd * rate
+        if p.stance_hip_yaw == "trunk":
+            moment[self._hip[stance]] = stance_hip_moments(trunk, axes[swing], moment[self._hip[swing]], axes[stance])
+        else:
+            hold = self._hip[stance][2]
+            moment[self._hip[stance]] = stance_hip_moments_holding_rotation(
+                trunk, axes[swing], moment[self._hip[swing]], axes[stance],
+                pd(p.hip_rotation_kp, p.hip_rotation_kd, 0.0, theta[hold], omega[hold]))
         output.SetFromVector(walker.moment_activation(moment, theta, omega, stiffness))
 
 
