@@ -30,6 +30,10 @@ from biped_drake.cli import closed_stdout
 SAMPLE_SHAPES = {"t": (), "right_foot_force": (3,), "left_foot_force": (3,), "hat_wrench": (6,)}
 REQUIRED_KEYS = (*SAMPLE_SHAPES, "q", "position_names")
 NO_CYCLE = "no complete cycle"
+# The replay's bounds on what the walk's contact lets happen: a shank or foot this far (m)
+# into the other leg's, a foot turning this far (deg) about the vertical in one stance.
+LEG_OVERLAP_M = 0.005
+STANCE_FOOT_TURN_DEG = 20.0
 
 
 class LogError(ValueError):
@@ -222,10 +226,10 @@ def checks(log, min_strides, duration, gait=None, period=None):
         ("no fall: pelvis above 60 % of its start", z.min() >= 0.6 * z[0], f"lowest {100 * z.min() / z[0]:.0f} %"),
         ("only the feet more than 5 mm into the ground", s["lowest_non_foot_point_m"] > -0.005,
          f"lowest other segment point {1000 * s['lowest_non_foot_point_m']:.1f} mm"),
-        ("the legs do not pass through each other: shanks and feet within 5 mm", s["leg_overlap_m"] <= 0.005,
-         f"deepest overlap {1000 * s['leg_overlap_m']:.1f} mm"),
-        ("a foot on the ground turns at most 20° about the vertical (after 3 s)", s["stance_foot_turn_deg"] <= 20.0,
-         f"most {s['stance_foot_turn_deg']:.1f}° in a stance"),
+        (f"the legs do not pass through each other: shanks and feet within {1000 * LEG_OVERLAP_M:g} mm",
+         s["leg_overlap_m"] <= LEG_OVERLAP_M, f"deepest overlap {1000 * s['leg_overlap_m']:.1f} mm"),
+        (f"a foot on the ground turns at most {STANCE_FOOT_TURN_DEG:g}° about the vertical (after 3 s)",
+         s["stance_foot_turn_deg"] <= STANCE_FOOT_TURN_DEG, f"most {s['stance_foot_turn_deg']:.1f}° in a stance"),
         ("no flight phase after 3 s", s["flight_fraction_after_3s"] == 0.0,
          f"{100 * s['flight_fraction_after_3s']:.2f} % of samples with both feet above 5 mm"),
         (f"at least {min_strides} complete strides", g["strides"] >= min_strides, f"{g['strides']} strides"),

@@ -304,6 +304,14 @@ def _tried(card, direction):
     return f"{survived:g}" + (" (all tried)" if survived >= card["largest_impulse_tried_N_s"][direction] else "")
 
 
+def _as_a_body(card):
+    """Survived trials whose legs stayed apart and feet gripped (`biped-drake check`'s bounds)."""
+    from biped_drake.walk_checks import LEG_OVERLAP_M, STANCE_FOOT_TURN_DEG
+
+    return sum(t["survived"] and t["leg_overlap_m"] <= LEG_OVERLAP_M
+               and t["stance_foot_turn_deg"] <= STANCE_FOOT_TURN_DEG for t in card["trials"])
+
+
 def _pushes(card):
     return " / ".join(_tried(card, d) for d in ("forward", "backward", "left")) + " N·s"
 
@@ -341,12 +349,17 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
                           "{:.1f}, {:.0f}, {:.2f}, {:.2f} |".format(
                               _card("linear_policy_suite")["survived"], _largest(_card("linear_policy_suite")),
                               *_nominal(_card("linear_policy_suite"), 1.0))),
-    ("README.md", lambda: "| simbicon, no hand | {} of 45 | {} | {:.0f}, {:.0f}, {:.2f}, {:.2f} |".format(
-        _card("simbicon_suite")["survived"], _largest(_card("simbicon_suite")),
+    ("README.md", lambda: "| simbicon, no hand | {} of 45 ({} with the legs apart and the feet gripping) | {} | "
+                          "{:.0f}, {:.0f}, {:.2f}, {:.2f} |".format(
+        _card("simbicon_suite")["survived"], _as_a_body(_card("simbicon_suite")), _largest(_card("simbicon_suite")),
         *_nominal(_card("simbicon_suite"), 1.0))),
     ("docs/hand_free.md", lambda: "| shipped (45) | {} (the open loop with the hand: {}) | {} (open loop: {}) |".format(
         _card("simbicon_suite")["survived"], _card("open_loop_suite")["survived"], _largest(_card("simbicon_suite")),
         _largest(_card("open_loop_suite")))),
+    ("docs/hand_free.md", lambda: "In {} of the {} recoveries on the shipped suite and {} of the {} on the held-out "
+                                  "one".format(
+        *(n for card in (_card("simbicon_suite"), _card("simbicon_heldout"))
+          for n in (card["survived"] - _as_a_body(card), card["survived"])))),
     ("docs/hand_free.md", lambda: "| held-out (43) | {} (the balance controller with the hand: {}) | {} |".format(
         _card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"],
         _largest(_card("simbicon_heldout")))),

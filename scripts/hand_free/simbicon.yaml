@@ -1,8 +1,12 @@
 # SIMBICON with no hand on the HAT (controllers/simbicon.py; docs/hand_free.md): every HAT
 # controller gain 0, every actuator within a 75 kg man's published strength, hydroelastic
-# feet (one point per foot has no torsional friction: the stance hip's yaw servo then
-# turns the leg, not the trunk). The params are the second search's best (docs/hand_free.md,
-# "SIMBICON with no hand"), as its history prints them; the rest are simbicon.yaml's defaults.
+# feet (one point per foot has no torsional friction). The params are the second search's
+# best (docs/hand_free.md, "SIMBICON with no hand"), as its history prints them, with three
+# changes that the replay's checks asked for ("Feet that spin, legs that cross"): the stance
+# hip holds its rotation (stance_hip_yaw leg; the search's walker servoed the trunk's yaw
+# through it and its feet spun up to 119° in a stance), the step width 0 (its -0.019 crossed
+# the legs by up to 65 mm), and the speed loop at 1.0 m/s (with the feet gripping, the
+# searched law alone walks backward); the rest are simbicon.yaml's defaults.
 plant:
   contact_model: hydroelastic_with_fallback
 hat_controller:
@@ -17,6 +21,9 @@ controller:
   factory: simbicon
   params:
     first_stance: left
+    stance_hip_yaw: leg
+    speed_target: 1.0
+    speed_ki: 0.3
     step_time_min: 0.2747182
     early_time: 0.223332244
     swing_hip_early: 0.478914518
@@ -25,7 +32,7 @@ controller:
     cv: 0.151276422
     lateral_cd: 0.435992955
     lateral_cv: 0.317212256
-    step_width: -0.0192238881
+    step_width: 0.0
     swing_knee_early: 1.11765902
     swing_ankle: 0.200699583
     stance_knee: 0.12431279

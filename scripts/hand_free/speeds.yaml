@@ -6,7 +6,10 @@
 # searches (scripts/hand_free/speed_search/; which of their candidates: docs/hand_free.md),
 # 1.3 m/s's second one for robustness under sensor noise and pushes, its line's gain too;
 # the 0.5 m/s gait's speed_ki is 0.2, not its search's 0.1: its walk's fast start (0.8
-# m/s) then reaches the target in 6-8 s, not 12-14.
+# m/s) then reaches the target in 6-8 s, not 12-14. As simbicon.yaml, the stance hip holds
+# its rotation (stance_hip_yaw leg) and every gait's step width is 0, where the searches'
+# walkers spun their stance feet 102-117° and crossed their legs by 141-309 mm
+# (docs/hand_free.md, "Feet that spin, legs that cross").
 # `--set controller.params.speed_target=0.7` walks 0.7 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
@@ -22,6 +25,7 @@ controller:
   factory: simbicon
   params:
     first_stance: left
+    stance_hip_yaw: leg
     hip_kd: 50.0
     ankle_kd: 10.0
     speed_target: 1.3
@@ -30,26 +34,26 @@ controller:
     gaits:
     - speed: 0.5
       params: {swing_hip_early: 0.527468394, swing_hip_late: -0.115659608, cd: 0.847238027, cv: 0.259294664, lateral_cd: 0.380562599,
-        lateral_cv: 0.383774439, step_width: 0.00282596487, torso_lean: 0.0342811721, stance_knee: 0.167160986,
+        lateral_cv: 0.383774439, step_width: 0.0, torso_lean: 0.0342811721, stance_knee: 0.167160986,
         stance_ankle: -0.0329202923, swing_ankle: 0.191273784, early_time: 0.361816338, step_time_min: 0.379047384,
         swing_knee_early: 1.24561043, hip_kp: 469.317593, ankle_kp: 264.507935, hip_rotation_kp: 98.8297029, hip_rotation_kd: 4.93239655,
         torso_kp: 489.118725, torso_kd: 136.1354, speed_ki: 0.2, step_time_max: 1.0}
     - speed: 0.7
       params: {swing_hip_early: 0.583141217, swing_hip_late: 0.00161694168, cd: 0.901541007, cv: 0.387485832,
-        lateral_cd: 0.309767932, lateral_cv: 0.372164631, step_width: -0.0118849686, torso_lean: 0.0372579984,
+        lateral_cd: 0.309767932, lateral_cv: 0.372164631, step_width: 0.0, torso_lean: 0.0372579984,
         stance_knee: 0.166678227, stance_ankle: -0.0970235, swing_ankle: 0.270797359, early_time: 0.376107576,
         step_time_min: 0.301968067, swing_knee_early: 1.26318317, hip_kp: 427.177647, ankle_kp: 249.242785,
         hip_rotation_kp: 92.7781845, hip_rotation_kd: 6.7072799, torso_kp: 611.210195, torso_kd: 127.288358,
         speed_ki: 0.2, step_time_max: 0.85}
     - speed: 0.9
       params: {swing_hip_early: 0.478914518, swing_hip_late: -0.0532807065, cd: 0.753035897, cv: 0.3, lateral_cd: 0.435992955,
-        lateral_cv: 0.317212256, step_width: -0.0192238881, torso_lean: 0.066314886, stance_knee: 0.12431279, stance_ankle: -0.0571859307,
+        lateral_cv: 0.317212256, step_width: 0.0, torso_lean: 0.066314886, stance_knee: 0.12431279, stance_ankle: -0.0571859307,
         swing_ankle: 0.200699583, early_time: 0.223332244, step_time_min: 0.2747182, swing_knee_early: 1.11765902,
         hip_kp: 530.040482, ankle_kp: 219.332293, hip_rotation_kp: 101.331159, hip_rotation_kd: 8.18332453, torso_kp: 746.16398,
         torso_kd: 105.760009, speed_ki: 0.3}
     - speed: 1.3
       params: {swing_hip_early: 0.521751607, swing_hip_late: -0.112598982, cd: 0.663807146, cv: 0.224987502,
-        lateral_cd: 0.37707283, lateral_cv: 0.387509478, step_width: -0.0403683189, torso_lean: 0.0821068069,
+        lateral_cd: 0.37707283, lateral_cv: 0.387509478, step_width: 0.0, torso_lean: 0.0821068069,
         stance_knee: 0.157735331, stance_ankle: -0.0314879917, swing_ankle: 0.184692368, early_time:
         0.303480137, step_time_min: 0.266769594, swing_knee_early: 1.17858272, hip_kp: 327.502095, ankle_kp:
         188.646396, hip_rotation_kp: 133.481445, hip_rotation_kd: 9.2887634, torso_kp: 629.617534, torso_kd:
