@@ -51,9 +51,11 @@ def in_contact(t, force_z, thresholds=_THRESHOLDS):
 
 
 def stance_turns(heading, strikes, offs, first=0):
-    """Per stance from strike index `first` on: how far (deg) the foot turned about the
-    vertical while on the ground, the range of its `heading` (n,) rad (unwrapped here) from
-    each strike to its toe-off; a stance still on at the end runs to the last sample."""
+    """Per stance whose strike is at sample index `first` or later: how far (deg) the foot
+    turned about the vertical while on the ground, the range of its `heading` (n,) rad
+    (unwrapped here) from each strike to its toe-off; a stance still on at the end runs to
+    the last sample. The heading is the long axis's: a foot rolled far over a steep toe-off
+    would read as turned."""
     turns = []
     unwrapped = np.unwrap(np.asarray(heading, dtype=float))
     for a in strikes:

@@ -4,7 +4,9 @@
     python scripts/check_walk.py out/walk/log.npz        (the same)
 
 Replays q through models/biped.sdf's collision geometry: no fall, only the feet more
-than 5 mm into the ground, a foot within 5 mm of it at every instant after 3 s (heights
+than 5 mm into the ground, no shank or foot more than 5 mm into the other leg's (the
+walk's contact lets them pass), no foot turning more than 20° about the vertical in a
+stance after 3 s (a foot that spins in place), a foot within 5 mm of the ground at every instant after 3 s (heights
 along the logged ground normal, so a sloped walk is judged on its slope), the stride
 count, cycle time, stride length and its variation, forward progress, lateral drift,
 and a HAT that never propels on average. A check on the cycles of a log without a
@@ -226,7 +228,7 @@ def checks(log, min_strides, duration, gait=None, period=None):
         ("no fall: pelvis above 60 % of its start", z.min() >= 0.6 * z[0], f"lowest {100 * z.min() / z[0]:.0f} %"),
         ("only the feet more than 5 mm into the ground", s["lowest_non_foot_point_m"] > -0.005,
          f"lowest other segment point {1000 * s['lowest_non_foot_point_m']:.1f} mm"),
-        (f"the legs do not pass through each other: shanks and feet within {1000 * LEG_OVERLAP_M:g} mm",
+        (f"the legs do not pass through each other: shanks and feet overlap at most {1000 * LEG_OVERLAP_M:g} mm",
          s["leg_overlap_m"] <= LEG_OVERLAP_M, f"deepest overlap {1000 * s['leg_overlap_m']:.1f} mm"),
         (f"a foot on the ground turns at most {STANCE_FOOT_TURN_DEG:g}° about the vertical (after 3 s)",
          s["stance_foot_turn_deg"] <= STANCE_FOOT_TURN_DEG, f"most {s['stance_foot_turn_deg']:.1f}° in a stance"),

@@ -120,10 +120,14 @@ def test_leg_overlaps_of_feet_crossing_by_hand(plant, angle):
 
 def test_legs_apart_do_not_overlap(plant):
     """Standing, or the feet just short of the midline: no overlap; the thighs, left out by
-    default, touch only when asked."""
+    default, count only when asked."""
     standing = model.leg_overlaps(np.array([_adducted(plant, 0.0)[1], _adducted(plant, 0.03)[1]]))
     np.testing.assert_array_equal(standing, [0.0, 0.0])
-    assert model.leg_overlaps(_adducted(plant, 0.4)[1][None], segments=("thigh",))[0] > 0
+    # The right thigh 0.3 rad forward, both adducted 0.1: the thighs meet, the shanks and feet do not.
+    context, _ = _adducted(plant, 0.1)
+    plant.GetJointByName("right_hip_flexion").set_angle(context, 0.3)
+    thighs = plant.GetPositions(context)[None]
+    assert model.leg_overlaps(thighs)[0] == 0.0 and model.leg_overlaps(thighs, segments=("thigh",))[0] > 0.005
 
 
 def test_foot_headings_turn_with_the_hips_rotation(plant):

@@ -202,7 +202,7 @@ def test_legs_that_pass_through_each_other_fail_their_check(short_log):
     from biped_drake import walk_checks
 
     log, _ = short_log
-    label = "the legs do not pass through each other: shanks and feet within 5 mm"
+    label = "the legs do not pass through each other: shanks and feet overlap at most 5 mm"
     (before,) = [c for c in walk_checks.checks(log, 1, 1.0) if c[0] == label]
     assert before[1] and before[2] == "deepest overlap 0.0 mm"
     names = list(log["position_names"])

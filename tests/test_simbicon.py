@@ -139,6 +139,13 @@ def test_holding_the_stance_hips_rotation_the_trunks_pitch_and_roll_still_reach_
     np.testing.assert_allclose(tau, [-14.0, -22.0, 5.0])
     on_pelvis = -(stance_axes @ tau) - swing
     np.testing.assert_allclose(on_pelvis[:2], [10.0, 20.0])
+    # A flexion axis tilted toward y, (0.8, 0.6, 0): [[0.8, 0], [0.6, 1]] [f, a] = (-14, -22), so
+    # f = -17.5 and a = -22 + 10.5 = -11.5 (a transposed solve would give others).
+    stance_axes[:, 0] = [0.8, 0.6, 0.0]
+    tau = simbicon.stance_hip_moments_holding_rotation(np.array([10.0, 20.0, 30.0]), np.eye(3), swing,
+                                                       stance_axes, 5.0)
+    np.testing.assert_allclose(tau, [-17.5, -11.5, 5.0])
+    np.testing.assert_allclose((-(stance_axes @ tau) - swing)[:2], [10.0, 20.0])
     # Its toes: the right hip's internal rotation turns them left (+z), the left's right.
     assert simbicon.swing_hip_rotation_target(0.2, swing=0) == 0.2
     assert simbicon.swing_hip_rotation_target(0.2, swing=1) == -0.2

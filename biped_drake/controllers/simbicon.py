@@ -28,6 +28,16 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
   moment on the pelvis that only the stance hip gives: it takes the swing hip's reaction
   too, τ_stance = -(m_trunk + m_swing) through the hip's three joint axes
   (`stance_hip_moments`). The lumbar holds the HAT on the pelvis.
+- **Or the leg holds its rotation** (`stance_hip_yaw` leg): an ellipsoid foot holds a
+  moment about the vertical only by its torsional friction, and given the servo's yaw it
+  spins (the hand-free walkers' did, about 100° a stance). Then the stance hip's rotation
+  holds the hip at 0, its flexion and adduction give the servo's pitch and roll
+  (`stance_hip_moments_holding_rotation`), and the swing foot's toes steer: the swing hip
+  rotates toward the heading target less the pelvis's yaw (`swing_hip_rotation_target`;
+  not bounded: a yaw error past the hip's range asks more than it has).
+- **Feet apart** (`foot_clearance`): the swing thigh's sideways target is kept where a
+  straight leg would land its ankle that far outward of the stance ankle; the knee's
+  flexion in the swing and the hip's rotation are not counted, so it holds at landing.
 - **Everything else in joint space**: knees and ankles by PD toward their targets.
 
 Each moment reaches the body only through the paper's actuators (section 2.1): at the
@@ -38,10 +48,9 @@ curve's saturation (its docstring says how often), and the actuator's own cut ho
 every joint moment within the caps.
 
 What a point per foot cannot do: a foot that touches the ground at one point has no
-torsional friction, so in single support the stance hip's yaw servo spins the leg
-instead of holding the trunk: the shipped scenario (`scripts/hand_free/simbicon.yaml`)
-walks the 100 s on hydroelastic feet, whose contact patch holds the yaw, and falls at
-2.59 s on points.
+torsional friction at all; the shipped scenario (`scripts/hand_free/simbicon.yaml`, the
+leg holding its rotation) walks the 100 s on hydroelastic feet and falls at 1.59 s on
+points.
 """
 
 import dataclasses

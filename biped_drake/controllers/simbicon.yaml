@@ -67,12 +67,12 @@ torso_kp: 1000.0
 torso_kd: 100.0
 # What the stance hip's rotation does. trunk: it gives the servo's yaw too, as SIMBICON's
 # stance hip does (its feet are boxes that grip); a foot holds that moment only by its
-# torsional friction, little on an ellipsoid under a light load, and with it
-# scripts/hand_free/simbicon.yaml's feet spin up to 119° in a stance, each stopped by the
-# hip's passive range (`biped-drake check` fails a turn over 20°). leg: it holds the hip's
-# rotation at 0 with the swing hip's gains (hip_rotation_kp, _kd), the flexion and
-# adduction give the servo's pitch and roll, and the trunk's heading is steered by where
-# the swing foot's toes point when it lands (the heading target less the trunk's yaw).
+# torsional friction, little on an ellipsoid under a light load, and with it the searched
+# hand-free walkers' feet spun up to 119° in a stance, each stopped by the hip's passive
+# range (`biped-drake check` fails a turn over 20°). leg: it holds the hip's rotation at 0
+# with the swing hip's gains (hip_rotation_kp, _kd), the flexion and adduction give the
+# servo's pitch and roll, and the heading is steered by where the swing foot's toes point
+# when it lands (its hip rotated toward the heading target less the pelvis's yaw).
 stance_hip_yaw: trunk
 lumbar_kp: 1000.0  # the lumbar holds the HAT on the pelvis
 lumbar_kd: 100.0
