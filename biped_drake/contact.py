@@ -5,7 +5,8 @@ With `point` contact each segment's ellipsoid meets the ground at one point with
 Hunt-Crossley spring-damper; with `hydroelastic` the ellipsoids (or the ground) are
 compliant volumes. Only the feet should touch the ground while walking; every segment
 has collision geometry so that a fall is physical. Collisions among the body's own
-segments are filtered out.
+segments are filtered out, but for the legs' shanks and feet with each other's when
+`contact.legs_collide` says so; the feet's forces count the ground's contact only.
 
 The ground is a half space through the origin, sloped as the scenario's `ground` says
 (`ground_pose`); its friction, if given, replaces `contact.friction`.
@@ -101,19 +102,27 @@ def add_ground_and_contact(plant, scene_graph, instance, config, contact_model, 
                 AddRigidHydroelasticProperties(config.hydroelastic_resolution_hint, props)
             scene_graph.AssignRole(plant.get_source_id(), geometry_id, props, RoleAssign.kReplace)
             body_geometries.append(geometry_id)
-    scene_graph.collision_filter_manager().Apply(
-        CollisionFilterDeclaration().ExcludeWithin(GeometrySet(body_geometries))
-    )
+    filters = CollisionFilterDeclaration().ExcludeWithin(GeometrySet(body_geometries))
+    if config.legs_collide:
+        legs = [[geometry_id for part in model.HARD_LEG_SEGMENTS for geometry_id in
+                 plant.GetCollisionGeometriesForBody(plant.GetBodyByName(f"{side}_{part}", instance))]
+                for side in model.SIDES]
+        filters.AllowBetween(GeometrySet(legs[0]), GeometrySet(legs[1]))
+    scene_graph.collision_filter_manager().Apply(filters)
 
 
-def foot_forces(contact_results, foot_bodies, foot_geometries):
-    """Total contact force (N, world) on each foot: a (len(feet), 3) array.
+def foot_forces(contact_results, foot_bodies, foot_geometries, ground_body, ground_geometries):
+    """Total contact force (N, world) the ground puts on each foot: a (len(feet), 3) array;
+    a foot's contact with the other leg (`contact.legs_collide`) is not counted.
 
-    foot_bodies: each foot's BodyIndex; foot_geometries: each foot's set of GeometryId.
+    foot_bodies: each foot's BodyIndex; foot_geometries: each foot's set of GeometryId;
+    ground_body: the ground's BodyIndex (the world's); ground_geometries: its set of GeometryId.
     """
     forces = np.zeros((len(foot_bodies), 3))
     for i in range(contact_results.num_point_pair_contacts()):
         info = contact_results.point_pair_contact_info(i)
+        if ground_body not in (info.bodyA_index(), info.bodyB_index()):
+            continue
         f_B = info.contact_force()  # on body B; body A feels -f_B
         for k, foot in enumerate(foot_bodies):
             if info.bodyB_index() == foot:
@@ -123,6 +132,8 @@ def foot_forces(contact_results, foot_bodies, foot_geometries):
     for i in range(contact_results.num_hydroelastic_contacts()):
         info = contact_results.hydroelastic_contact_info(i)
         surface = info.contact_surface()
+        if surface.id_M() not in ground_geometries and surface.id_N() not in ground_geometries:
+            continue
         f_A = info.F_Ac_W().translational()  # on the body of geometry M; N feels -f_A
         for k, geometries in enumerate(foot_geometries):
             if surface.id_M() in geometries:
@@ -151,6 +162,8 @@ class FootContactForces(LeafSystem):
         feet = [plant.GetBodyByName(name) for name in model.FOOT_NAMES]
         self._feet = [foot.index() for foot in feet]
         self._foot_geometries = [set(plant.GetCollisionGeometriesForBody(foot)) for foot in feet]
+        self._ground_body = plant.world_body().index()
+        self._ground_geometries = set(plant.GetCollisionGeometriesForBody(plant.world_body()))
         self._results_port = self.DeclareAbstractInputPort(
             "contact_results", plant.get_contact_results_output_port().Allocate()
         )
@@ -159,4 +172,5 @@ class FootContactForces(LeafSystem):
         )
 
     def _calc(self, context, output):
-        output.SetFromVector(foot_forces(self._results_port.Eval(context), self._feet, self._foot_geometries).ravel())
+        output.SetFromVector(foot_forces(self._results_port.Eval(context), self._feet, self._foot_geometries,
+                                         self._ground_body, self._ground_geometries).ravel())

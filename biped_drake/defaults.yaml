@@ -47,6 +47,10 @@ contact:  # estimated: stiff enough to keep the feet's penetration under 5 mm
   hydroelastic_resolution_hint: 0.08
   hydroelastic_slab_thickness: 0.05  # m
   hydroelastic_compliant_side: segments
+  # The body's own segments never collide but, with this, the right leg's shank and foot
+  # with the left's: a walk that crosses its legs then trips, as a body would. Off, the
+  # legs pass through each other, and only the replay (`biped-drake check`) sees it.
+  legs_collide: false
 
 # The ground: a half space through the origin where the body starts, flat by default
 # (docs/scenario.md, "The ground"). A suite's trial may change it (its `ground:` field).

@@ -189,6 +189,39 @@ def test_foot_contact_forces_carry_the_weight_on_the_right_foot(scenario, plant)
     assert np.all(right[swing] < 1e-6) and np.mean(left[swing]) > 0.8 * weight
 
 
+@pytest.mark.parametrize("contact_model", ["point", "hydroelastic_with_fallback"])
+def test_legs_that_collide_push_on_each_other_not_on_the_feet_forces(scenario, contact_model):
+    """The body 1.5 m up, both hips adducted 0.08 rad: its feet overlap by 68.8 mm
+    (tests/test_model.py). With contact.legs_collide they are in contact, with it off they
+    pass through each other; either way the ground's force on each foot is 0."""
+    import copy
+
+    from pydrake.math import RigidTransform
+    from pydrake.systems.framework import DiagramBuilder
+
+    from biped_drake.contact import FootContactForces
+    from biped_drake.diagram import make_plant
+
+    s = copy.deepcopy(scenario)
+    s.plant.contact_model = contact_model
+    for collide in (False, True):
+        s.contact.legs_collide = collide
+        builder = DiagramBuilder()
+        plant, _, _ = make_plant(s, builder)
+        feet = builder.AddSystem(FootContactForces(plant))
+        builder.Connect(plant.get_contact_results_output_port(), feet.GetInputPort("contact_results"))
+        diagram = builder.Build()
+        context = diagram.CreateDefaultContext()
+        plant_context = plant.GetMyMutableContextFromRoot(context)
+        for side in ("right", "left"):
+            plant.GetJointByName(f"{side}_hip_adduction").set_angle(plant_context, 0.08)
+        plant.SetFreeBodyPose(plant_context, plant.GetBodyByName("pelvis"), RigidTransform([0.0, 0.0, 1.5]))
+        results = plant.get_contact_results_output_port().Eval(plant_context)
+        assert (results.num_point_pair_contacts() + results.num_hydroelastic_contacts() > 0) is collide
+        np.testing.assert_array_equal(feet.GetOutputPort("foot_forces").Eval(feet.GetMyContextFromRoot(context)),
+                                      np.zeros(6))
+
+
 class ExtraCoContraction(LeafSystem):
     """The schedule plus a co-contraction read from an input the builder does not know
     (`extra`), with the right knee's angle as a second output (`knee_angle`)."""

@@ -57,6 +57,8 @@ class ContactConfig:
     # "segments": compliant segments on a rigid ground; "ground": rigid segments on a
     # compliant ground. Only used when plant.contact_model is hydroelastic.
     hydroelastic_compliant_side: str = _default("contact.hydroelastic_compliant_side")
+    # The right leg's shank and foot collide with the left's (not only with the ground).
+    legs_collide: bool = _default("contact.legs_collide")
 
 
 @dc.dataclass
