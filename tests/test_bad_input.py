@@ -100,6 +100,7 @@ BAD_CONFIGS = {
     "numeric key": ("contact:\n  3: 1\n", "unknown field 'contact.3'"),
     "true for a number": ("contact:\n  friction: true\n", "contact.friction: expected a number"),
     "number for true or false": ("numerics:\n  implicit_damping: 1\n", "expected true or false"),
+    "number for legs that collide": ("contact:\n  legs_collide: 3\n", "contact.legs_collide: expected true or false"),
     "blocks as a mapping": ("actuation:\n  dofs:\n    knee:\n      flexor: {level: 3}\n", "expected a list"),
     "NaN initial joint rate": ("initial_state:\n  joint_velocities: {right_knee: .nan}\n", "must be finite"),
     "negative hysteresis": ("passive:\n  hysteresis_fraction: -0.1\n", "hysteresis_fraction"),

@@ -168,7 +168,7 @@ def test_scenario_page_yaml_blocks_load():
     from biped_drake.config import load_scenario_text
 
     blocks = re.findall(r"^```yaml\n(.*?)^```", (DOCS / "scenario.md").read_text(), re.S | re.M)
-    assert len(blocks) == 4
+    assert len(blocks) == 5
     for block in blocks:
         load_scenario_text(block)
 
