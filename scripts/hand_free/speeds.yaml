@@ -9,10 +9,13 @@
 # m/s) then reaches the target in 6-8 s, not 12-14. As simbicon.yaml, the stance hip holds
 # its rotation (stance_hip_yaw leg) and every gait's step width is 0, where the searches'
 # walkers spun their stance feet 102-117° and crossed their legs by 141-309 mm
-# (docs/hand_free.md, "Feet that spin, legs that cross").
+# (docs/hand_free.md, "Feet that spin, legs that cross"); its legs collide with each other
+# (contact.legs_collide), so no walk or recovery can cross them.
 # `--set controller.params.speed_target=0.7` walks 0.7 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
+contact:
+  legs_collide: true
 hat_controller:
   rotation_kp: 0.0
   rotation_kd: 0.0
