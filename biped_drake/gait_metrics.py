@@ -39,7 +39,8 @@ def analyze(log, body_weight_N, skip_cycles=2):
     # Heights are along the ground's normal, above its plane through the origin (a log
     # from before the ground could slope has none: flat).
     up = np.asarray(log.get("ground_normal", (0.0, 0.0, 1.0)), float)
-    low, origins = model.replay_points(q, up=up)
+    rotations, origins = model.segment_poses(q)
+    low = model.lowest_points(rotations, origins, up=up)
     right, left = low["right_foot"], low["left_foot"]
     # Strides and steps between the ankles (foot frame origins): a foot's lowest point rolls
     # from heel to toe during stance, so it is no fixed landmark.
@@ -60,7 +61,7 @@ def analyze(log, body_weight_N, skip_cycles=2):
     left_steps = gait_cycles.step_lengths(ls[skip_cycles:], left_ankle, right_ankle)
     toe_off = gait_cycles.event_percent(right_offs, cycles)
     # How far each foot turned on the ground in its stances after 3 s (as the flight check).
-    headings = model.foot_headings(q)
+    headings = model.foot_headings(rotations)
     first = int(np.searchsorted(t, 3.0))
     turns = np.concatenate([gait_cycles.stance_turns(headings["right_foot"], rs, right_offs, first),
                             gait_cycles.stance_turns(headings["left_foot"], ls, left_offs, first)])

@@ -19,7 +19,6 @@ So the left leg's coordinates mirror the right's and one parameter set serves bo
 """
 
 import functools
-import math
 from importlib import resources
 from pathlib import Path
 
@@ -27,7 +26,7 @@ import numpy as np
 from pydrake.geometry import Role
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
 from pydrake.multibody.tree import RevoluteJoint
 from pydrake.systems.framework import DiagramBuilder
 
@@ -170,12 +169,18 @@ def replay_points(q, sdf_path=None, up=(0.0, 0.0, 1.0)):
     """Replays positions q (N x nq, the plant's order) through the SDF's geometry:
     ({segment: (N, 3) the lowest point of its collision ellipsoid along `up`, the ground's
     normal}, {segment: (N, 3) its frame's origin, i.e. its proximal joint}), in world (m)."""
+    rotations, origins = segment_poses(q, sdf_path)
+    return lowest_points(rotations, origins, sdf_path, up), origins
+
+
+def segment_poses(q, sdf_path=None):
+    """({segment: (N, 3, 3) R_WB}, {segment: (N, 3) p_WB (m)}): each segment's frame in the
+    world at each of positions q (N x nq, the plant's order)."""
     builder = DiagramBuilder()
     plant, _ = AddMultibodyPlantSceneGraph(builder, 0.0)
     add_biped(plant, sdf_path)
     plant.Finalize()
     context = plant.CreateDefaultContext()
-    shapes = collision_ellipsoids(sdf_path)
     bodies = {name: plant.GetBodyByName(name) for name in SEGMENT_NAMES}
     rotations = {name: np.zeros((len(q), 3, 3)) for name in SEGMENT_NAMES}
     origins = {name: np.zeros((len(q), 3)) for name in SEGMENT_NAMES}
@@ -185,13 +190,18 @@ def replay_points(q, sdf_path=None, up=(0.0, 0.0, 1.0)):
             X_WB = body.EvalPoseInWorld(context)
             rotations[name][i] = X_WB.rotation().matrix()
             origins[name][i] = X_WB.translation()
+    return rotations, origins
+
+
+def lowest_points(rotations, origins, sdf_path=None, up=(0.0, 0.0, 1.0)):
+    """{segment: (N, 3)}: the lowest point along `up` of each segment's collision ellipsoid,
+    its frames' poses `segment_poses`'; all samples at once: X_WG = X_WB X_BG."""
     lowest = {}
-    for name in SEGMENT_NAMES:  # all samples at once: X_WG = X_WB X_BG
-        X_BG, axes = shapes[name]
+    for name, (X_BG, axes) in collision_ellipsoids(sdf_path).items():
         R_WG = rotations[name] @ X_BG.rotation().matrix()
         p_WG = origins[name] + rotations[name] @ X_BG.translation()
         lowest[name] = ellipsoid_lowest_points(R_WG, p_WG, axes, up)
-    return lowest, origins
+    return lowest
 
 
 def leg_overlaps(q, sdf_path=None, segments=HARD_LEG_SEGMENTS):
@@ -225,20 +235,13 @@ def leg_overlaps(q, sdf_path=None, segments=HARD_LEG_SEGMENTS):
     return depths
 
 
-def foot_headings(q, sdf_path=None):
-    """{foot: (N,)} at each of positions q (N x nq): the heading (rad, about world z from +x)
-    of the foot ellipsoid's long axis, the way its toes point."""
-    plant = MultibodyPlant(0.0)
-    add_biped(plant, sdf_path)
-    plant.Finalize()
-    context = plant.CreateDefaultContext()
-    feet = {foot: (plant.GetBodyByName(foot), X_BG.rotation()) for foot, (X_BG, _) in foot_ellipsoids(sdf_path).items()}
-    headings = {foot: np.zeros(len(q)) for foot in feet}
-    for i, qi in enumerate(q):
-        plant.SetPositions(context, qi)
-        for foot, (body, R_BG) in feet.items():
-            toes = (body.EvalPoseInWorld(context).rotation() @ R_BG).matrix()[:, 0]
-            headings[foot][i] = math.atan2(toes[1], toes[0])
+def foot_headings(rotations, sdf_path=None):
+    """{foot: (N,)}: the heading (rad, about world z from +x) of each foot ellipsoid's long
+    axis, the way its toes point, its frame's rotations `segment_poses`'."""
+    headings = {}
+    for foot, (X_BG, _) in foot_ellipsoids(sdf_path).items():
+        toes = (rotations[foot] @ X_BG.rotation().matrix())[:, :, 0]
+        headings[foot] = np.arctan2(toes[:, 1], toes[:, 0])
     return headings
 
 

@@ -136,7 +136,8 @@ def test_foot_headings_turn_with_the_hips_rotation(plant):
     context = plant.CreateDefaultContext()
     for side in model.SIDES:
         plant.GetJointByName(f"{side}_hip_rotation").set_angle(context, 0.3)
-    headings = model.foot_headings(np.array([plant.GetPositions(plant.CreateDefaultContext()),
-                                             plant.GetPositions(context)]))
+    rotations, _ = model.segment_poses(np.array([plant.GetPositions(plant.CreateDefaultContext()),
+                                                 plant.GetPositions(context)]))
+    headings = model.foot_headings(rotations)
     np.testing.assert_allclose(headings["right_foot"], [0.0, 0.3], atol=1e-12)
     np.testing.assert_allclose(headings["left_foot"], [0.0, -0.3], atol=1e-12)

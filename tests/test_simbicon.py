@@ -269,6 +269,17 @@ def _context_at(system, plant, x, contact):
         [np.cos(yaw), np.sin(yaw)])
 
 
+def _given_at_start(system, walker, plant, x):
+    """The joint moments (N·m) the actuators give for `system`'s activation at the sensed
+    state `x` in left stance (the right foot lifted), and the joint angles and rates."""
+    context, _, _ = _context_at(system, plant, x, contact=[0.0, 1.0])
+    activation = system.GetOutputPort("activation").Eval(context)
+    theta, omega = x[walker.q_index], x[walker.rate_index]
+    theta_ref, _ = walker.setpoints(activation)
+    return actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:], theta=theta,
+                           omega=omega, theta_ref=theta_ref, p=walker.actuator), theta, omega
+
+
 def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, scenario):
     """At the start (left stance, early swing) the right knee is asked for
     knee_kp·(swing_knee_early - θ) - knee_kd·ω, and the right ankle for its PD with the
@@ -278,12 +289,7 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
     nq = plant.num_positions()
     x[nq + names.index("right_knee_w")] = 1.5
     x[nq + names.index("right_ankle_w")] = -2.0
-    context, _, _ = _context_at(system, plant, x, contact=[0.0, 1.0])
-    activation = system.GetOutputPort("activation").Eval(context)
-    theta, omega = x[walker.q_index], x[walker.rate_index]
-    theta_ref, _ = walker.setpoints(activation)
-    given = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:], theta=theta,
-                            omega=omega, theta_ref=theta_ref, p=walker.actuator)
+    given, theta, omega = _given_at_start(system, walker, plant, x)
     p = system._p
     knee, ankle = walker.index("right_knee"), walker.index("right_ankle")
     assert given[knee] == pytest.approx(p.knee_kp * (p.swing_knee_early - theta[knee]) - p.knee_kd * 1.5, abs=1e-3)
@@ -312,11 +318,7 @@ def test_the_swing_hip_is_kept_from_crossing_the_stance_foot(walker, plant, scen
     asked = {}
     for clearance in (None, 0.1):
         system = simbicon.make(walker, foot_clearance=clearance)
-        context, _, _ = _context_at(system, plant, x, contact=[0.0, 1.0])
-        activation = system.GetOutputPort("activation").Eval(context)
-        theta_ref, _ = walker.setpoints(activation)
-        asked[clearance] = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:],
-                                           theta=theta, omega=omega, theta_ref=theta_ref, p=walker.actuator)[adduction]
+        asked[clearance] = _given_at_start(system, walker, plant, x)[0][adduction]
     p = system._p
     _, target = simbicon.swing_hip_angles(0.0, bound, swing=0, pelvis_pitch=pelvis.pitch_angle(),
                                           pelvis_roll=pelvis.roll_angle())
@@ -447,12 +449,7 @@ def test_with_the_leg_holding_its_rotation_the_swing_foot_steers(walker, plant, 
     nq = plant.num_positions()
     names = plant.GetVelocityNames(add_model_instance_prefix=False)
     x[nq + names.index("left_hip_rotation_w")] = 0.5
-    context, _, _ = _context_at(system, plant, x, contact=[0.0, 1.0])
-    activation = system.GetOutputPort("activation").Eval(context)
-    theta, omega = x[walker.q_index], x[walker.rate_index]
-    theta_ref, _ = walker.setpoints(activation)
-    given = actuator_moment(flexor_moment=activation[:walker.n], extensor_moment=activation[walker.n:], theta=theta,
-                            omega=omega, theta_ref=theta_ref, p=walker.actuator)
+    given, theta, omega = _given_at_start(system, walker, plant, x)
     p = system._p
     right, left = walker.index("right_hip_rotation"), walker.index("left_hip_rotation")
     assert given[right] == pytest.approx(p.hip_rotation_kp * (-0.2 - theta[right]) - p.hip_rotation_kd * omega[right],

@@ -465,7 +465,8 @@ class SimbiconController(LeafSystem):
 
     def _calc_activation(self, context, output):
         goal, walker = self._goal(context), self._walker
-        p, R_RefW, stiffness = self._gait_at(goal, context.get_discrete_state(self._line).GetAtIndex(1))
+        heading_target = context.get_discrete_state(self._line).GetAtIndex(1)
+        p, R_RefW, stiffness = self._gait_at(goal, heading_target)
         stance, since, _ = context.get_discrete_state(self._step).get_value()
         stance = int(stance)
         swing = 1 - stance
@@ -503,7 +504,6 @@ class SimbiconController(LeafSystem):
         moment[adduction] = pd(p.hip_kp, p.hip_kd, adduction_target, theta[adduction], omega[adduction])
         toes = 0.0
         if p.stance_hip_yaw == "leg":
-            heading_target = context.get_discrete_state(self._line).GetAtIndex(1)
             toes = swing_hip_rotation_target(math.remainder(heading_target - pelvis.yaw_angle(), 2 * math.pi),
                                              swing=swing)
         moment[rotation] = pd(p.hip_rotation_kp, p.hip_rotation_kd, toes, theta[rotation], omega[rotation])
