@@ -31,7 +31,7 @@ from biped_drake.passive import PassiveParams, mean_passive_moment
 SHIPPED = {"balance": "biped_drake.controllers.balance.system:make", "stride": "biped_drake.controllers.stride:make",
            "linear_policy": "biped_drake.controllers.linear_policy:make",
            "gym_policy": "biped_drake.controllers.gym_policy:make",
-           "simbicon": "biped_drake.controllers.simbicon:make"}
+           "simbicon": "biped_drake.controllers.simbicon.system:make"}
 
 # Optional controller inputs -> what the builder connects to them.
 CONTROLLER_INPUTS = {

@@ -1,4 +1,4 @@
-"""The SIMBICON controller (controllers/simbicon.py): its laws against hand values, the
+"""The SIMBICON controller (controllers/simbicon/): its laws against hand values, the
 LeafSystem's output
 against PD moments worked out by hand, bad params as one-line errors, and a short walk
 with no hand on the HAT."""

@@ -1,4 +1,4 @@
-# SIMBICON with no hand on the HAT (controllers/simbicon.py; docs/hand_free.md): every HAT
+# SIMBICON with no hand on the HAT (controllers/simbicon/; docs/hand_free.md): every HAT
 # controller gain 0, every actuator within a 75 kg man's published strength, hydroelastic
 # feet (one point per foot has no torsional friction). The params are the second search's
 # best (docs/hand_free.md, "SIMBICON with no hand"), as its history prints them, with three

@@ -1,4 +1,4 @@
-# Defaults of the SIMBICON controller (controllers/simbicon.py; docs/hand_free.md). A
+# Defaults of the SIMBICON controller (controllers/simbicon/; docs/hand_free.md). A
 # scenario's `controller: {factory: simbicon, params: {...}}` overrides any of them.
 # Angles in rad (model.py's signs: flexion, adduction, dorsiflexion +), gains in N·m/rad
 # and N·m·s/rad. The gains are SIMBICON's for a human-sized body (Yin, Loken & van de
