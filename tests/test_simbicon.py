@@ -151,6 +151,23 @@ def test_holding_the_stance_hips_rotation_the_trunks_pitch_and_roll_still_reach_
     assert simbicon.swing_hip_rotation_target(0.2, swing=1) == -0.2
 
 
+def test_holding_the_vertical_the_stance_thigh_gets_only_the_holds_moment_about_it():
+    """Stance axes: flexion tilted to (0.8, 0, 0.6) (a hip's flexion axis gains a vertical
+    part as the pelvis rolls), adduction y, rotation z; the swing hip's axes the world's with
+    moments (1, 2, 3), a trunk moment (10, 20, 30) and 4 N·m about the vertical asked: the
+    solve A·τ = (-11, -22, 4) gives flexion -11 / 0.8 = -13.75, adduction -22 and rotation
+    4 + 0.6·13.75 = 12.25. Holding the rotation joint's moment at 4 instead leaves the thigh
+    0.6·(-13.75) + 4 = -4.25 N·m about the vertical, the foot's friction to hold."""
+    stance_axes = np.column_stack([[0.8, 0, 0.6], [0, 1.0, 0], [0, 0, 1.0]])
+    swing, trunk = np.array([1.0, 2.0, 3.0]), np.array([10.0, 20.0, 30.0])
+    tau = simbicon.stance_hip_moments_holding_vertical(trunk, np.eye(3), swing, stance_axes, 4.0)
+    np.testing.assert_allclose(tau, [-13.75, -22.0, 12.25])
+    np.testing.assert_allclose((-(stance_axes @ tau) - swing)[:2], [10.0, 20.0])  # the trunk's pitch and roll
+    assert (stance_axes @ tau)[2] == pytest.approx(4.0)
+    held = simbicon.stance_hip_moments_holding_rotation(trunk, np.eye(3), swing, stance_axes, 4.0)
+    assert (stance_axes @ held)[2] == pytest.approx(-4.25)
+
+
 def test_foot_clearance_keeps_the_swing_ankle_outward_of_the_stance_ankle():
     """The left hip at y 0.1 m, the right (stance) ankle at 0.05, 0.1 m clearance and a 0.9 m
     leg: the ankle must land at 0.15 or more, so the thigh at asin(0.05 / 0.9) = 0.05558 rad
@@ -194,7 +211,7 @@ def test_pd():
     ({"stiffness": 0.0}, "controller.params.stiffness must be > 0"),
     ({"step_time_min": 0.5, "step_time_max": 0.4}, "step_time_max (0.4) must be >= step_time_min (0.5)"),
     ({"first_stance": "middle"}, "first_stance must be 'right' or 'left'"),
-    ({"stance_hip_yaw": "foot"}, "controller.params.stance_hip_yaw must be one of trunk, leg, got 'foot'"),
+    ({"stance_hip_yaw": "foot"}, "controller.params.stance_hip_yaw must be one of trunk, leg, vertical, got 'foot'"),
     ({"cd": float("nan")}, "controller.params.cd must be finite"),
     ({"speed_ramp": 0.0}, "controller.params.speed_ramp must be > 0"),
     ({"speed_ki": -0.1}, "controller.params.speed_ki must be >= 0"),
@@ -455,6 +472,35 @@ def test_with_the_leg_holding_its_rotation_the_swing_foot_steers(walker, plant, 
     assert given[right] == pytest.approx(p.hip_rotation_kp * (-0.2 - theta[right]) - p.hip_rotation_kd * omega[right],
                                          abs=1e-3)
     assert given[left] == pytest.approx(p.hip_rotation_kp * (0.0 - theta[left]) - p.hip_rotation_kd * 0.5, abs=1e-3)
+
+
+def test_holding_the_vertical_the_stance_thigh_gets_only_the_holds_twist(walker, plant, scenario):
+    """stance_hip_yaw vertical, the stance (left) hip flexed 0.4 rad and abducted 0.1 rad,
+    its rotation at 0.05 rad turning at 0.3 rad/s: the moments its three joints give, each
+    about its world axis, sum about world z to the hold's PD, hip_rotation_kp·(0 - 0.05) -
+    hip_rotation_kd·0.3, times the rotation axis's z; in leg mode the rotation joint alone
+    gives the PD and the sum about z is another."""
+    x, context_plant = initial_state(plant, scenario)
+    nq = plant.num_positions()
+    positions = plant.GetPositionNames(add_model_instance_prefix=False)
+    for name, angle in (("left_hip_flexion_q", 0.4), ("left_hip_adduction_q", -0.1), ("left_hip_rotation_q", 0.05)):
+        x[positions.index(name)] = angle
+    x[nq + plant.GetVelocityNames(add_model_instance_prefix=False).index("left_hip_rotation_w")] = 0.3
+    plant.SetPositionsAndVelocities(context_plant, x)
+    joints = [plant.GetJointByName(f"left_hip_{d}") for d in ("flexion", "adduction", "rotation")]
+    axes = np.column_stack([j.frame_on_parent().CalcPoseInWorld(context_plant).rotation() @ j.revolute_axis()
+                            for j in joints])
+    stance = [walker.index(f"left_hip_{d}") for d in ("flexion", "adduction", "rotation")]
+    about_z = {}
+    for mode in ("vertical", "leg"):
+        system = simbicon.make(walker, stance_hip_yaw=mode)
+        given, _, _ = _given_at_start(system, walker, plant, x)
+        hold = system._p.hip_rotation_kp * (0.0 - 0.05) - system._p.hip_rotation_kd * 0.3
+        about_z[mode] = (axes @ given[stance])[2]
+        if mode == "leg":
+            assert given[stance[2]] == pytest.approx(hold, abs=1e-3)
+    assert about_z["vertical"] == pytest.approx(axes[2, 2] * hold, abs=1e-3)
+    assert abs(about_z["leg"] - about_z["vertical"]) > 1.0
 
 
 def test_the_first_sample_keeps_the_start_speed(walker, plant, scenario):

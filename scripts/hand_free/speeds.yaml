@@ -28,7 +28,7 @@ controller:
   factory: simbicon
   params:
     first_stance: left
-    stance_hip_yaw: leg
+    stance_hip_yaw: vertical
     hip_kd: 50.0
     ankle_kd: 10.0
     speed_target: 1.3
@@ -39,7 +39,7 @@ controller:
       params: {swing_hip_early: 0.527468394, swing_hip_late: -0.115659608, cd: 0.847238027, cv: 0.259294664, lateral_cd: 0.380562599,
         lateral_cv: 0.383774439, step_width: 0.0, torso_lean: 0.0342811721, stance_knee: 0.167160986,
         stance_ankle: -0.0329202923, swing_ankle: 0.191273784, early_time: 0.361816338, step_time_min: 0.379047384,
-        swing_knee_early: 1.24561043, hip_kp: 469.317593, ankle_kp: 264.507935, hip_rotation_kp: 98.8297029, hip_rotation_kd: 4.93239655,
+        swing_knee_early: 1.24561043, hip_kp: 469.317593, ankle_kp: 264.507935, hip_rotation_kp: 98.8297029, hip_rotation_kd: 10.0,
         torso_kp: 489.118725, torso_kd: 136.1354, speed_ki: 0.2, step_time_max: 1.0}
     - speed: 0.7
       params: {swing_hip_early: 0.583141217, swing_hip_late: 0.00161694168, cd: 0.901541007, cv: 0.387485832,
@@ -48,7 +48,7 @@ controller:
         step_time_min: 0.301968067, swing_knee_early: 1.26318317, hip_kp: 427.177647, ankle_kp: 249.242785,
         hip_rotation_kp: 92.7781845, hip_rotation_kd: 6.7072799, torso_kp: 611.210195, torso_kd: 127.288358,
         speed_ki: 0.2, step_time_max: 0.85}
-    - speed: 0.9
+    - speed: 0.8
       params: {swing_hip_early: 0.478914518, swing_hip_late: -0.0532807065, cd: 0.753035897, cv: 0.3, lateral_cd: 0.435992955,
         lateral_cv: 0.317212256, step_width: 0.0, torso_lean: 0.066314886, stance_knee: 0.12431279, stance_ankle: -0.0571859307,
         swing_ankle: 0.200699583, early_time: 0.223332244, step_time_min: 0.2747182, swing_knee_early: 1.11765902,

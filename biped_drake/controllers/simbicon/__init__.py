@@ -35,6 +35,12 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
   (`stance_hip_moments_holding_rotation`), and the swing foot's toes steer: the swing hip
   rotates toward the heading target less the pelvis's yaw (`swing_hip_rotation_target`;
   not bounded: a yaw error past the hip's range asks more than it has).
+- **Or the thigh gets no twist but the hold's** (`stance_hip_yaw` vertical): as leg, but
+  the three joints solve for the servo's pitch and roll on the pelvis and, on the stance
+  thigh, only the hold's moment about the world vertical
+  (`stance_hip_moments_holding_vertical`): a flexed or rolled hip's axes tilt, so in leg
+  mode the flexion and adduction moments also twist the leg, and the foot's friction must
+  hold that too.
 - **Feet apart** (`foot_clearance`): the swing thigh's sideways target is kept where a
   straight leg would land its ankle that far outward of the stance ankle; the knee's
   flexion in the swing and the hip's rotation are not counted, so it holds at landing.
@@ -55,13 +61,14 @@ points.
 
 from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placement, line_heading, pd, speed_goal,
                                                    speed_loop, stance_hip_moments, stance_hip_moments_holding_rotation,
-                                                   step_update, swing_hip_angles, swing_hip_rotation_target,
-                                                   travel_speed)
+                                                   stance_hip_moments_holding_vertical, step_update, swing_hip_angles,
+                                                   swing_hip_rotation_target, travel_speed)
 from biped_drake.controllers.simbicon.params import (GAIT_PARAMS, SIDES, STANCE_HIP_YAW, Gait, SimbiconParams, gait_at,
                                                      load_params)
 from biped_drake.controllers.simbicon.system import SimbiconController, make
 
 __all__ = ["GAIT_PARAMS", "SIDES", "STANCE_HIP_YAW", "Gait", "SimbiconController", "SimbiconParams", "foot_clearance",
            "foot_placement", "gait_at", "line_heading", "load_params", "make", "pd", "speed_goal", "speed_loop",
-           "stance_hip_moments", "stance_hip_moments_holding_rotation", "step_update", "swing_hip_angles",
+           "stance_hip_moments", "stance_hip_moments_holding_rotation",
+           "stance_hip_moments_holding_vertical", "step_update", "swing_hip_angles",
            "swing_hip_rotation_target", "travel_speed"]

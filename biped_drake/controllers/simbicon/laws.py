@@ -95,6 +95,17 @@ def stance_hip_moments_holding_rotation(trunk_moment, swing_axes, swing_moments,
     return np.array([flexion, adduction, rotation_moment])
 
 
+def stance_hip_moments_holding_vertical(trunk_moment, swing_axes, swing_moments, stance_axes, vertical_moment):
+    """The stance hip's three joint moments (N·m) that put the x and y (world) components of
+    `trunk_moment` on the pelvis, with the swing hip's reaction, and `vertical_moment`
+    about world z on the stance thigh (`stance_hip_moments`' balance with its z row
+    replaced): a flexed or abducted hip's axes tilt, so the rotation joint alone does not
+    fix the moment about the vertical that the foot's torsional friction must hold."""
+    rest = -(trunk_moment + swing_axes @ swing_moments)
+    rest[2] = vertical_moment
+    return np.linalg.solve(stance_axes, rest)
+
+
 def swing_hip_rotation_target(heading_error, *, swing):
     """The swing hip's rotation (rad, internal +) that turns its foot's toes by
     `heading_error` (rad, +: toward the left, about world z) from the pelvis's heading:

@@ -12,7 +12,7 @@ import yaml
 from biped_drake.config import ConfigError, defaults_in, overlay_yaml
 
 SIDES = ("right", "left")
-STANCE_HIP_YAW = ("trunk", "leg")  # simbicon.yaml says what each does
+STANCE_HIP_YAW = ("trunk", "leg", "vertical")  # simbicon.yaml says what each does
 DEFAULTS_PATH = Path(__file__).with_name("simbicon.yaml")
 _default = defaults_in(DEFAULTS_PATH)
 

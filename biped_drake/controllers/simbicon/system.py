@@ -9,6 +9,7 @@ from pydrake.systems.framework import EventStatus, LeafSystem
 from biped_drake import control
 from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placement, line_heading, pd, speed_goal,
                                                    speed_loop, stance_hip_moments, stance_hip_moments_holding_rotation,
+                                                   stance_hip_moments_holding_vertical,
                                                    step_update, swing_hip_angles, swing_hip_rotation_target,
                                                    travel_speed)
 from biped_drake.controllers.simbicon.params import SIDES, SimbiconParams, gait_at, load_params
@@ -199,7 +200,7 @@ class SimbiconController(LeafSystem):
         moment[flexion] = pd(p.hip_kp, p.hip_kd, flexion_target, theta[flexion], omega[flexion])
         moment[adduction] = pd(p.hip_kp, p.hip_kd, adduction_target, theta[adduction], omega[adduction])
         toes = 0.0
-        if p.stance_hip_yaw == "leg":
+        if p.stance_hip_yaw != "trunk":
             toes = swing_hip_rotation_target(math.remainder(heading_target - pelvis.yaw_angle(), 2 * math.pi),
                                              swing=swing)
         moment[rotation] = pd(p.hip_rotation_kp, p.hip_rotation_kd, toes, theta[rotation], omega[rotation])
@@ -219,9 +220,13 @@ class SimbiconController(LeafSystem):
             moment[self._hip[stance]] = stance_hip_moments(trunk, axes[swing], moment[self._hip[swing]], axes[stance])
         else:
             hold = self._hip[stance][2]
-            moment[self._hip[stance]] = stance_hip_moments_holding_rotation(
-                trunk, axes[swing], moment[self._hip[swing]], axes[stance],
-                pd(p.hip_rotation_kp, p.hip_rotation_kd, 0.0, theta[hold], omega[hold]))
+            holding = pd(p.hip_rotation_kp, p.hip_rotation_kd, 0.0, theta[hold], omega[hold])
+            if p.stance_hip_yaw == "leg":
+                moment[self._hip[stance]] = stance_hip_moments_holding_rotation(
+                    trunk, axes[swing], moment[self._hip[swing]], axes[stance], holding)
+            else:  # the hold's moment about the vertical, as its rotation axis would put it there
+                moment[self._hip[stance]] = stance_hip_moments_holding_vertical(
+                    trunk, axes[swing], moment[self._hip[swing]], axes[stance], axes[stance][2, 2] * holding)
         output.SetFromVector(walker.moment_activation(moment, theta, omega, stiffness))
 
 
