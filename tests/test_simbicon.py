@@ -80,14 +80,24 @@ def test_swing_hip_angles_point_the_thigh_as_asked_in_the_world(side):
     assert np.arctan2(down[1], -down[2]) == pytest.approx(0.05)
 
 
+def test_a_hips_joint_moments_are_its_moments_parts_along_their_axes():
+    """Axes flexion x, adduction y and a rotation axis tilted to (0.6, 0, 0.8), joint moments
+    (-11, -22, 5): the moment M on the thigh has M·axis = each joint's moment, so M_x = -11,
+    M_y = -22 and 0.6·(-11) + 0.8·M_z = 5, M_z = 14.5 (A·τ would give (-8, -22, 4))."""
+    axes = np.column_stack([[1.0, 0, 0], [0, 1.0, 0], [0.6, 0, 0.8]])
+    moment = simbicon.hip_moment(axes, np.array([-11.0, -22.0, 5.0]))
+    np.testing.assert_allclose(moment, [-11.0, -22.0, 14.5])
+    np.testing.assert_allclose(axes.T @ moment, [-11.0, -22.0, 5.0])
+
+
 def test_the_stance_hip_gives_the_trunk_moment_and_takes_the_swing_hips_reaction():
     rng = np.random.default_rng(3)
-    A_st, _ = np.linalg.qr(rng.normal(size=(3, 3)))
-    A_sw, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    A_st, A_sw = rng.normal(size=(3, 3)), rng.normal(size=(3, 3))  # not orthogonal, as adducted hips' are not
     trunk, swing = np.array([10.0, -40.0, 5.0]), np.array([30.0, -8.0, 2.0])
     stance = simbicon.stance_hip_moments(trunk, A_sw, swing, A_st)
     # On the pelvis: minus what each hip puts on its thigh.
-    assert -(A_st @ stance) - A_sw @ swing == pytest.approx(trunk)
+    on_pelvis = -simbicon.hip_moment(A_st, stance) - simbicon.hip_moment(A_sw, swing)
+    np.testing.assert_allclose(on_pelvis, trunk)
     # Upright, identical axes: the stance hip is minus the trunk's moment minus the swing hip's.
     assert simbicon.stance_hip_moments(trunk, np.eye(3), swing, np.eye(3)) == pytest.approx(-(trunk + swing))
 
@@ -127,45 +137,43 @@ GAITS = [{"speed": 0.5, "params": {"step_time_min": 0.5, "cd": 0.4}}, {"speed": 
 
 
 def test_holding_the_stance_hips_rotation_the_trunks_pitch_and_roll_still_reach_the_pelvis():
-    """Stance axes flexion x, adduction y and a rotation axis tilted to (0.6, 0, 0.8), the
-    swing hip's axes the world's with moments (1, 2, 3), a trunk moment (10, 20, 30) and
-    the rotation joint's own 5 N·m: the flexion and adduction solve the x and y rows,
-    -(trunk + swing) - 5·(0.6, 0, 0.8) = (-14, -22, ·), and the pelvis then gets the
-    trunk's x and y, 10 and 20 N·m (the z is what the legs leave)."""
+    """Stance axes flexion x, adduction y and a rotation axis tilted to (0.6, 0, 0.8) (the
+    thigh flexed), the swing hip's axes the world's with moments (1, 2, 3), a trunk moment
+    (10, 20, 30) and the rotation joint's own 5 N·m: the thigh gets M = (-11, -22, M_z), the
+    trunk's x and y less the swing hip's, with 0.6·(-11) + 0.8·M_z = 5, so M_z = 14.5 and
+    τ = AᵀM = (-11, -22, 5); the pelvis then gets the trunk's x and y, 10 and 20 N·m."""
     stance_axes = np.column_stack([[1.0, 0, 0], [0, 1.0, 0], [0.6, 0, 0.8]])
-    swing = np.array([1.0, 2.0, 3.0])
-    tau = simbicon.stance_hip_moments_holding_rotation(np.array([10.0, 20.0, 30.0]), np.eye(3), swing,
-                                                       stance_axes, 5.0)
-    np.testing.assert_allclose(tau, [-14.0, -22.0, 5.0])
-    on_pelvis = -(stance_axes @ tau) - swing
-    np.testing.assert_allclose(on_pelvis[:2], [10.0, 20.0])
-    # A flexion axis tilted toward y, (0.8, 0.6, 0): [[0.8, 0], [0.6, 1]] [f, a] = (-14, -22), so
-    # f = -17.5 and a = -22 + 10.5 = -11.5 (a transposed solve would give others).
+    swing, trunk = np.array([1.0, 2.0, 3.0]), np.array([10.0, 20.0, 30.0])
+    tau = simbicon.stance_hip_moments_holding_rotation(trunk, np.eye(3), swing, stance_axes, 5.0)
+    np.testing.assert_allclose(tau, [-11.0, -22.0, 5.0])
+    thigh = simbicon.hip_moment(stance_axes, tau)
+    np.testing.assert_allclose(thigh, [-11.0, -22.0, 14.5])
+    np.testing.assert_allclose((-thigh - swing)[:2], [10.0, 20.0])
+    # A flexion axis tilted toward y, (0.8, 0.6, 0): the same M, so its moment is
+    # 0.8·(-11) + 0.6·(-22) = -22.
     stance_axes[:, 0] = [0.8, 0.6, 0.0]
-    tau = simbicon.stance_hip_moments_holding_rotation(np.array([10.0, 20.0, 30.0]), np.eye(3), swing,
-                                                       stance_axes, 5.0)
-    np.testing.assert_allclose(tau, [-17.5, -11.5, 5.0])
-    np.testing.assert_allclose((-(stance_axes @ tau) - swing)[:2], [10.0, 20.0])
+    tau = simbicon.stance_hip_moments_holding_rotation(trunk, np.eye(3), swing, stance_axes, 5.0)
+    np.testing.assert_allclose(tau, [-22.0, -22.0, 5.0])
+    np.testing.assert_allclose((-simbicon.hip_moment(stance_axes, tau) - swing)[:2], [10.0, 20.0])
     # Its toes: the right hip's internal rotation turns them left (+z), the left's right.
     assert simbicon.swing_hip_rotation_target(0.2, swing=0) == 0.2
     assert simbicon.swing_hip_rotation_target(0.2, swing=1) == -0.2
 
 
 def test_holding_the_vertical_the_stance_thigh_gets_only_the_holds_moment_about_it():
-    """Stance axes: flexion tilted to (0.8, 0, 0.6) (a hip's flexion axis gains a vertical
-    part as the pelvis rolls), adduction y, rotation z; the swing hip's axes the world's with
-    moments (1, 2, 3), a trunk moment (10, 20, 30) and 4 N·m about the vertical asked: the
-    solve A·τ = (-11, -22, 4) gives flexion -11 / 0.8 = -13.75, adduction -22 and rotation
-    4 + 0.6·13.75 = 12.25. Holding the rotation joint's moment at 4 instead leaves the thigh
-    0.6·(-13.75) + 4 = -4.25 N·m about the vertical, the foot's friction to hold."""
-    stance_axes = np.column_stack([[0.8, 0, 0.6], [0, 1.0, 0], [0, 0, 1.0]])
+    """As above (the rotation axis along a flexed thigh, (0.6, 0, 0.8)) with 4 N·m asked about
+    the vertical: M = (-11, -22, 4) and τ = AᵀM = (-11, -22, 0.6·(-11) + 0.8·4 = -3.4).
+    Holding the rotation joint's moment at 4 instead gives the thigh M_z = (4 + 6.6) / 0.8
+    = 13.25 N·m about the vertical, the foot's friction to hold."""
+    stance_axes = np.column_stack([[1.0, 0, 0], [0, 1.0, 0], [0.6, 0, 0.8]])
     swing, trunk = np.array([1.0, 2.0, 3.0]), np.array([10.0, 20.0, 30.0])
     tau = simbicon.stance_hip_moments_holding_vertical(trunk, np.eye(3), swing, stance_axes, 4.0)
-    np.testing.assert_allclose(tau, [-13.75, -22.0, 12.25])
-    np.testing.assert_allclose((-(stance_axes @ tau) - swing)[:2], [10.0, 20.0])  # the trunk's pitch and roll
-    assert (stance_axes @ tau)[2] == pytest.approx(4.0)
+    np.testing.assert_allclose(tau, [-11.0, -22.0, -3.4])
+    thigh = simbicon.hip_moment(stance_axes, tau)
+    np.testing.assert_allclose((-thigh - swing)[:2], [10.0, 20.0])  # the trunk's pitch and roll
+    assert thigh[2] == pytest.approx(4.0)
     held = simbicon.stance_hip_moments_holding_rotation(trunk, np.eye(3), swing, stance_axes, 4.0)
-    assert (stance_axes @ held)[2] == pytest.approx(-4.25)
+    assert simbicon.hip_moment(stance_axes, held)[2] == pytest.approx(13.25)
 
 
 def test_foot_clearance_keeps_the_swing_ankle_outward_of_the_stance_ankle():
@@ -476,10 +484,10 @@ def test_with_the_leg_holding_its_rotation_the_swing_foot_steers(walker, plant, 
 
 def test_holding_the_vertical_the_stance_thigh_gets_only_the_holds_twist(walker, plant, scenario):
     """stance_hip_yaw vertical, the stance (left) hip flexed 0.4 rad and abducted 0.1 rad,
-    its rotation at 0.05 rad turning at 0.3 rad/s: the moments its three joints give, each
-    about its world axis, sum about world z to the hold's PD, hip_rotation_kp·(0 - 0.05) -
+    its rotation at 0.05 rad turning at 0.3 rad/s: the moment its three joints put on the
+    thigh (`hip_moment`) has, about world z, the hold's PD, hip_rotation_kp·(0 - 0.05) -
     hip_rotation_kd·0.3, times the rotation axis's z; in leg mode the rotation joint alone
-    gives the PD and the sum about z is another."""
+    gives the PD and the thigh gets another moment about z."""
     x, context_plant = initial_state(plant, scenario)
     nq = plant.num_positions()
     positions = plant.GetPositionNames(add_model_instance_prefix=False)
@@ -496,7 +504,7 @@ def test_holding_the_vertical_the_stance_thigh_gets_only_the_holds_twist(walker,
         system = simbicon.make(walker, stance_hip_yaw=mode)
         given, _, _ = _given_at_start(system, walker, plant, x)
         hold = system._p.hip_rotation_kp * (0.0 - 0.05) - system._p.hip_rotation_kd * 0.3
-        about_z[mode] = (axes @ given[stance])[2]
+        about_z[mode] = simbicon.hip_moment(axes, given[stance])[2]
         if mode == "leg":
             assert given[stance[2]] == pytest.approx(hold, abs=1e-3)
     assert about_z["vertical"] == pytest.approx(axes[2, 2] * hold, abs=1e-3)

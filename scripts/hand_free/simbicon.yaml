@@ -25,7 +25,7 @@ controller:
   factory: simbicon
   params:
     first_stance: left
-    stance_hip_yaw: vertical
+    stance_hip_yaw: leg
     speed_target: 1.0
     speed_ki: 0.3
     step_time_min: 0.2747182

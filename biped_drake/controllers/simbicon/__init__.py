@@ -26,8 +26,8 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
   laws refers to where the walk started, and its sideways position wanders.
 - **Trunk through the stance hip.** The HAT's world orientation error is servoed by a
   moment on the pelvis that only the stance hip gives: it takes the swing hip's reaction
-  too, τ_stance = -(m_trunk + m_swing) through the hip's three joint axes
-  (`stance_hip_moments`). The lumbar holds the HAT on the pelvis.
+  too: its thigh gets M = -(m_trunk + M_swing), and each joint gives M's part along its
+  axis (`hip_moment`, `stance_hip_moments`). The lumbar holds the HAT on the pelvis.
 - **Or the leg holds its rotation** (`stance_hip_yaw` leg): an ellipsoid foot holds a
   moment about the vertical only by its torsional friction, and given the servo's yaw it
   spins (the hand-free walkers' did, about 100° a stance). Then the stance hip's rotation
@@ -36,11 +36,11 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
   rotates toward the heading target less the pelvis's yaw (`swing_hip_rotation_target`;
   not bounded: a yaw error past the hip's range asks more than it has).
 - **Or the thigh gets no twist but the hold's** (`stance_hip_yaw` vertical): as leg, but
-  the three joints solve for the servo's pitch and roll on the pelvis and, on the stance
-  thigh, only the hold's moment about the world vertical
-  (`stance_hip_moments_holding_vertical`): a flexed or rolled hip's axes tilt, so in leg
-  mode the flexion and adduction moments also twist the leg, and the foot's friction must
-  hold that too.
+  the thigh gets about the world vertical only the hold's moment
+  (`stance_hip_moments_holding_vertical`): the rotation axis runs along the thigh, so
+  holding the rotation joint's moment leaves a flexed or abducted thigh, about the
+  vertical, the part of the pitch and roll moments that its tilted axis takes up, and the
+  foot's friction must hold that too.
 - **Feet apart** (`foot_clearance`): the swing thigh's sideways target is kept where a
   straight leg would land its ankle that far outward of the stance ankle; the knee's
   flexion in the swing and the hip's rotation are not counted, so it holds at landing.
@@ -59,8 +59,9 @@ leg holding its rotation) walks the 100 s on hydroelastic feet and falls at 1.59
 points.
 """
 
-from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placement, line_heading, pd, speed_goal,
-                                                   speed_loop, stance_hip_moments, stance_hip_moments_holding_rotation,
+from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placement, hip_moment, line_heading, pd,
+                                                   speed_goal, speed_loop, stance_hip_moments,
+                                                   stance_hip_moments_holding_rotation,
                                                    stance_hip_moments_holding_vertical, step_update, swing_hip_angles,
                                                    swing_hip_rotation_target, travel_speed)
 from biped_drake.controllers.simbicon.params import (GAIT_PARAMS, SIDES, STANCE_HIP_YAW, Gait, SimbiconParams, gait_at,
@@ -68,7 +69,7 @@ from biped_drake.controllers.simbicon.params import (GAIT_PARAMS, SIDES, STANCE_
 from biped_drake.controllers.simbicon.system import SimbiconController, make
 
 __all__ = ["GAIT_PARAMS", "SIDES", "STANCE_HIP_YAW", "Gait", "SimbiconController", "SimbiconParams", "foot_clearance",
-           "foot_placement", "gait_at", "line_heading", "load_params", "make", "pd", "speed_goal", "speed_loop",
-           "stance_hip_moments", "stance_hip_moments_holding_rotation",
-           "stance_hip_moments_holding_vertical", "step_update", "swing_hip_angles",
-           "swing_hip_rotation_target", "travel_speed"]
+           "foot_placement", "gait_at", "hip_moment", "line_heading", "load_params", "make", "pd", "speed_goal",
+           "speed_loop", "stance_hip_moments", "stance_hip_moments_holding_rotation",
+           "stance_hip_moments_holding_vertical", "step_update", "swing_hip_angles", "swing_hip_rotation_target",
+           "travel_speed"]

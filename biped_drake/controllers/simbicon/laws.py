@@ -76,34 +76,45 @@ def swing_hip_angles(forward, sideways, *, swing, pelvis_pitch, pelvis_roll):
     return flexion, adduction
 
 
+def hip_moment(axes, joint_moments):
+    """The moment (world, N·m) that a hip's three joint moments put on its thigh (and minus
+    it on the pelvis). The joints share one centre and the links between them are massless,
+    so each joint's moment is that moment's part along its axis: τ = Aᵀ·M (τ = Jᵀ·w), with
+    `axes` A (3x3, world, a column per joint). A·τ is the same only where the axes are
+    orthogonal, at zero adduction."""
+    return np.linalg.solve(axes.T, joint_moments)
+
+
 def stance_hip_moments(trunk_moment, swing_axes, swing_moments, stance_axes):
     """The stance hip's three joint moments (N·m) that, with the swing hip's
     `swing_moments` on the joints of world axes `swing_axes` (3x3, a column per joint),
-    put `trunk_moment` (world, N·m) on the pelvis. A hip's joint moments τ put A·τ on the
-    thigh and -A·τ on the pelvis, so the stance hip's A_st·τ_st = -(m + A_sw·τ_sw)."""
-    return np.linalg.solve(stance_axes, -(trunk_moment + swing_axes @ swing_moments))
+    put `trunk_moment` (world, N·m) on the pelvis: the stance thigh must get
+    M = -(m + M_sw), `hip_moment`'s, so τ_st = A_stᵀ·M."""
+    return stance_axes.T @ -(trunk_moment + hip_moment(swing_axes, swing_moments))
 
 
 def stance_hip_moments_holding_rotation(trunk_moment, swing_axes, swing_moments, stance_axes, rotation_moment):
     """The stance hip's three joint moments (N·m) when its rotation joint gives
-    `rotation_moment` (its own hold) instead of the trunk's yaw: the flexion and adduction
-    put the x and y (world) components of `trunk_moment` on the pelvis, with the swing
-    hip's reaction and the rotation joint's own (`stance_hip_moments`' balance, its z row
-    left out)."""
-    rest = -(trunk_moment + swing_axes @ swing_moments) - stance_axes[:, 2] * rotation_moment
-    flexion, adduction = np.linalg.solve(stance_axes[:2, :2], rest[:2])
-    return np.array([flexion, adduction, rotation_moment])
+    `rotation_moment` (its own hold) instead of the trunk's yaw: the moment on the thigh
+    has `stance_hip_moments`' x and y (world), the trunk's pitch and roll on the pelvis, and
+    the z that makes its part along the rotation axis the hold's. The rotation axis runs
+    along the thigh, so a flexed or abducted thigh tilts it and that z takes up the pitch
+    and roll moments' parts along it: the foot's friction must hold that twist."""
+    moment = -(trunk_moment + hip_moment(swing_axes, swing_moments))
+    rotation = stance_axes[:, 2]
+    moment[2] = (rotation_moment - rotation[:2] @ moment[:2]) / rotation[2]
+    return stance_axes.T @ moment
 
 
 def stance_hip_moments_holding_vertical(trunk_moment, swing_axes, swing_moments, stance_axes, vertical_moment):
-    """The stance hip's three joint moments (N·m) that put the x and y (world) components of
-    `trunk_moment` on the pelvis, with the swing hip's reaction, and `vertical_moment`
-    about world z on the stance thigh (`stance_hip_moments`' balance with its z row
-    replaced): a flexed or abducted hip's axes tilt, so the rotation joint alone does not
-    fix the moment about the vertical that the foot's torsional friction must hold."""
-    rest = -(trunk_moment + swing_axes @ swing_moments)
-    rest[2] = vertical_moment
-    return np.linalg.solve(stance_axes, rest)
+    """The stance hip's three joint moments (N·m) that put the trunk's pitch and roll on the
+    pelvis (`stance_hip_moments`' x and y, world) and, on the stance thigh, only
+    `vertical_moment` about the world vertical: with the rotation joint held instead
+    (`stance_hip_moments_holding_rotation`) a tilted thigh also gets part of the pitch and
+    roll moments about the vertical."""
+    moment = -(trunk_moment + hip_moment(swing_axes, swing_moments))
+    moment[2] = vertical_moment
+    return stance_axes.T @ moment
 
 
 def swing_hip_rotation_target(heading_error, *, swing):

@@ -73,9 +73,9 @@ torso_kd: 100.0
 # with the swing hip's gains (hip_rotation_kp, _kd), the flexion and adduction give the
 # servo's pitch and roll, and the heading is steered by where the swing foot's toes point
 # when it lands (its hip rotated toward the heading target less the pelvis's yaw).
-# vertical: as leg, but the three joints give the servo's pitch and roll and put on the
-# thigh about the world vertical only the hold's moment; in leg mode a flexed or rolled
-# hip's tilted axes let the flexion and adduction twist the leg too.
+# vertical: as leg, but the thigh gets about the world vertical only the hold's moment;
+# in leg mode the rotation axis, along a flexed or abducted thigh, tilts, and the thigh
+# gets about the vertical part of the servo's pitch and roll moments too.
 stance_hip_yaw: trunk
 lumbar_kp: 1000.0  # the lumbar holds the HAT on the pelvis
 lumbar_kd: 100.0
