@@ -22,17 +22,20 @@ def test_the_speeds_walker_has_no_hand_and_four_gaits():
     assert all(getattr(scenario.hat_controller, gain) == 0.0 for gain in table.HAT_GAINS)
     p = simbicon.load_params(scenario.controller.params)
     assert p.speed_target == 1.3
-    assert [g.speed for g in p.gaits] == [0.5, 0.7, 0.9, 1.3]
+    assert [g.speed for g in p.gaits] == [0.5, 0.7, 0.8, 1.3]
+    assert p.stance_hip_yaw == "vertical"
     assert p.line_gain > 0  # it holds its line
 
 
-def test_its_09_gait_is_the_hand_free_walkers_with_cv_03():
-    """As the scenario's header says: at 0.9 m/s every param is simbicon.yaml's but cv 0.3,
-    the loop's gain 0.3, what sets the loop and the line's gain."""
+def test_its_08_gait_is_the_hand_free_walkers_with_cv_03():
+    """As the scenario's header says: at 0.8 m/s every param is simbicon.yaml's but cv 0.3,
+    the loop's gain 0.3, what sets the loop and the line's gain, and the stance hip's hold
+    (vertical, where simbicon.yaml's is leg)."""
     shipped = simbicon.load_params(load_scenario(ROOT / "scripts" / "hand_free" / "simbicon.yaml").controller.params)
-    at = simbicon.gait_at(simbicon.load_params(load_scenario(SPEEDS).controller.params), 0.9)
+    at = simbicon.gait_at(simbicon.load_params(load_scenario(SPEEDS).controller.params), 0.8)
     assert at.cv == 0.3 and at.speed_ki == 0.3
-    loop = {"cv", "speed_ki", "speed_target", "speed_ramp", "gaits", "line_gain"}
+    assert (at.stance_hip_yaw, shipped.stance_hip_yaw) == ("vertical", "leg")
+    loop = {"cv", "speed_ki", "speed_target", "speed_ramp", "gaits", "line_gain", "stance_hip_yaw"}
     for field in dataclasses.fields(at):
         if field.name not in loop:
             assert getattr(at, field.name) == pytest.approx(getattr(shipped, field.name)), field.name
@@ -78,13 +81,13 @@ def test_the_hands_pitch_at_the_walkers_lean():
     base = load_scenario(SPEEDS)
     gaits = {g.speed: g.params["torso_lean"] for g in simbicon.load_params(base.controller.params).gaits}
     assert table.at_walkers_lean(base, 0.5).hat_controller.reference_rpy == [0.0, gaits[0.5], 0.0]
-    middle = table.at_walkers_lean(base, 0.8).hat_controller.reference_rpy[1]
-    assert middle == pytest.approx(0.5 * (gaits[0.7] + gaits[0.9]))
+    middle = table.at_walkers_lean(base, 0.75).hat_controller.reference_rpy[1]
+    assert middle == pytest.approx(0.5 * (gaits[0.7] + gaits[0.8]))
     assert table.at_walkers_lean(base, 2.0).hat_controller.reference_rpy[1] == gaits[1.3]
     at_07 = with_field(base, "controller.params.speed_target", 0.7)
     assert table.at_walkers_lean(at_07, None).hat_controller.reference_rpy[1] == gaits[0.7]  # its speed_target
     rolled = with_field(base, "hat_controller.reference_rpy", [0.1, 0.0, -0.2])
-    assert table.at_walkers_lean(rolled, 0.9).hat_controller.reference_rpy == [0.1, gaits[0.9], -0.2]
+    assert table.at_walkers_lean(rolled, 0.8).hat_controller.reference_rpy == [0.1, gaits[0.8], -0.2]
     with pytest.raises(ConfigError, match="simbicon controller's torso_lean; the controller is none"):
         table.at_walkers_lean(load_scenario(), 0.9)
 
@@ -94,6 +97,7 @@ SEARCHES = ROOT / "scripts" / "hand_free" / "speed_search"
 
 @pytest.mark.parametrize("start, space, objective, suite", [  # 4 s each: load_space checks every start
     ("start_0.5_stage2", "space_0.5", "objective_0.5_stage2", "suite"),
+    ("start_0.5_vertical", "space_0.5_vertical", "objective_0.5_vertical", "suite"),
     ("start_0.7", "space_0.7", "objective_0.7", "suite"),
     ("start_1.3_robust", "space_1.3_robust", "objective_1.3_robust", "suite_1.3_robust"),
 ])

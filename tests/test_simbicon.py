@@ -508,7 +508,8 @@ def test_holding_the_vertical_the_stance_thigh_gets_only_the_holds_twist(walker,
         if mode == "leg":
             assert given[stance[2]] == pytest.approx(hold, abs=1e-3)
     assert about_z["vertical"] == pytest.approx(axes[2, 2] * hold, abs=1e-3)
-    assert abs(about_z["leg"] - about_z["vertical"]) > 1.0
+    assert about_z["vertical"] == pytest.approx(7.33, abs=0.01)
+    assert about_z["leg"] == pytest.approx(29.6, abs=0.1)  # docs/hand_free.md cites both
 
 
 def test_the_first_sample_keeps_the_start_speed(walker, plant, scenario):

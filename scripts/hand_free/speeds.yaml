@@ -1,16 +1,16 @@
 # The SIMBICON walker with no hand, at a speed: `controller.params.speed_target` (m/s)
 # from 0.5 to 1.3 (docs/hand_free.md, "A person's speed"). As simbicon.yaml (every HAT gain
-# 0, a 75 kg man's strength, hydroelastic feet), with the speed loop on, its line held
-# (line_gain 0.05 rad/m) and four gaits, interpolated between: 0.9 m/s is simbicon.yaml's
-# params with cv 0.3 (its walk held to a speed); 0.5, 0.7 and 1.3 m/s come from `optimize`
-# searches (scripts/hand_free/speed_search/; which of their candidates: docs/hand_free.md),
-# 1.3 m/s's second one for robustness under sensor noise and pushes, its line's gain too;
-# the 0.5 m/s gait's speed_ki is 0.2, not its search's 0.1: its walk's fast start (0.8
-# m/s) then reaches the target in 6-8 s, not 12-14. As simbicon.yaml, the stance hip holds
-# its rotation (stance_hip_yaw leg) and every gait's step width is 0, where the searches'
-# walkers spun their stance feet 102-117° and crossed their legs by 141-309 mm
-# (docs/hand_free.md, "Feet that spin, legs that cross"); its legs collide with each other
-# (contact.legs_collide), so no walk or recovery can cross them.
+# 0, a 75 kg man's strength, hydroelastic feet, the legs colliding, step width 0), with the
+# speed loop on, its line held (line_gain 0.05 rad/m) and four gaits, interpolated between:
+# 0.8 m/s is simbicon.yaml's params with cv 0.3 (its walk held to a speed); 0.5, 0.7 and 1.3
+# m/s come from `optimize` searches (scripts/hand_free/speed_search/; which of their
+# candidates: docs/hand_free.md), 1.3 m/s's second one for robustness under sensor noise and
+# pushes, its line's gain too; the 0.5 m/s gait's speed_ki is 0.2, not its search's 0.1 (its
+# walk's fast start, 0.8 m/s, then reaches the target in 6-8 s, not 12-14), and its
+# hip_rotation_kd 10, not 4.93 (with which it spun a foot 108° and fell at 3.67 s). Where
+# simbicon.yaml's stance hip holds its rotation joint (stance_hip_yaw leg), this one's gives
+# its thigh no twist about the vertical but the hold's (vertical): with the leg hold its feet
+# turned more than 20° a stance at 1.1 and 1.3 m/s.
 # `--set controller.params.speed_target=0.7` walks 0.7 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
