@@ -7,8 +7,8 @@
 # through it and its feet spun up to 119° in a stance), the step width 0 (its -0.019 crossed
 # the legs by up to 65 mm), and the speed loop at 1.0 m/s (with the feet gripping, the
 # searched law alone walks backward); the rest are simbicon.yaml's defaults. Its legs
-# collide with each other (contact.legs_collide): its walk never brings them together, so
-# the walk is the same either way, but a push that would cross them makes it trip.
+# collide with each other (contact.legs_collide): its walk never brings them together (0.0
+# mm over 100 s), but a push that would cross them makes it trip.
 plant:
   contact_model: hydroelastic_with_fallback
 contact:

@@ -6,7 +6,7 @@
 # m/s come from `optimize` searches (scripts/hand_free/speed_search/; which of their
 # candidates: docs/hand_free.md), 1.3 m/s's second one for robustness under sensor noise and
 # pushes, its line's gain too; the 0.5 m/s gait's speed_ki is 0.2, not its search's 0.1 (its
-# walk's fast start, 0.8 m/s, then reaches the target in 6-8 s, not 12-14), and its
+# walk's fast start, 0.75 m/s, then first reaches the target at about 5 s, not 12-14), and its
 # hip_rotation_kd 10, not 4.93 (with which it spun a foot 108° and fell at 3.67 s). Where
 # simbicon.yaml's stance hip holds its rotation joint (stance_hip_yaw leg), this one's gives
 # its thigh no twist about the vertical but the hold's (vertical): with the leg hold its feet

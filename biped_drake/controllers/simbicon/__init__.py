@@ -55,7 +55,7 @@ every joint moment within the caps.
 
 What a point per foot cannot do: a foot that touches the ground at one point has no
 torsional friction at all; the shipped scenario (`scripts/hand_free/simbicon.yaml`, the
-leg holding its rotation) walks the 100 s on hydroelastic feet and falls at 1.59 s on
+leg holding its rotation) walks the 100 s on hydroelastic feet and falls at 1.58 s on
 points.
 """
 
