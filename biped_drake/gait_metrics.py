@@ -9,8 +9,8 @@ is how far a foot's ankle (its frame origin) moved along x between two of its su
 strikes, and a step the striking foot's ankle x minus the other's. The first
 `skip_cycles` cycles are transient and left out of the summary. The flight and
 lowest-point checks stay geometric, on the collision ellipsoids' lowest points, and so
-does the legs' overlap: the walk's contact lets the legs pass through each other, the
-replay measures by how much (`model.leg_overlaps`).
+does the legs' overlap: unless `contact.legs_collide`, the walk's contact lets the legs pass
+through each other, and the replay measures by how much (`model.leg_overlaps`).
 """
 
 import numpy as np

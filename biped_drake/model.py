@@ -144,13 +144,19 @@ def effective_inertia(plant, context, joint_names):
     return 1.0 / M_inv[idx, idx]
 
 
-@functools.cache
-def collision_ellipsoids(sdf_path=None):
-    """{segment: (X_BG, semi-axes)}: each segment's collision ellipsoid in its frame."""
+def _replay_biped(sdf_path=None):
+    """(builder, plant, scene_graph): the biped alone, finalized, to replay positions through."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
     add_biped(plant, sdf_path)
     plant.Finalize()
+    return builder, plant, scene_graph
+
+
+@functools.cache
+def collision_ellipsoids(sdf_path=None):
+    """{segment: (X_BG, semi-axes)}: each segment's collision ellipsoid in its frame."""
+    _, plant, scene_graph = _replay_biped(sdf_path)
     inspector = scene_graph.model_inspector()
     out = {}
     for name in SEGMENT_NAMES:
@@ -176,10 +182,7 @@ def replay_points(q, sdf_path=None, up=(0.0, 0.0, 1.0)):
 def segment_poses(q, sdf_path=None):
     """({segment: (N, 3, 3) R_WB}, {segment: (N, 3) p_WB (m)}): each segment's frame in the
     world at each of positions q (N x nq, the plant's order)."""
-    builder = DiagramBuilder()
-    plant, _ = AddMultibodyPlantSceneGraph(builder, 0.0)
-    add_biped(plant, sdf_path)
-    plant.Finalize()
+    _, plant, _ = _replay_biped(sdf_path)
     context = plant.CreateDefaultContext()
     bodies = {name: plant.GetBodyByName(name) for name in SEGMENT_NAMES}
     rotations = {name: np.zeros((len(q), 3, 3)) for name in SEGMENT_NAMES}
@@ -207,12 +210,10 @@ def lowest_points(rotations, origins, sdf_path=None, up=(0.0, 0.0, 1.0)):
 def leg_overlaps(q, sdf_path=None, segments=HARD_LEG_SEGMENTS):
     """(N,): at each of positions q (N x nq), the deepest overlap (m) of a right-leg
     segment's collision ellipsoid with a left-leg one's, among `segments` ("shank", "foot",
-    "thigh"), 0 where they do not touch. The walk's contact ignores the body's own pairs
-    (`contact.py`), so legs that cross pass through each other: this says by how much."""
-    builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
-    add_biped(plant, sdf_path)
-    plant.Finalize()
+    "thigh"), 0 where they do not touch. Unless `contact.legs_collide`, the walk's contact
+    ignores the body's own pairs (`contact.py`) and legs that cross pass through each
+    other: this says by how much."""
+    builder, plant, scene_graph = _replay_biped(sdf_path)
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
     plant_context = plant.GetMyContextFromRoot(context)

@@ -4,8 +4,8 @@
     python scripts/check_walk.py out/walk/log.npz        (the same)
 
 Replays q through models/biped.sdf's collision geometry: no fall, only the feet more
-than 5 mm into the ground, no shank or foot more than 5 mm into the other leg's (the
-walk's contact lets them pass), no foot turning more than 20° about the vertical in a
+than 5 mm into the ground, no shank or foot more than 5 mm into the other leg's (unless
+`contact.legs_collide`, the walk's contact lets them pass), no foot turning more than 20° about the vertical in a
 stance after 3 s (a foot that spins in place), a foot within 5 mm of the ground at every instant after 3 s (heights
 along the logged ground normal, so a sloped walk is judged on its slope), the stride
 count, cycle time, stride length and its variation, forward progress, lateral drift,

@@ -99,7 +99,8 @@ def stance_hip_moments_holding_rotation(trunk_moment, swing_axes, swing_moments,
     has `stance_hip_moments`' x and y (world), the trunk's pitch and roll on the pelvis, and
     the z that makes its part along the rotation axis the hold's. The rotation axis runs
     along the thigh, so a flexed or abducted thigh tilts it and that z takes up the pitch
-    and roll moments' parts along it: the foot's friction must hold that twist."""
+    and roll moments' parts along it: the foot's friction must hold that twist. Undefined
+    with the rotation axis horizontal (the thigh flexed 90°)."""
     moment = -(trunk_moment + hip_moment(swing_axes, swing_moments))
     rotation = stance_axes[:, 2]
     moment[2] = (rotation_moment - rotation[:2] @ moment[:2]) / rotation[2]
