@@ -1,4 +1,4 @@
-"""The `biped-drake` entry point (the commands are in `commands.py`).
+"""The `biped-drake` entry point (the options are in `arguments.py`, the commands in `commands.py`).
 
 It sets up what must hold before pydrake, matplotlib and the rest are imported (which
 takes about a second): SIGTERM ends a run as Ctrl-C does, and either one, even during that

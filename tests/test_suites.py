@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from biped_drake import commands, evaluate
+from biped_drake import arguments, evaluate
 from biped_drake.cli import main
 from biped_drake.config import ConfigError, Push
 
@@ -82,7 +82,7 @@ def test_a_shipped_suite_by_name_or_path(tmp_path, monkeypatch):
     assert evaluate.suite_path() == evaluate.suite_path("default") == evaluate.DEFAULT_SUITE
     assert evaluate.load_suite("four_way") == evaluate.load_suite(evaluate.SHIPPED_SUITES["four_way"])
     assert all(path.is_file() for path in evaluate.SHIPPED_SUITES.values())
-    assert all(name in commands.SUITE_HELP for name in evaluate.SHIPPED_SUITES)
+    assert all(name in arguments.SUITE_HELP for name in evaluate.SHIPPED_SUITES)
     # A file of that name (no suffix) is still read as a path.
     monkeypatch.chdir(tmp_path)
     Path("four_way").write_text("duration: 3.0\ntrials:\n  - {name: nominal}\n")
