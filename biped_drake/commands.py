@@ -250,14 +250,14 @@ def _check_search(args):
 
 
 def _optimize(args):
-    from biped_drake import evaluate, objective, optimize
+    from biped_drake import evaluate, objective, search_space
 
     _check_search(args)
     _positive(args, "duration")
     if (args.objective is None) == (args.preset is None):
         raise UsageError("give --objective FILE or --preset NAME, one of them")
     scenario = _scenario(args)
-    space = optimize.load_space(args.space, scenario, args.design)
+    space = search_space.load_space(args.space, scenario, args.design)
     goal = objective.load_objective(args.objective, args.preset)
     suite = evaluate.load_suite(args.suite)
     if args.duration is not None:

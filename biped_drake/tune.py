@@ -13,21 +13,21 @@ writes (`biped-drake optimize --space`): no preset buys survival with the hand.
 import dataclasses as dc
 from pathlib import Path
 
-from biped_drake import evaluate, optimize
+from biped_drake import evaluate, search_space
 from biped_drake.config import overlay_yaml, read_text
 
 SPACE_PATH = Path(__file__).with_name("tune_space.yaml")
 PRESET = "tune"
-EXTRAS = (optimize.Dimension(path="initial_state.forward_speed", lower=0.0, upper=2.0, step=0.1),)  # m/s
+EXTRAS = (search_space.Dimension(path="initial_state.forward_speed", lower=0.0, upper=2.0, step=0.1),)  # m/s
 
 
-def space(scenario, design_path=None, extras=False) -> optimize.Space:
+def space(scenario, design_path=None, extras=False) -> search_space.Space:
     """tune_space.yaml (and the extras), checked against `scenario` and the design YAML at
     `design_path` over design.yaml."""
-    out = overlay_yaml(read_text(SPACE_PATH, "space file"), optimize.Space, optimize.Space(), str(SPACE_PATH))
+    out = overlay_yaml(read_text(SPACE_PATH, "space file"), search_space.Space, search_space.Space(), str(SPACE_PATH))
     if extras:
         out.parameters += [dc.replace(d) for d in EXTRAS]
-    return optimize.check_space(out, scenario, str(SPACE_PATH), design_path)
+    return search_space.check_space(out, scenario, str(SPACE_PATH), design_path)
 
 
 def suite(duration) -> evaluate.Suite:

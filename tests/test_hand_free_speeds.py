@@ -104,10 +104,10 @@ SEARCHES = ROOT / "scripts" / "hand_free" / "speed_search"
 def test_each_speed_search_loads(start, space, objective, suite):
     """The inputs of the searches in speed_search/ (docs/hand_free.md's table says what
     each is) still load as `optimize` reads them, each start inside its space."""
-    from biped_drake import evaluate, objective as objectives, optimize
+    from biped_drake import evaluate, objective as objectives, search_space
 
     scenario = load_scenario(SEARCHES / f"{start}.yaml")
     assert scenario.controller.factory == "simbicon" and scenario.controller.params["speed_target"] in (0.5, 0.7, 1.3)
-    assert optimize.load_space(SEARCHES / f"{space}.yaml", scenario).parameters
+    assert search_space.load_space(SEARCHES / f"{space}.yaml", scenario).parameters
     assert objectives.load_objective(SEARCHES / f"{objective}.yaml").terms
     assert evaluate.load_suite(SEARCHES / f"{suite}.yaml").trials

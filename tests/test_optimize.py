@@ -10,7 +10,7 @@ import time
 import numpy as np
 import pytest
 
-from biped_drake import objective, optimize
+from biped_drake import objective, search_space
 from biped_drake.cli import main
 from biped_drake.config import load_scenario
 
@@ -53,12 +53,12 @@ def test_the_space_maps_both_ways(tmp_path):
     path = tmp_path / "space.yaml"
     path.write_text("parameters:\n  - {path: hat_controller.rotation_kp, lower: 10, upper: 1000, log: true}\n"
                     "  - {path: contact.friction, lower: 0.5, upper: 1.5, step: 0.25}\n")
-    space = optimize.load_space(path, load_scenario())
+    space = search_space.load_space(path, load_scenario())
     assert [d.start for d in space.parameters] == [1000.0, 0.9]  # the scenario's
     assert space.parameters[0].step == pytest.approx(np.log(100) / 4)
-    np.testing.assert_allclose(optimize.values_of([-4.0, 1.0], space), [10.0, 1.15])
-    np.testing.assert_allclose(optimize.values_of([1.0, 9.0], space), [1000.0, 1.5])  # held within bounds
-    lo, hi = optimize.x_bounds(space)
+    np.testing.assert_allclose(search_space.values_of([-4.0, 1.0], space), [10.0, 1.15])
+    np.testing.assert_allclose(search_space.values_of([1.0, 9.0], space), [1000.0, 1.5])  # held within bounds
+    lo, hi = search_space.x_bounds(space)
     np.testing.assert_allclose([lo, hi], [[-4.0, -1.6], [0.0, 2.4]])
 
 
@@ -149,7 +149,7 @@ def test_the_pages_space_and_objective_load(tmp_path):
     space_text, objective_text = re.findall(r"```yaml\n(.*?)```", page, re.S)
     (tmp_path / "space.yaml").write_text(space_text)
     (tmp_path / "objective.yaml").write_text(objective_text)
-    space = optimize.load_space(tmp_path / "space.yaml", load_scenario_text("controller: {factory: balance}\n"))
+    space = search_space.load_space(tmp_path / "space.yaml", load_scenario_text("controller: {factory: balance}\n"))
     assert [d.path for d in space.parameters][0] == "controller.params.pitch_kp" and space.parameters[0].log
     goal = objective.load_objective(tmp_path / "objective.yaml")
     assert [t.metric for t in goal.terms] == ["survived", "hat_moment_y_rms", "speed_m_per_s"]

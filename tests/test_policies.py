@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import yaml
 
-from biped_drake import control, optimize
+from biped_drake import control, search_space
 from biped_drake.cli import main
 from biped_drake.config import ConfigError, load_scenario_text, with_field
 from biped_drake.controllers import gym_policy, linear_policy
@@ -143,9 +143,10 @@ def test_optimize_and_set_reach_the_weights(scenario, sizes, tmp_path):
     s = with_field(s, "controller.params.bias", [0.0] * sizes[0])
     space = tmp_path / "space.yaml"
     space.write_text('parameters:\n  - {path: "controller.params.bias[3]", lower: -0.1, upper: 0.1}\n')
-    (dimension,) = optimize.load_space(space, s).parameters
+    (dimension,) = search_space.load_space(space, s).parameters
     assert dimension.start == 0.0
-    assert optimize.candidate_scenario(s, optimize.load_space(space, s), [0.05]).controller.params["bias"][3] == 0.05
+    candidate = search_space.candidate_scenario(s, search_space.load_space(space, s), [0.05])
+    assert candidate.controller.params["bias"][3] == 0.05
 
 
 def test_no_gymnasium_is_needed():
@@ -294,7 +295,7 @@ def test_the_proofs_inputs_load(folder):
     here = Path(__file__).resolve().parents[1] / "scripts" / folder
     for config in sorted(here.glob("scenario*.yaml")) + sorted(here.glob("*best*.yaml")):
         scenario = load_scenario(config)
-        optimize.load_space(here / "space.yaml", scenario)
+        search_space.load_space(here / "space.yaml", scenario)
     evaluate.load_suite(here / "suite.yaml")
     if (here / "objective.yaml").exists():
         objective.load_objective(here / "objective.yaml")

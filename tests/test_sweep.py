@@ -157,7 +157,7 @@ def test_an_unset_optional_controller_param_is_a_number_too():
 def test_an_unset_optional_number_is_a_field_too(tmp_path):
     """The default ground leaves its friction unset (None: the contact's): it still takes a
     number, by --set, a sweep and an optimizer's space, which must give its start."""
-    from biped_drake import optimize
+    from biped_drake import search_space
     from biped_drake.config import load_scenario
 
     s = load_scenario()
@@ -169,9 +169,9 @@ def test_an_unset_optional_number_is_a_field_too(tmp_path):
     space = tmp_path / "space.yaml"
     space.write_text("parameters:\n  - {path: ground.friction, lower: 0.3, upper: 1.0}\n")
     with pytest.raises(ConfigError, match="leaves it unset: give a start"):
-        optimize.load_space(space, s)
+        search_space.load_space(space, s)
     space.write_text("parameters:\n  - {path: ground.friction, lower: 0.3, upper: 1.0, start: 0.6}\n")
-    assert optimize.load_space(space, s).parameters[0].start == 0.6
+    assert search_space.load_space(space, s).parameters[0].start == 0.6
 
 
 @pytest.mark.parametrize("path, value, needle", [

@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 
-from biped_drake import design, optimize, tune
+from biped_drake import design, optimize, search_space, tune
 from biped_drake.cli import main
 from biped_drake.config import ConfigError, load_scenario
 
@@ -26,23 +26,23 @@ def test_a_design_path_resolves_and_designs_the_pattern(tmp_path, scenario):
     path = space_file(tmp_path, "  - {path: design.swing_bump.knee_deg, lower: 0, upper: 40, step: 5}\n"
                                 "  - {path: design.stiffness.knee.stance, lower: 50, upper: 5000, log: true}\n"
                                 "  - {path: initial_state.forward_speed, lower: 0.2, upper: 1.0}\n")
-    space = optimize.load_space(path, scenario)
+    space = search_space.load_space(path, scenario)
     assert [d.start for d in space.parameters] == [15.0, 500.0, 0.5]  # design.yaml's, and the scenario's
     # The start designs the shipped pattern (the defaults are the design of design.yaml) ...
-    start = optimize.candidate_scenario(scenario, space, [d.start for d in space.parameters])
+    start = search_space.candidate_scenario(scenario, space, [d.start for d in space.parameters])
     assert start.actuation == scenario.actuation and start.initial_state == scenario.initial_state
     # ... and a candidate's design is that design with its values: the knee's pattern alone changes.
-    values = optimize.values_of([1.0, 1.0, 1.0], space)
+    values = search_space.values_of([1.0, 1.0, 1.0], space)
     cfg = design.load_design_config()
     cfg.swing_bump.knee_deg, cfg.stiffness["knee"].stance = values[0], values[1]
     expected, _ = design.design_scenario(scenario, cfg, design.load_kinematics())
-    got = optimize.candidate_scenario(scenario, space, values)
+    got = search_space.candidate_scenario(scenario, space, values)
     assert got.actuation == expected.actuation and got.actuation.dofs["knee"] != scenario.actuation.dofs["knee"]
     assert got.actuation.dofs["ankle"] == scenario.actuation.dofs["ankle"]
     assert got.initial_state.forward_speed == pytest.approx(0.7)  # 0.5 + one step of (1.0 - 0.2) / 4
     # A design YAML over design.yaml is the start.
     (tmp_path / "design.yaml").write_text("swing_bump: {knee_deg: 20.0}\n")
-    assert optimize.load_space(path, scenario, tmp_path / "design.yaml").parameters[0].start == 20.0
+    assert search_space.load_space(path, scenario, tmp_path / "design.yaml").parameters[0].start == 20.0
 
 
 @pytest.mark.parametrize("line, message", [
@@ -55,7 +55,7 @@ def test_a_design_path_resolves_and_designs_the_pattern(tmp_path, scenario):
 ])
 def test_a_bad_design_path_is_one_line(tmp_path, scenario, line, message):
     with pytest.raises(ConfigError) as e:
-        optimize.load_space(space_file(tmp_path, f"  - {line}\n"), scenario)
+        search_space.load_space(space_file(tmp_path, f"  - {line}\n"), scenario)
     assert message in str(e.value) and "\n" not in str(e.value)
 
 
@@ -63,11 +63,11 @@ def test_a_designed_space_refuses_what_the_design_overwrites_and_a_design_unused
     both = space_file(tmp_path, "  - {path: design.hip_offset_deg, lower: -9, upper: 9}\n"
                                 "  - {path: 'actuation.dofs.knee.flexor[0].level', lower: 0, upper: 200}\n")
     with pytest.raises(ConfigError, match="the design overwrites actuation.dofs.knee.flexor"):
-        optimize.load_space(both, scenario)
+        search_space.load_space(both, scenario)
     plain = space_file(tmp_path, "  - {path: initial_state.forward_speed, lower: 0.2, upper: 1.0}\n")
     (tmp_path / "d.yaml").write_text("hip_offset_deg: 1.0\n")
     with pytest.raises(ConfigError, match="has no design. parameter"):
-        optimize.load_space(plain, scenario, tmp_path / "d.yaml")
+        search_space.load_space(plain, scenario, tmp_path / "d.yaml")
 
 
 def test_the_tune_space_is_the_design_and_the_speed_never_the_hand(scenario):
@@ -107,7 +107,7 @@ def test_a_tune_writes_a_designed_best_that_walks(tuned, scenario, tmp_path):
     best_yaml = load_scenario(tuned / "best.yaml")
     # The pattern is the design of the best's values, not the shipped one.
     space = tune.space(scenario)
-    assert best_yaml.actuation == optimize.candidate_scenario(scenario, space, best["values"]).actuation
+    assert best_yaml.actuation == search_space.candidate_scenario(scenario, space, best["values"]).actuation
     assert best_yaml.actuation != scenario.actuation and best_yaml.initial_state != scenario.initial_state
     assert main(["walk", "--config", str(tuned / "best.yaml"), "--duration", "0.2", "--no-replay", "--quiet",
                  "--out", str(tmp_path / "w")]) == 0
