@@ -152,6 +152,19 @@ def test_an_unset_optional_controller_param_is_a_number_too():
     assert with_field(s, "controller.params.speed_target", 0.9).controller.params["speed_target"] == 0.9
     with pytest.raises(ConfigError, match="takes a number, got 'fast'"):
         with_field(s, "controller.params.speed_target", "fast")
+    with_target = with_field(s, "controller.params.speed_target", 0.9)
+    assert with_field(with_target, "controller.params.speed_target", None).controller.params["speed_target"] is None
+
+
+def test_null_unsets_only_an_optional_field(scenario):
+    """`--set ground.friction=null` gives the contact's friction back; a field that must hold
+    a number refuses null."""
+    rough = with_field(scenario, "ground.friction", 0.4)
+    assert with_field(rough, "ground.friction", None).ground.friction is None
+    with pytest.raises(ConfigError, match="parameter 'duration' takes a number, got None"):
+        with_field(scenario, "duration", None)
+    with pytest.raises(ConfigError, match="parameter 'hat_controller.reference_rpy' takes list, got None"):
+        with_field(scenario, "hat_controller.reference_rpy", None)
 
 
 def test_an_unset_optional_number_is_a_field_too(tmp_path):

@@ -77,6 +77,13 @@ def numeric_kind(obj, path):
     return None
 
 
+def _accepts_none(obj, path):
+    """Whether the field at `path` is declared Optional (null unsets it: `ground.friction`,
+    simbicon's `speed_target`)."""
+    container, key = field_location(obj, path)
+    return type(None) in typing.get_args(_declared_type(obj, container, path, key))
+
+
 def _declared_type(obj, container, path, key):
     """The type the dataclass `container` declares for `key`, or that the controller's params
     dataclass declares for the param `key`, or None."""
@@ -107,14 +114,16 @@ def _as_number(value, integer):
 def with_field(scenario: Scenario, path: str, value) -> Scenario:
     """A validated copy of `scenario` with the field at `path` set to `value`, which must be
     of the field's kind: a number for a number (an integer for an integer), true or false,
-    a string, a list. The copy goes through YAML as a saved config would, so what is set
+    a string, a list; null for an Optional field. The copy goes through YAML as a saved config would, so what is set
     here is what `walk --config DIR/config.yaml` reads back."""
     from biped_drake.config import dump_scenario, load_scenario_text
 
     scenario = complete_params(scenario)  # a typed controller's every param has a field
     current = get_field(scenario, path)
     number_kind = numeric_kind(scenario, path)
-    if isinstance(current, bool) or isinstance(value, bool):
+    if value is None:
+        ok = _accepts_none(scenario, path)
+    elif isinstance(current, bool) or isinstance(value, bool):
         ok = isinstance(current, bool) and isinstance(value, bool)
     elif number_kind is not None:
         number = _as_number(value, number_kind is int)
