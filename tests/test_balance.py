@@ -119,6 +119,16 @@ def test_lateral_foot_target():
     np.testing.assert_allclose(target, [0.3, 0.3])
 
 
+def test_feet_apart_keeps_each_target_outward_of_the_other_ankle():
+    # Both targets on one line at y 0.02, the ankles at -0.05 (right) and 0.08 (left):
+    # the right foot's kept at 0.08 - 0.1, the left's at -0.05 + 0.1.
+    np.testing.assert_allclose(balance.feet_apart([0.02, 0.02], [-0.05, 0.08], 0.1), [-0.02, 0.05])
+    # Targets already apart are left alone.
+    np.testing.assert_allclose(balance.feet_apart([-0.2, 0.2], [-0.05, 0.08], 0.1), [-0.2, 0.2])
+    # Clearance 0: the feet may meet but not cross.
+    np.testing.assert_allclose(balance.feet_apart([0.1, -0.1], [-0.05, 0.08], 0.0), [0.08, -0.05])
+
+
 def test_swing_hip_adduction_points_each_leg_at_the_target():
     p_hip = [[0.0, -0.085, 0.9], [0.0, 0.085, 0.9]]
     # Both feet under the midline: each leg adducts by atan(0.085/0.9), the same
@@ -223,6 +233,8 @@ def test_stance_setpoints_shift_by_moment_over_stiffness():
     ({"base_pattern": "mine"}, "controller.params.base_pattern"),
     ({"brake_kv": -1.0}, "controller.params.brake_kv must be >= 0"),
     ({"brake_after_strikes": -2}, "controller.params.brake_after_strikes must be >= 0"),
+    ({"foot_clearance": -0.01}, "controller.params.foot_clearance must be >= 0 m (or null: off), got -0.01"),
+    ({"foot_clearance": float("nan")}, "controller.params.foot_clearance must be"),
 ])
 def test_bad_params_are_one_line_errors(changes, needle):
     with pytest.raises(ConfigError, match=None) as e:
@@ -321,6 +333,30 @@ def test_a_hat_leaning_forward_extends_the_stance_hip(system, plant, scenario):
     # τ_flex = m_y, a shift of m_y/K.
     expected = -min(system._p.pitch_kp * 0.1, system._p.pitch_p_limit) / system._k_rows[0][right]
     assert leaning[right] - base[right] == pytest.approx(expected, rel=1e-3)
+
+
+def test_foot_clearance_keeps_the_swing_foot_outward_of_the_stance_ankle(system, plant, scenario):
+    """At rest on the start's posture both feet's targets are the centre of mass's line (y_ref);
+    with foot_clearance 0.2 m the swinging left foot's is the right ankle's y + 0.2, and its
+    hip adduction points the leg there."""
+    x0, _ = initial_state(plant, scenario)
+    x0[plant.num_positions():] = 0.0
+    apart = balance.make(system._walker, foot_clearance=0.2)
+    context = plant.CreateDefaultContext()
+    plant.SetPositionsAndVelocities(context, x0)
+    right_ankle = plant.GetBodyByName("right_foot").EvalPoseInWorld(context).translation()
+    p_hip = np.array([plant.GetJointByName(f"{side}_hip_flexion").frame_on_parent().CalcPoseInWorld(context)
+                      .translation() for side in ("right", "left")])
+    roll = RollPitchYaw(plant.GetBodyByName("pelvis").EvalPoseInWorld(context).rotation()).roll_angle()
+    y_ref = apart._y_ref
+    assert right_ankle[1] + 0.2 > y_ref  # the bound binds
+    expected = balance.swing_hip_adduction(y_target=[y_ref, right_ankle[1] + 0.2], p_hip=p_hip, pelvis_roll=roll,
+                                           max_adduction=apart._p.max_adduction)
+    left = list(actuated_joints(scenario)).index("left_hip_adduction")
+    free = set_points(update(system, x0, contact=(1, 0), phase=(20.0, 70.0)), scenario)[left]
+    kept = set_points(update(apart, x0, contact=(1, 0), phase=(20.0, 70.0)), scenario)[left]
+    assert kept == pytest.approx(expected[1], abs=1e-6)
+    assert kept < free - 0.05  # abducted: the left leg points further out (adduction -)
 
 
 def test_a_fast_walk_brakes_on_the_stance_ankle_once_the_walk_has_settled(system, plant, scenario):

@@ -42,7 +42,10 @@ M_f - M_e + K(θ_ref - θ) - Bω with B = 2ζ√(K·J0), as from any other activ
   2016, J Exp Biol 219:1514-1523). It acts once the walk has settled (`brake_after_strikes`).
 - **Foot placement** (swing hip): sagittally the swing hip flexes less when the walk is
   fast (the cadence is the schedule's, so a shorter step is a slower walk); laterally
-  the swing hip adduction points the leg at `lateral_foot_target`.
+  the swing hip adduction points the leg at `lateral_foot_target`, which puts both feet
+  near one line; the walk's contact lets the legs pass through each other, and with
+  `foot_clearance` set each foot's target is kept that far outward of the other's ankle
+  (`feet_apart`).
 
 The parameters live in the scenario (`controller: {factory: balance, params: {...}}`);
 their defaults, with the measurements behind them, in `balance.yaml`. The package reads

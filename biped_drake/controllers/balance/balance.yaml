@@ -82,6 +82,11 @@ lateral_offset: 0.0  # m, outside the target on each foot's side (Hof's b)
 lateral_gain: 0.1620  # 1, of ξ - y_ref (Hof: 1)
 leg_length: 0.9  # m, ω0 = √(g/l) of the extrapolated centre of mass
 max_adduction: 0.2759  # rad, the swing hip adduction's limit either way
+# m, or null: off. The walk's contact lets the legs pass through each other, and the
+# targets above put both feet on one line, so the feet crossed (by up to 116 mm over the
+# 100 s walk, docs/hand_free.md): with it set, each foot's target is kept at least this far
+# outward of the other foot's ankle (world y), as simbicon's foot_clearance.
+foot_clearance: null
 
 # Ankle brake: in stance before the push-off, a walk faster than speed_target plantarflexes
 # the stance ankle's set-point (the ankle strategy), a slower one dorsiflexes it. On forward

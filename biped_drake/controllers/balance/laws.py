@@ -90,6 +90,14 @@ def lateral_foot_target(*, y_com, vy_com, y_ref, omega0, offset, gain):
     return y_ref + gain * (xi - y_ref) + SIDE_Y * offset
 
 
+def feet_apart(y_target, ankle_y, clearance):
+    """(2,) world y (m) of the feet's targets (right, left) kept where each foot lands at
+    least `clearance` (m) outward of the other's ankle (`ankle_y`: (2,) world y, right,
+    left): the right's at most the left ankle's less it, the left's at least the right
+    ankle's plus it."""
+    return np.array([min(y_target[0], ankle_y[1] - clearance), max(y_target[1], ankle_y[0] + clearance)])
+
+
 def swing_hip_adduction(*, y_target, p_hip, pelvis_roll, max_adduction, up=(0.0, 0.0, 1.0)):
     """(2,) hip adduction (rad, right, left) that points each leg from its hip joint
     (p_hip: (2, 3) world, m) at the ground point of world y `y_target`: a leg at world

@@ -4,6 +4,7 @@ behind them) in balance.yaml, and checked for range."""
 import dataclasses as dc
 import math
 from pathlib import Path
+from typing import Optional
 
 import yaml
 
@@ -59,6 +60,7 @@ class BalanceParams:
     lateral_gain: float = _default("lateral_gain")  # 1
     leg_length: float = _default("leg_length")  # m
     max_adduction: float = _default("max_adduction")  # rad
+    foot_clearance: Optional[float] = _default("foot_clearance")  # m, or None: off
     brake_kv: float = _default("brake_kv")  # rad per m/s
     brake_deadband: float = _default("brake_deadband")  # m/s
     brake_max: float = _default("brake_max")  # rad
@@ -111,6 +113,8 @@ def load_params(params) -> BalanceParams:
     for name in FRACTIONS:
         if not 0.0 <= getattr(out, name) <= 1.0:
             raise ConfigError(f"{where}.{name} must be in [0, 1], got {getattr(out, name)}")
+    if out.foot_clearance is not None and not out.foot_clearance >= 0:
+        raise ConfigError(f"{where}.foot_clearance must be >= 0 m (or null: off), got {out.foot_clearance}")
     if out.base_pattern not in ("design", "feedforward"):
         raise ConfigError(f"{where}.base_pattern must be 'design' or 'feedforward', got {out.base_pattern!r}")
     if out.ramp_out_percent > out.stance_end_percent:

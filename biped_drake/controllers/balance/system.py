@@ -9,7 +9,7 @@ from pydrake.systems.framework import EventStatus, LeafSystem
 
 from biped_drake import control
 from biped_drake.actuators import actuator_gains
-from biped_drake.controllers.balance.laws import (SIDES, HipIndices, gravity_moment, hip_actuator_moments,
+from biped_drake.controllers.balance.laws import (SIDES, HipIndices, feet_apart, gravity_moment, hip_actuator_moments,
                                                   integral_update, lateral_foot_target, push_off_shift,
                                                   speed_integral_update, stance_setpoints, stance_weights,
                                                   stride_speed, swing_hip_adduction, swing_setpoints, trunk_moment)
@@ -69,6 +69,7 @@ class BalanceController(LeafSystem):
 
         self._hat = plant.GetBodyByName("hat").index()
         self._pelvis = plant.GetBodyByName("pelvis").index()
+        self._feet = [plant.GetBodyByName(f"{side}_foot").index() for side in SIDES]
         self._hip_frames = [plant.GetJointByName(f"{side}_hip_flexion").frame_on_parent() for side in SIDES]
         # Per leg: the hip joints' frames on their parents and their axes there.
         hip_joints = [[plant.GetJointByName(f"{side}_hip_{dof}") for dof in ("flexion", "adduction", "rotation")]
@@ -147,6 +148,8 @@ class BalanceController(LeafSystem):
         if p.lateral_weight > 0:
             target = lateral_foot_target(y_com=p_com[1], vy_com=v_com[1], y_ref=self._y_ref, omega0=self._omega0,
                                          offset=p.lateral_offset, gain=p.lateral_gain)
+            if p.foot_clearance is not None:
+                target = feet_apart(target, [poses[foot].translation()[1] for foot in self._feet], p.foot_clearance)
             p_hip = np.array([pose(f).translation() for f in self._hip_frames])
             roll = RollPitchYaw(poses[self._pelvis].rotation()).roll_angle()
             swing_adduction = swing_hip_adduction(y_target=target, p_hip=p_hip, pelvis_roll=roll,
