@@ -250,6 +250,7 @@ BAD_ARGUMENTS = {
     "set an unknown field": (WALK + ["--set", "hat_controller.gain=3"], "no field 'hat_controller.gain'"),
     "set a word for a number": (WALK + ["--set", "contact.friction=high"], "takes a number, got 'high'"),
     "set without a value": (WALK + ["--set", "contact.friction"], "--set takes PATH=VALUE"),
+    "set an empty value": (WALK + ["--set", "ground.friction="], "--set takes PATH=VALUE (null to unset"),
     "set a negative friction": (["sweep", "--set", "contact.friction=-1", "--quiet"], "contact.friction must be > 0"),
     "set a list for a number": (["evaluate", "--set", "duration=[1, 2]", "--quiet"], "takes a number"),
     "set a fraction for an integer": (WALK + ["--set", "controller.sensor_noise.seed=1.5"], "takes an integer"),

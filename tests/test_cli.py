@@ -91,3 +91,13 @@ def test_set_overrides_any_field_after_the_config(tmp_path):
     recorded = load_scenario(out / "config.yaml")
     assert recorded.hat_controller.rotation_kp == 500.0 and recorded.duration == 0.2
     assert recorded.actuation.dofs["knee"].flexor[0].level == 12.5
+
+
+def test_every_subcommand_has_its_function():
+    """A subcommand the parser knows but `commands.COMMANDS` does not would end in a KeyError."""
+    import argparse
+
+    from biped_drake import arguments, commands
+
+    (sub,) = [a for a in arguments.parser()._actions if isinstance(a, argparse._SubParsersAction)]
+    assert set(sub.choices) == set(commands.COMMANDS)

@@ -382,3 +382,5 @@ def test_a_factory_marked_by_assignment_and_a_bad_params_schema(tmp_path, monkey
         control.controller_factory(params=dict)
     with pytest.raises(TypeError, match="a default for every field"):
         control.controller_factory(params=dataclasses.make_dataclass("Q", [("gain", float)]))
+    with pytest.raises(TypeError, match=r"its fields' types are strings \(gain\): drop `from __future__"):
+        control.controller_factory(params=dataclasses.make_dataclass("R", [("gain", "float", 1.0)]))

@@ -161,9 +161,10 @@ def test_null_unsets_only_an_optional_field(scenario):
     a number refuses null."""
     rough = with_field(scenario, "ground.friction", 0.4)
     assert with_field(rough, "ground.friction", None).ground.friction is None
-    with pytest.raises(ConfigError, match="parameter 'duration' takes a number, got None"):
+    with pytest.raises(ConfigError, match=r"parameter 'duration' cannot be null \(only an Optional field can\); "
+                                          "it takes a number"):
         with_field(scenario, "duration", None)
-    with pytest.raises(ConfigError, match="parameter 'hat_controller.reference_rpy' takes list, got None"):
+    with pytest.raises(ConfigError, match="parameter 'hat_controller.reference_rpy' cannot be null"):
         with_field(scenario, "hat_controller.reference_rpy", None)
 
 

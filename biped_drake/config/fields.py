@@ -132,6 +132,8 @@ def with_field(scenario: Scenario, path: str, value) -> Scenario:
         ok = isinstance(value, type(current)) and not isinstance(current, (dict,)) and not dc.is_dataclass(current)
     if not ok:
         kind = {int: "an integer within ±2**62", float: "a number"}.get(number_kind, type(current).__name__)
+        if value is None:
+            raise ConfigError(f"parameter {path!r} cannot be null (only an Optional field can); it takes {kind}")
         raise ConfigError(f"parameter {path!r} takes {kind}, got {value!r}")
     out = copy.deepcopy(scenario)
     set_field(out, path, value)
@@ -149,8 +151,8 @@ def with_field(scenario: Scenario, path: str, value) -> Scenario:
 def parse_assignment(text):
     """(path, value) of `PATH=VALUE`, VALUE read as YAML (3, 0.5, true, [1, 2], text)."""
     path, sep, raw = text.partition("=")
-    if not sep or not path.strip():
-        raise ConfigError(f"--set takes PATH=VALUE, got {text!r}")
+    if not sep or not path.strip() or not raw.strip():  # YAML reads an empty value as null: say null
+        raise ConfigError(f"--set takes PATH=VALUE (null to unset an Optional field), got {text!r}")
     try:
         value = yaml.safe_load(raw)
     except yaml.YAMLError:

@@ -85,7 +85,8 @@ max_adduction: 0.2759  # rad, the swing hip adduction's limit either way
 # m, or null: off. The walk's contact lets the legs pass through each other, and the
 # targets above put both feet on one line, so the feet crossed (by up to 116 mm over the
 # 100 s walk, docs/hand_free.md): with it set, each foot's target is kept at least this far
-# outward of the other foot's ankle (world y), as simbicon's foot_clearance.
+# outward of the other foot's ankle (world y), as simbicon's foot_clearance. It bounds the
+# target, which the swing hip follows by lateral_weight and within max_adduction.
 foot_clearance: null
 
 # Ankle brake: in stance before the push-off, a walk faster than speed_target plantarflexes
