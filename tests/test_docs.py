@@ -336,6 +336,15 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
     ("docs/shipped_controllers.md",
      lambda: f"| {_card('balance_heldout')['survived']} of 43 (falls: left 60 and 80 N·s at 70 %) |"),
     ("docs/shipped_controllers.md", lambda: f"| {_pushes(_card('balance_heldout'))} |"),
+    ("docs/shipped_controllers.md",
+     lambda: "| shipped suite: survived; of them as a body (legs apart, feet within 20°) | {} of 45; {} |".format(
+         _card("balance_suite")["survived"], _as_a_body(_card("balance_suite")))),
+    ("docs/shipped_controllers.md", lambda: "| held-out suite: survived; as a body | {} of 43; {} |".format(
+        _card("balance_heldout")["survived"], _as_a_body(_card("balance_heldout")))),
+    ("docs/shipped_controllers.md", lambda: "every one of its {} survivors does ({:.0f}–{:.0f} mm)".format(
+        _card("balance_suite")["survived"],
+        *(f(1000 * t["leg_overlap_m"] for t in _card("balance_suite")["trials"] if t["survived"])
+          for f in (min, max)))),
     ("README.md", lambda: "the same policy survives all {} (the balance controller {})".format(
         _card("linear_policy_heldout")["survived"], _card("balance_heldout")["survived"])),
     ("docs/evaluate.md", lambda: "the open loop survives {} of 105, its largest push survived at all four phases {}; "
