@@ -28,7 +28,8 @@ from biped_drake.config import ConfigError
 from biped_drake.passive import PassiveParams, mean_passive_moment
 
 # Shipped controllers by short name (biped_drake/controllers/).
-SHIPPED = {"balance": "biped_drake.controllers.balance.system:make", "stride": "biped_drake.controllers.stride:make",
+SHIPPED = {"balance": "biped_drake.controllers.balance.system:make",
+           "stride": "biped_drake.controllers.stride.system:make",
            "linear_policy": "biped_drake.controllers.linear_policy:make",
            "gym_policy": "biped_drake.controllers.gym_policy:make",
            "simbicon": "biped_drake.controllers.simbicon.system:make"}

@@ -70,6 +70,15 @@ def test_committed_sdf_matches_generator(tmp_path):
     assert out.read_text() == (ROOT / "models" / "biped.sdf").read_text()
 
 
+def test_every_package_is_listed_for_the_wheel():
+    """setuptools copies a package pyproject.toml does not list only as data, with a warning."""
+    import tomllib
+
+    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {".".join(init.parent.relative_to(ROOT).parts) for init in (ROOT / "biped_drake").rglob("__init__.py")}
+    assert found <= listed
+
+
 def test_installed_wheel_finds_the_model(tmp_path):
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)],
                    check=True)
@@ -77,7 +86,9 @@ def test_installed_wheel_finds_the_model(tmp_path):
     target = tmp_path / "site"
     with zipfile.ZipFile(wheel) as z:
         z.extractall(target)
-    code = "from biped_drake import model; p = model.model_path(); print(p); assert p.is_file()"
+    # Every shipped controller's package and its defaults' YAML are in the wheel too.
+    code = ("from biped_drake import control, model; p = model.model_path(); print(p); assert p.is_file(); "
+            "[control.resolve_factory(name) for name in control.SHIPPED]")
     result = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env={"PYTHONPATH": str(target)},
                             capture_output=True, text=True, check=True)
     assert str(target) in result.stdout

@@ -1,4 +1,4 @@
-"""The stride controller (biped_drake/controllers/stride.py): its pure functions by hand
+"""The stride controller (biped_drake/controllers/stride/): its pure functions by hand
 values, the LeafSystem by its ports and events, its params' errors, and a short closed loop."""
 
 import dataclasses

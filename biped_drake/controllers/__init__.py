@@ -5,6 +5,6 @@ short name in `biped_drake.control.SHIPPED` (`controller: {factory: NAME}` in a 
 - `balance` (`balance.py`): SIMBICON-style balance through the paper's actuators alone:
   the HAT's world orientation servoed by the stance hip, the swing foot placed from the
   centre of mass's state.
-- `stride` (`stride.py`): a PI law on the stride length through the paper's
+- `stride` (`stride/`): a PI law on the stride length through the paper's
   terminal-stance hip-extensor level, once per gait cycle.
 """
