@@ -114,8 +114,9 @@ def _as_number(value, integer):
 def with_field(scenario: Scenario, path: str, value) -> Scenario:
     """A validated copy of `scenario` with the field at `path` set to `value`, which must be
     of the field's kind: a number for a number (an integer for an integer), true or false,
-    a string, a list; null for an Optional field. The copy goes through YAML as a saved config would, so what is set
-    here is what `walk --config DIR/config.yaml` reads back."""
+    a string, a list; None (null) for a field declared Optional. The copy goes through YAML
+    as a saved config would, so what is set here is what `walk --config DIR/config.yaml`
+    reads back."""
     from biped_drake.config import dump_scenario, load_scenario_text
 
     scenario = complete_params(scenario)  # a typed controller's every param has a field
