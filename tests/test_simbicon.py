@@ -206,6 +206,15 @@ def test_a_gait_between_two_speeds_is_their_params_interpolated():
     assert simbicon.gait_at(no_gaits, 0.9) is no_gaits
 
 
+def test_the_trunk_turns_against_the_legs():
+    # Right hip flexed 0.3, left extended 0.1 (the right leg forward): at gain 0.15 the HAT
+    # turns right on the pelvis by 0.15·(-0.1 - 0.3); the rate likewise.
+    twist, rate = simbicon.trunk_counter_rotation(0.15, np.array([0.3, -0.1]), np.array([1.0, -0.5]))
+    assert twist == pytest.approx(-0.06)
+    assert rate == pytest.approx(0.15 * (-0.5 - 1.0))
+    assert simbicon.trunk_counter_rotation(0.0, np.array([0.3, -0.1]), np.array([1.0, -0.5])) == (0.0, 0.0)
+
+
 def test_pd():
     assert simbicon.pd(300.0, 30.0, 0.5, 0.3, 2.0) == pytest.approx(300 * 0.2 - 60)
 
@@ -320,6 +329,27 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
     assert given[knee] == pytest.approx(p.knee_kp * (p.swing_knee_early - theta[knee]) - p.knee_kd * 1.5, abs=1e-3)
     assert given[ankle] == pytest.approx(p.ankle_kp * (p.swing_ankle - theta[ankle]) + p.swing_ankle_kd * 2.0,
                                          abs=1e-3)
+
+
+def test_the_lumbar_turns_the_hat_against_the_legs(walker, plant, scenario):
+    """With trunk_counter_rotation the lumbar's axial rotation is asked for
+    lumbar_kp·(twist - θ) + lumbar_kd·(twist rate - ω), the twist the law's from the hips'
+    flexion; off, lumbar_kp·(0 - θ) - lumbar_kd·ω."""
+    x, _ = initial_state(plant, scenario)
+    names = plant.GetVelocityNames(add_model_instance_prefix=False)
+    nq = plant.num_positions()
+    x[nq + names.index("right_hip_flexion_w")] = 1.0
+    x[nq + names.index("left_hip_flexion_w")] = -0.5
+    x[nq + names.index("lumbar_axial_rotation_w")] = 0.2
+    axial, right, left = (walker.index(j) for j in ("lumbar_axial_rotation", "right_hip_flexion", "left_hip_flexion"))
+    for gain in (0.0, 0.15):
+        turning = simbicon.make(walker, trunk_counter_rotation=gain)
+        given, theta, omega = _given_at_start(turning, walker, plant, x)
+        p = turning._p
+        twist = gain * (theta[left] - theta[right])
+        assert theta[right] != theta[left]  # the start's posture: the legs apart
+        assert given[axial] == pytest.approx(
+            p.lumbar_kp * (twist - theta[axial]) + p.lumbar_kd * (gain * (-0.5 - 1.0) - 0.2), abs=1e-3)
 
 
 def test_the_swing_hip_is_kept_from_crossing_the_stance_foot(walker, plant, scenario):

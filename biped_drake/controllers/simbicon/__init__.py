@@ -27,7 +27,9 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
 - **Trunk through the stance hip.** The HAT's world orientation error is servoed by a
   moment on the pelvis that only the stance hip gives: it takes the swing hip's reaction
   too: its thigh gets M = -(m_trunk + M_swing), and each joint gives M's part along its
-  axis (`hip_moment`, `stance_hip_moments`). The lumbar holds the HAT on the pelvis.
+  axis (`hip_moment`, `stance_hip_moments`). The lumbar holds the HAT on the pelvis;
+  with `trunk_counter_rotation` its axial rotation turns the HAT against the legs, as a
+  person's shoulders turn against the pelvis (`trunk_counter_rotation`).
 - **Or the leg holds its rotation** (`stance_hip_yaw` leg): an ellipsoid foot holds a
   moment about the vertical only by its torsional friction, and given the servo's yaw it
   spins (the hand-free walkers' did, about 100° a stance). Then the stance hip's rotation
@@ -63,7 +65,7 @@ from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placemen
                                                    speed_goal, speed_loop, stance_hip_moments,
                                                    stance_hip_moments_holding_rotation,
                                                    stance_hip_moments_holding_vertical, step_update, swing_hip_angles,
-                                                   swing_hip_rotation_target, travel_speed)
+                                                   swing_hip_rotation_target, travel_speed, trunk_counter_rotation)
 from biped_drake.controllers.simbicon.params import (GAIT_PARAMS, SIDES, STANCE_HIP_YAW, Gait, SimbiconParams, gait_at,
                                                      load_params)
 from biped_drake.controllers.simbicon.system import SimbiconController, make
@@ -72,4 +74,4 @@ __all__ = ["GAIT_PARAMS", "SIDES", "STANCE_HIP_YAW", "Gait", "SimbiconController
            "foot_placement", "gait_at", "hip_moment", "line_heading", "load_params", "make", "pd", "speed_goal",
            "speed_loop", "stance_hip_moments", "stance_hip_moments_holding_rotation",
            "stance_hip_moments_holding_vertical", "step_update", "swing_hip_angles", "swing_hip_rotation_target",
-           "travel_speed"]
+           "travel_speed", "trunk_counter_rotation"]

@@ -125,5 +125,14 @@ def swing_hip_rotation_target(heading_error, *, swing):
     return heading_error if swing == 0 else -heading_error
 
 
+def trunk_counter_rotation(gain, flexion, flexion_rate):
+    """(target (rad), its rate (rad/s)) of the lumbar's axial rotation (+: the HAT turns
+    left on the pelvis, about +z) that turns the trunk against the legs, as a person's
+    shoulders turn against the pelvis with the arms' swing: `gain` times the left hip's
+    flexion less the right's, so a right leg forward turns the HAT right. `flexion`,
+    `flexion_rate`: the hips' (right, left), rad and rad/s."""
+    return gain * (flexion[1] - flexion[0]), gain * (flexion_rate[1] - flexion_rate[0])
+
+
 def pd(kp, kd, target, angle, rate):
     return kp * (target - angle) - kd * rate

@@ -47,6 +47,7 @@ class SimbiconParams:
     lateral_cv: float = _default("lateral_cv")
     step_width: float = _default("step_width")
     foot_clearance: Optional[float] = _default("foot_clearance")
+    trunk_counter_rotation: float = _default("trunk_counter_rotation")
     swing_knee_early: float = _default("swing_knee_early")
     swing_knee_late: float = _default("swing_knee_late")
     swing_ankle: float = _default("swing_ankle")

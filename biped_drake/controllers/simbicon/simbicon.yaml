@@ -79,6 +79,16 @@ torso_kd: 100.0
 stance_hip_yaw: trunk
 lumbar_kp: 1000.0  # the lumbar holds the HAT on the pelvis
 lumbar_kd: 100.0
+# rad per rad: the lumbar's axial rotation servoes the HAT against the legs instead of to 0,
+# trunk_counter_rotation times the left hip's flexion less the right's (a right leg forward
+# turns the HAT right), as a person's shoulders and swinging arms turn against the pelvis
+# and so cancel much of the legs' angular momentum about the vertical, which the stance
+# foot's torsional friction must otherwise hold (Collins, Adamczyk & Kuo 2009, Proc R Soc B
+# 276:3679). 0: off. With speeds.yaml at 0.9 m/s, 0.15 kept the feet within 4.5° (8.6° off)
+# and walked 12 s on a friction of 0.4 and a 4° downhill, both of which fell it off; but its
+# 100 s walk presses the legs together, at 1.3 m/s it fell at 15.7 s, and it survived 32 of
+# the shipped suite's 45 trials against 35 (docs/hand_free.md, "Feet that turn").
+trunk_counter_rotation: 0.0
 hip_kp: 500.0
 hip_kd: 50.0
 hip_rotation_kp: 100.0

@@ -11,7 +11,7 @@ from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placemen
                                                    speed_loop, stance_hip_moments, stance_hip_moments_holding_rotation,
                                                    stance_hip_moments_holding_vertical,
                                                    step_update, swing_hip_angles, swing_hip_rotation_target,
-                                                   travel_speed)
+                                                   travel_speed, trunk_counter_rotation)
 from biped_drake.controllers.simbicon.params import SIDES, SimbiconParams, gait_at, load_params
 from biped_drake.hat_control import rotation_vector
 
@@ -183,6 +183,10 @@ class SimbiconController(LeafSystem):
         moment = np.zeros(walker.n)
         for j in self._lumbar:
             moment[j] = pd(p.lumbar_kp, p.lumbar_kd, 0.0, theta[j], omega[j])
+        if p.trunk_counter_rotation:
+            axial, flexions = self._lumbar[2], [leg[0] for leg in self._hip]
+            twist, twist_rate = trunk_counter_rotation(p.trunk_counter_rotation, theta[flexions], omega[flexions])
+            moment[axial] = pd(p.lumbar_kp, p.lumbar_kd, twist, theta[axial], omega[axial] - twist_rate)
         flexion, adduction, rotation = self._hip[swing]
         width = p.step_width if swing == 1 else -p.step_width  # outward: -y for the right foot
         forward = foot_placement(p.swing_hip_early if early else p.swing_hip_late, p.cd, p.cv, d_forward,
