@@ -140,7 +140,8 @@ def controller_factory(function=None, *, params=None):
             raise TypeError(f"controller_factory(params={params!r}): params must be a dataclass")
         postponed = [f.name for f in dataclasses.fields(params) if isinstance(f.type, str)]
         if postponed:  # Drake's typed YAML reads the types themselves
-            raise TypeError(f"controller_factory(params={params.__name__}): its fields' types are strings "
+            raise TypeError(f"controller_factory(params={getattr(params, '__name__', repr(params))}): its fields' "
+                            f"types are strings "
                             f"({', '.join(postponed)}): drop `from __future__ import annotations` from its module")
         try:
             params()

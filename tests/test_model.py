@@ -86,12 +86,14 @@ def test_installed_wheel_finds_the_model(tmp_path):
     target = tmp_path / "site"
     with zipfile.ZipFile(wheel) as z:
         z.extractall(target)
-    # Every shipped controller's package and its defaults' YAML are in the wheel too.
-    code = ("from biped_drake import control, model; p = model.model_path(); print(p); assert p.is_file(); "
-            "[control.resolve_factory(name) for name in control.SHIPPED]")
+    # Every shipped controller's package and its defaults' YAML are in the wheel too, and are
+    # read from it (not from the source tree an editable install maps).
+    code = ("import inspect; from biped_drake import control, model; p = model.model_path(); print(p); "
+            "assert p.is_file(); print(*(inspect.getfile(control.resolve_factory(name)) for name in control.SHIPPED))")
     result = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env={"PYTHONPATH": str(target)},
                             capture_output=True, text=True, check=True)
-    assert str(target) in result.stdout
+    model_file, factories = result.stdout.splitlines()
+    assert all(path.startswith(str(target)) for path in [model_file, *factories.split()])
 
 
 @pytest.mark.parametrize("angle", [0.0, 0.3, np.pi / 2])

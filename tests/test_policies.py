@@ -297,5 +297,5 @@ def test_the_proofs_inputs_load(folder):
         scenario = load_scenario(config)
         search_space.load_space(here / "space.yaml", scenario)
     evaluate.load_suite(here / "suite.yaml")
-    if (here / "objective.yaml").exists():
-        objective.load_objective(here / "objective.yaml")
+    for goal in sorted(here.glob("objective*.yaml")):
+        objective.load_objective(goal)

@@ -331,6 +331,24 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
                                          abs=1e-3)
 
 
+def test_the_counter_rotations_signs_in_the_model(plant):
+    """The law's convention in the model: + lumbar axial rotation turns the HAT left (its yaw
+    +), and + hip flexion moves either foot forward (+x); so a right leg forward, which the
+    law meets with a twist of gain·(left - right) < 0, turns the HAT right."""
+    context = plant.CreateDefaultContext()
+
+    def pose(body):
+        return plant.GetBodyByName(body).EvalPoseInWorld(context)
+
+    hat_yaw, feet_x = RollPitchYaw(pose("hat").rotation()).yaw_angle(), [pose(f"{s}_foot").translation()[0]
+                                                                          for s in simbicon.SIDES]
+    plant.GetJointByName("lumbar_axial_rotation").set_angle(context, 0.1)
+    for side in simbicon.SIDES:
+        plant.GetJointByName(f"{side}_hip_flexion").set_angle(context, 0.3)
+    assert RollPitchYaw(pose("hat").rotation()).yaw_angle() == pytest.approx(hat_yaw + 0.1)
+    assert all(pose(f"{s}_foot").translation()[0] > x + 0.2 for s, x in zip(simbicon.SIDES, feet_x))
+
+
 def test_the_lumbar_turns_the_hat_against_the_legs(walker, plant, scenario):
     """With trunk_counter_rotation the lumbar's axial rotation is asked for
     lumbar_kp·(twist - θ) + lumbar_kd·(twist rate - ω), the twist the law's from the hips'

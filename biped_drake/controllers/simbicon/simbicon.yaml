@@ -84,10 +84,12 @@ lumbar_kd: 100.0
 # turns the HAT right), as a person's shoulders and swinging arms turn against the pelvis
 # and so cancel much of the legs' angular momentum about the vertical, which the stance
 # foot's torsional friction must otherwise hold (Collins, Adamczyk & Kuo 2009, Proc R Soc B
-# 276:3679). 0: off. With speeds.yaml at 0.9 m/s, 0.15 kept the feet within 4.5° (8.6° off)
-# and walked 12 s on a friction of 0.4 and a 4° downhill, both of which fell it off; but its
-# 100 s walk presses the legs together, at 1.3 m/s it fell at 15.7 s, and it survived 32 of
-# the shipped suite's 45 trials against 35 (docs/hand_free.md, "Feet that turn").
+# 276:3679). 0: off. Measured only with speeds.yaml (stance_hip_yaw vertical; with trunk the
+# stance hip's yaw servo would fight the twist), at 0.9 m/s: at 0.15 the nominal walk's feet
+# turned at most 4.5° (8.6° at 0), and the 0.4 friction and the 4° downhill, which fell it at
+# 0, walked their 12 s; but its 100 s walk pressed the legs together, at 1.3 m/s it fell at
+# 15.7 s, and it survived 32 of the shipped suite's 45 trials (35 at 0; docs/hand_free.md,
+# "Feet that turn").
 trunk_counter_rotation: 0.0
 hip_kp: 500.0
 hip_kd: 50.0

@@ -1,5 +1,5 @@
-"""The stride controller's laws, pure functions of numbers (the package's docstring says
-what each does in the walk)."""
+"""The stride controller's laws, pure functions of numbers and of the schedule's block
+table (the package's docstring says what each does in the walk)."""
 
 import numpy as np
 
