@@ -46,6 +46,7 @@ class SimbiconController(LeafSystem):
         plant = walker.plant
         index = walker.index
         self._hip = [[index(f"{s}_hip_{d}") for d in HIP_DOFS] for s in SIDES]
+        self._hip_flexions = [leg[0] for leg in self._hip]  # (right, left), as trunk_counter_rotation takes them
         self._knee = [index(f"{s}_knee") for s in SIDES]
         self._ankle = [index(f"{s}_ankle") for s in SIDES]
         self._lumbar = [index(f"lumbar_{d}") for d in ("extension", "lateral_bending", "axial_rotation")]
@@ -184,7 +185,7 @@ class SimbiconController(LeafSystem):
         for j in self._lumbar:
             moment[j] = pd(p.lumbar_kp, p.lumbar_kd, 0.0, theta[j], omega[j])
         if p.trunk_counter_rotation:
-            axial, flexions = self._lumbar[2], [leg[0] for leg in self._hip]
+            axial, flexions = self._lumbar[2], self._hip_flexions
             twist, twist_rate = trunk_counter_rotation(p.trunk_counter_rotation, theta[flexions], omega[flexions])
             moment[axial] = pd(p.lumbar_kp, p.lumbar_kd, twist, theta[axial], omega[axial] - twist_rate)
         flexion, adduction, rotation = self._hip[swing]
