@@ -50,7 +50,9 @@ def ground_axes(ground: Ground) -> np.ndarray:
     return ground_pose(ground).rotation().matrix()
 
 
-def _material(config):
+def material(config):
+    """Proximity properties with `config`'s (a config.Contact) friction, point stiffness and
+    dissipation; a hydroelastic role is added by the caller."""
     props = ProximityProperties()
     # Identical properties on both sides of a contact combine to themselves in Drake's
     # rules (series springs of 2k give k), hence the factor 2 on the stiffness.
@@ -74,14 +76,14 @@ def add_ground_and_contact(plant, scene_graph, instance, config, contact_model, 
     X_WG = ground_pose(ground)
     hydro = contact_model != "point"
     compliant_segments = config.hydroelastic_compliant_side == "segments"
-    material = _material(config)
+    ground_props = material(config)
     if hydro and not compliant_segments:
         AddCompliantHydroelasticPropertiesForHalfSpace(
-            config.hydroelastic_slab_thickness, config.hydroelastic_modulus, material
+            config.hydroelastic_slab_thickness, config.hydroelastic_modulus, ground_props
         )
     elif hydro:
-        AddRigidHydroelasticProperties(material)
-    plant.RegisterCollisionGeometry(plant.world_body(), X_WG, HalfSpace(), "ground", material)
+        AddRigidHydroelasticProperties(ground_props)
+    plant.RegisterCollisionGeometry(plant.world_body(), X_WG, HalfSpace(), "ground", ground_props)
     # Meshcat cannot draw a half space: a long thin box (a 600 s walk's length) shows it.
     plant.RegisterVisualGeometry(
         plant.world_body(), X_WG @ RigidTransform([490.0, 0.0, -0.01]), Box(1000.0, 4.0, 0.02), "ground_visual",
@@ -93,7 +95,7 @@ def add_ground_and_contact(plant, scene_graph, instance, config, contact_model, 
     for name in model.SEGMENT_NAMES:
         frame_id = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName(name, instance).index())
         for geometry_id in inspector.GetGeometries(frame_id, Role.kProximity):
-            props = _material(config)
+            props = material(config)
             if hydro and compliant_segments:
                 AddCompliantHydroelasticProperties(
                     config.hydroelastic_resolution_hint, config.hydroelastic_modulus, props
