@@ -28,7 +28,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
 from biped_drake import contact, model, tables
-from biped_drake.config import load_scenario
+from biped_drake.config import ConfigError, load_scenario
 
 RAMP = 20.0  # N·m/s
 SPINNING = 0.5  # rad/s
@@ -107,6 +107,10 @@ def main():
     args = parser.parse_args()
 
     def jobs():
+        for name in ("resolutions", "loads"):
+            bad = [value for value in getattr(args, name) if not value > 0]
+            if bad:
+                raise ConfigError(f"--{name} must be positive, got {bad[0]:g}")
         contact_config = load_scenario(args.config).contact
         return [(contact_config, resolution, pitch, args.loads)
                 for resolution in args.resolutions for pitch in args.pitches]

@@ -2,6 +2,8 @@
 
 import dataclasses
 import importlib.util
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -38,3 +40,15 @@ def test_with_no_friction_the_foot_spins_at_the_first_moment(contact):
 def test_a_finer_mesh_holds_more(contact):
     coarse, fine = (foot_torsion.yaw_capacity(contact, mesh, 0.0, LOAD) for mesh in (0.08, 0.04))
     assert fine > 1.2 * coarse
+
+
+@pytest.mark.parametrize("args, needle", [(["--loads", "0"], "--loads must be positive, got 0"),
+                                          (["--resolutions", "-0.1"], "--resolutions must be positive, got -0.1"),
+                                          (["--config", "missing.yaml"], "missing.yaml")])
+def test_bad_input_is_one_line_and_writes_nothing(tmp_path, args, needle):
+    out = tmp_path / "out"
+    result = subprocess.run([sys.executable, str(ROOT / "scripts" / "foot_torsion.py"), *args, "--out", str(out)],
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert result.stderr.strip().splitlines() == [result.stderr.strip()] and needle in result.stderr
+    assert not out.exists()
