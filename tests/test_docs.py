@@ -285,12 +285,12 @@ def test_the_pages_quote_the_paper_runs_figures():
 # balance_four_way.json (--suite four_way), simbicon_*.json (--config
 # scripts/hand_free/simbicon.yaml) and speeds_*_suite.json (--config
 # scripts/hand_free/speeds.yaml, at its 1.3 m/s and --set controller.params.speed_target=0.9; _heldout: --suite
-# scripts/heldout_suite.yaml).
+# scripts/heldout_suite.yaml; _mesh4_: with --set contact.hydroelastic_resolution_hint=0.04 too).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
                            "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_0.9_heldout",
-                           "speeds_1.3_heldout")}
+                           "speeds_1.3_heldout", "speeds_0.9_mesh4_suite", "speeds_0.9_mesh4_heldout")}
 
 
 def _card(name):
@@ -387,6 +387,10 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
                           "walker: {})".format(_card("speeds_0.9_suite")["survived"],
                                                _card("speeds_1.3_suite")["survived"],
                                                _card("simbicon_suite")["survived"])),
+    *(("docs/hand_free.md", lambda suite=suite, size=size, key=key: "| {} ({}) | {} → {} | {} → {} |".format(
+        suite, size, _card(f"speeds_0.9_{key}")["survived"], _card(f"speeds_0.9_mesh4_{key}")["survived"],
+        _as_a_body(_card(f"speeds_0.9_{key}")), _as_a_body(_card(f"speeds_0.9_mesh4_{key}"))))
+      for suite, size, key in (("shipped", 45, "suite"), ("held-out", 43, "heldout"))),
     ("README.md", lambda: "On the held-out suite it survives {} of 43 (the balance controller with the hand: "
                           "{})".format(_card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"])),
 ]
