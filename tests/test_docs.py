@@ -312,6 +312,16 @@ def _as_a_body(card):
                and t["stance_foot_turn_deg"] <= STANCE_FOOT_TURN_DEG for t in card["trials"])
 
 
+def _pressed_less(before, after):
+    """(least, most) of `before`'s legs' overlaps (mm) among the survivors that press the
+    legs more than the check allows in `before` and not in `after`."""
+    from biped_drake.walk_checks import LEG_OVERLAP_M
+
+    pressed = [1000 * b["leg_overlap_m"] for b, a in zip(before["trials"], after["trials"])
+               if b["survived"] and a["survived"] and b["leg_overlap_m"] > LEG_OVERLAP_M >= a["leg_overlap_m"]]
+    return min(pressed), max(pressed)
+
+
 def _pushes(card):
     return " / ".join(_tried(card, d) for d in ("forward", "backward", "left")) + " N·s"
 
@@ -387,10 +397,14 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
                           "walker: {})".format(_card("speeds_0.9_suite")["survived"],
                                                _card("speeds_1.3_suite")["survived"],
                                                _card("simbicon_suite")["survived"])),
-    *(("docs/hand_free.md", lambda suite=suite, size=size, key=key: "| {} ({}) | {} → {} | {} → {} |".format(
-        suite, size, _card(f"speeds_0.9_{key}")["survived"], _card(f"speeds_0.9_mesh4_{key}")["survived"],
-        _as_a_body(_card(f"speeds_0.9_{key}")), _as_a_body(_card(f"speeds_0.9_mesh4_{key}"))))
-      for suite, size, key in (("shipped", 45, "suite"), ("held-out", 43, "heldout"))),
+    *(("docs/hand_free.md", lambda suite=suite, key=key: "| {} ({}) | {} → {} | {} → {} |".format(
+        suite, len(_card(f"speeds_0.9_{key}")["trials"]), _card(f"speeds_0.9_{key}")["survived"],
+        _card(f"speeds_0.9_mesh4_{key}")["survived"], _as_a_body(_card(f"speeds_0.9_{key}")),
+        _as_a_body(_card(f"speeds_0.9_mesh4_{key}"))))
+      for suite, key in (("shipped", "suite"), ("held-out", "heldout"))),
+    *(("docs/hand_free.md", lambda key=key: "press the legs under 5 mm where they pressed {:.1f}–{:.1f} |".format(
+        *_pressed_less(_card(f"speeds_0.9_{key}"), _card(f"speeds_0.9_mesh4_{key}"))))
+      for key in ("suite", "heldout")),
     ("README.md", lambda: "On the held-out suite it survives {} of 43 (the balance controller with the hand: "
                           "{})".format(_card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"])),
 ]
