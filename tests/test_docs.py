@@ -285,12 +285,14 @@ def test_the_pages_quote_the_paper_runs_figures():
 # balance_four_way.json (--suite four_way), simbicon_*.json (--config
 # scripts/hand_free/simbicon.yaml) and speeds_*_suite.json (--config
 # scripts/hand_free/speeds.yaml, at its 1.3 m/s and --set controller.params.speed_target=0.9; _heldout: --suite
-# scripts/heldout_suite.yaml; _mesh4_: with --set contact.hydroelastic_resolution_hint=0.04 too).
+# scripts/heldout_suite.yaml; _mesh4_: with --set contact.hydroelastic_resolution_hint=0.04 too) and robust_*.json
+# (--config scripts/hand_free/robust.yaml).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
                            "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_0.9_heldout",
-                           "speeds_1.3_heldout", "speeds_0.9_mesh4_suite", "speeds_0.9_mesh4_heldout")}
+                           "speeds_1.3_heldout", "speeds_0.9_mesh4_suite", "speeds_0.9_mesh4_heldout", "robust_suite",
+                           "robust_heldout")}
 
 
 def _card(name):
@@ -405,6 +407,13 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
     *(("docs/hand_free.md", lambda key=key: "press the legs under 5 mm where they pressed {:.1f}–{:.1f} |".format(
         *_pressed_less(_card(f"speeds_0.9_{key}"), _card(f"speeds_0.9_mesh4_{key}"))))
       for key in ("suite", "heldout")),
+    ("docs/hand_free.md", lambda: "| shipped (45) | {} (the open loop with the full hand: {}) | {} (open loop: {}) "
+                                  "| {} |".format(
+        _card("robust_suite")["survived"], _card("open_loop_suite")["survived"], _largest(_card("robust_suite")),
+        _largest(_card("open_loop_suite")), _as_a_body(_card("robust_suite")))),
+    ("docs/hand_free.md", lambda: "| held-out (43) | {} (the balance controller with the hand: {}) | {} | {} |".format(
+        _card("robust_heldout")["survived"], _card("balance_heldout")["survived"], _largest(_card("robust_heldout")),
+        _as_a_body(_card("robust_heldout")))),
     ("README.md", lambda: "On the held-out suite it survives {} of 43 (the balance controller with the hand: "
                           "{})".format(_card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"])),
 ]
@@ -422,6 +431,17 @@ def _largest(card):
 def _nominal(card, work_unit):
     row = next(r for r in card["trials"] if r["trial"] == "nominal")
     return (row["hat_moment_y_rms"], row["hat_work_J"] / work_unit, row["speed_m_per_s"], row["cost_of_transport"])
+
+
+def test_the_robust_walkers_falls_are_the_pages():
+    """docs/hand_free.md's falls for the robust walker are its kept scorecards'."""
+    falls = {key: [t["trial"] for t in _card(f"robust_{key}")["trials"] if not t["survived"]]
+             for key in ("suite", "heldout")}
+    assert falls == {"suite": ["push_backward_80Ns_at_50pct", "push_left_60Ns_at_10pct", "push_left_60Ns_at_50pct",
+                               "push_left_80Ns_at_10pct", "push_left_80Ns_at_50pct", "friction_0.4"],
+                     "heldout": ["push_forward_80Ns_at_30pct", "push_forward_80Ns_at_70pct",
+                                 "push_backward_80Ns_at_30pct", "push_left_60Ns_at_30pct", "push_left_80Ns_at_30pct",
+                                 "push_left_80Ns_at_70pct"]}
 
 
 def test_the_pages_quote_the_kept_scorecards():

@@ -1,0 +1,11 @@
+# The 0.9 m/s robustness search's trials, 12 s each: kinds of the shipped suite's trials at pushes, phases, loads
+# and slopes neither shipped suite tries.
+duration: 12.0
+trials:
+  - {name: nominal}
+  - {name: push_left_35Ns_at_40pct, disturbances: [!Push {body: pelvis, force: [0, 350, 0], duration: 0.1, cycle: 4, percent: 40}]}
+  - {name: push_left_25Ns_at_55pct, disturbances: [!Push {body: pelvis, force: [0, 250, 0], duration: 0.1, cycle: 4, percent: 55}]}
+  - {name: push_backward_70Ns_at_20pct, disturbances: [!Push {body: pelvis, force: [-700, 0, 0], duration: 0.1, cycle: 4, percent: 20}]}
+  - {name: push_backward_55Ns_at_60pct, disturbances: [!Push {body: pelvis, force: [-550, 0, 0], duration: 0.1, cycle: 4, percent: 60}]}
+  - {name: payload_18kg, disturbances: [!Payload {body: hat, mass: 18, offset: [-0.15, 0, 0.1]}]}
+  - {name: slope_down_3.5deg, ground: {pitch_deg: -3.5}}
