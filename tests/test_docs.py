@@ -414,6 +414,10 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
     ("docs/hand_free.md", lambda: "| held-out (43) | {} (the balance controller with the hand: {}) | {} | {} |".format(
         _card("robust_heldout")["survived"], _card("balance_heldout")["survived"], _largest(_card("robust_heldout")),
         _as_a_body(_card("robust_heldout")))),
+    ("README.md", lambda: "`scripts/hand_free/robust.yaml`) it survives {} of 45 ({} as a body),".format(
+        _card("robust_suite")["survived"], _as_a_body(_card("robust_suite")))),
+    ("README.md", lambda: "every payload and slope, pushes up to {} N·s, and {} of 43".format(
+        _largest(_card("robust_suite")), _card("robust_heldout")["survived"])),
     ("README.md", lambda: "On the held-out suite it survives {} of 43 (the balance controller with the hand: "
                           "{})".format(_card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"])),
 ]
