@@ -414,7 +414,7 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
     ("docs/hand_free.md", lambda: "| held-out (43) | {} (the balance controller with the hand: {}) | {} | {} |".format(
         _card("robust_heldout")["survived"], _card("balance_heldout")["survived"], _largest(_card("robust_heldout")),
         _as_a_body(_card("robust_heldout")))),
-    ("README.md", lambda: "`scripts/hand_free/robust.yaml`) it survives {} of 45 ({} as a body),".format(
+    ("README.md", lambda: "`scripts/hand_free/robust.yaml`) survives {} of 45 ({} as a body),".format(
         _card("robust_suite")["survived"], _as_a_body(_card("robust_suite")))),
     ("README.md", lambda: "every payload and slope, pushes up to {} N·s, and {} of 43".format(
         _largest(_card("robust_suite")), _card("robust_heldout")["survived"])),
@@ -438,14 +438,18 @@ def _nominal(card, work_unit):
 
 
 def test_the_robust_walkers_falls_are_the_pages():
-    """docs/hand_free.md's falls for the robust walker are its kept scorecards'."""
-    falls = {key: [t["trial"] for t in _card(f"robust_{key}")["trials"] if not t["survived"]]
-             for key in ("suite", "heldout")}
-    assert falls == {"suite": ["push_backward_80Ns_at_50pct", "push_left_60Ns_at_10pct", "push_left_60Ns_at_50pct",
-                               "push_left_80Ns_at_10pct", "push_left_80Ns_at_50pct", "friction_0.4"],
-                     "heldout": ["push_forward_80Ns_at_30pct", "push_forward_80Ns_at_70pct",
-                                 "push_backward_80Ns_at_30pct", "push_left_60Ns_at_30pct", "push_left_80Ns_at_30pct",
-                                 "push_left_80Ns_at_70pct"]}
+    """docs/hand_free.md's table lists, for each suite, the falls of the robust walker's
+    kept scorecard."""
+    page = (DOCS / "hand_free.md").read_text()
+    for key, falls, said in (
+            ("suite", ["push_backward_80Ns_at_50pct", "push_left_60Ns_at_10pct", "push_left_60Ns_at_50pct",
+                       "push_left_80Ns_at_10pct", "push_left_80Ns_at_50pct", "friction_0.4"],
+             "| backward 80 N·s at 50 %; left 60 and 80 N·s at both phases; the 0.4 friction |"),
+            ("heldout", ["push_forward_80Ns_at_30pct", "push_forward_80Ns_at_70pct", "push_backward_80Ns_at_30pct",
+                         "push_left_60Ns_at_30pct", "push_left_80Ns_at_30pct", "push_left_80Ns_at_70pct"],
+             "| forward 80 N·s at both phases; backward 80 N·s at 30 %; left 60 N·s at 30 % and 80 N·s at both |")):
+        assert [t["trial"] for t in _card(f"robust_{key}")["trials"] if not t["survived"]] == falls
+        assert said in page
 
 
 def test_the_pages_quote_the_kept_scorecards():

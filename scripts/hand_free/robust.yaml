@@ -1,10 +1,10 @@
 # The SIMBICON walker with no hand at 0.9 m/s, searched for robustness (docs/hand_free.md,
-# "A robust walker"): speeds.yaml's walker as one gait at 0.9 m/s (its params interpolated
-# there, no gaits), on 4 cm meshes, its params the best of an `optimize` search over seven
-# trials neither shipped suite holds (scripts/hand_free/robust_search/; generation 6's
-# candidate 5). Every HAT gain 0, a 75 kg man's strength, hydroelastic feet, the legs
-# colliding, the stance hip holding the vertical; the speed loop ramps from the start's 0.5
-# m/s to 0.9 at 0.1 m/s².
+# "A robust walker"): speeds.yaml's walker as one gait, on 4 cm meshes. The 23 params of
+# scripts/hand_free/robust_search/space.yaml are the best of that search (generation 6's
+# candidate 5; the walk and six trials at impulses, phases, loads and slopes no shipped suite
+# tries); the rest are speeds.yaml's at 0.9 m/s. Every HAT gain 0, a 75 kg man's strength,
+# hydroelastic feet, the legs colliding, the stance hip holding the vertical; the speed loop
+# ramps from the start's 0.5 m/s to 0.9 at 0.1 m/s².
 plant:
   contact_model: hydroelastic_with_fallback
 contact:

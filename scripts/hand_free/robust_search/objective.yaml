@@ -1,5 +1,6 @@
-# The 0.9 m/s robustness search's objective. Survival of every trial and time walked first; a foot that spins or legs that press into
-# each other cost; the nominal walk held to its speed, a stride the check passes and a steady cycle.
+# The 0.9 m/s robustness search's objective. Survival of every trial and time walked first;
+# a foot that spins or legs that press into each other cost; the nominal walk held to its
+# speed, a stride the check passes and a steady cycle.
 terms:
   - {metric: survived, weight: -200.0}
   - {metric: time_walked_s, weight: -10.0}

@@ -1,4 +1,5 @@
-# The 0.9 m/s robustness search's space: speed_search/space_1.3_robust.yaml's, the longest step and the trunk counter-rotation.
+# The 0.9 m/s robustness search's space: speed_search/space_1.3_robust.yaml's, the longest
+# step and the trunk counter-rotation.
 parameters:
   - {path: controller.params.swing_hip_early, lower: 0.2, upper: 0.9, step: 0.1}
   - {path: controller.params.swing_hip_late, lower: -0.3, upper: 0.4, step: 0.1}

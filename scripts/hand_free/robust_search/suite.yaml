@@ -1,5 +1,6 @@
-# The 0.9 m/s robustness search's trials, 12 s each: kinds of the shipped suite's trials at pushes, phases, loads
-# and slopes neither shipped suite tries.
+# The 0.9 m/s robustness search's trials, 12 s each: the walk, and the shipped suite's kinds
+# of trial at impulses, phases, loads and slopes that no shipped suite (the default, the
+# held-out and the four-way one) tries.
 duration: 12.0
 trials:
   - {name: nominal}
