@@ -129,7 +129,7 @@ def yaw_grip(scenario, resolution, pitch_deg, load):
     touching = np.linalg.norm(axes * X_FG.rotation().matrix()[2, :]) - X_FG.translation()[2]
     plant.GetJointByName("sink").set_translation(context, touching - 0.001)
     simulator.AdvanceTo(SETTLE)
-    (surface,) = [plant.get_contact_results_output_port().Eval(context).hydroelastic_contact_info(0).contact_surface()]
+    surface = plant.get_contact_results_output_port().Eval(context).hydroelastic_contact_info(0).contact_surface()
     coulomb = coulomb_moment(surface, scenario.contact.friction)
     for k in range(1, round(LONGEST / SAMPLE) + 1):
         simulator.AdvanceTo(SETTLE + k * SAMPLE)
