@@ -66,17 +66,19 @@ def values(suite):
     return tried
 
 
-def test_the_search_tried_no_impulse_phase_load_or_slope_a_shipped_suite_does():
-    searched = values(evaluate.load_suite(SEARCH / "suite.yaml"))
-    assert all(searched[k] for k in ("impulse", "phase", "payload", "slope")) and not searched["friction"]
+@pytest.mark.parametrize("suite", ["suite", "suite_stage2"])
+def test_the_search_tried_no_impulse_phase_load_slope_or_friction_a_shipped_suite_does(suite):
+    searched = values(evaluate.load_suite(SEARCH / f"{suite}.yaml"))
+    assert all(searched[k] for k in ("impulse", "phase", "payload", "slope"))
     for shipped in ("default", "four_way", ROOT / "scripts" / "heldout_suite.yaml"):
         theirs = values(evaluate.load_suite(shipped))
         assert not any(searched[k] & theirs[k] for k in searched), shipped
 
 
-def test_the_search_inputs_load():
-    assert objective.load_objective(SEARCH / "objective.yaml").terms
-    assert [t.name for t in evaluate.load_suite(SEARCH / "suite.yaml").trials][0] == "nominal"
+@pytest.mark.parametrize("suite, goal", [("suite", "objective"), ("suite_stage2", "objective_stage2")])
+def test_the_search_inputs_load(suite, goal):
+    assert objective.load_objective(SEARCH / f"{goal}.yaml").terms
+    assert [t.name for t in evaluate.load_suite(SEARCH / f"{suite}.yaml").trials][0] == "nominal"
 
 
 def test_it_walks_its_first_3_s():
