@@ -141,8 +141,8 @@ def controller_factory(function=None, *, params=None):
         postponed = [f.name for f in dataclasses.fields(params) if isinstance(f.type, str)]
         if postponed:  # Drake's typed YAML reads the types themselves
             raise TypeError(f"controller_factory(params={getattr(params, '__name__', repr(params))}): its fields' "
-                            f"types are strings "
-                            f"({', '.join(postponed)}): drop `from __future__ import annotations` from its module")
+                            f"types are strings ({', '.join(postponed)}): drop `from __future__ import annotations` "
+                            "from its module")
         try:
             params()
         except TypeError as e:

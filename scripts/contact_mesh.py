@@ -24,6 +24,7 @@ Writes table.md and table.csv into `--out` and prints the table.
 
 import argparse
 import copy
+import functools
 import os
 import sys
 from pathlib import Path
@@ -58,6 +59,7 @@ class YawRamp(LeafSystem):
         output.SetAtIndex(0, RAMP * max(0.0, context.get_time() - SETTLE))
 
 
+@functools.cache
 def _foot_inertia():
     """The model's right foot's spatial inertia about its frame's origin, the ankle."""
     plant = MultibodyPlant(0.0)

@@ -9,6 +9,7 @@ import pytest
 from biped_drake import evaluate, objective, run, search_space
 from biped_drake.config import dump_scenario, load_scenario, with_field
 from biped_drake.controllers.simbicon.params import gait_at, load_params
+from biped_drake.disturbances.push import Push
 
 ROOT = Path(__file__).resolve().parent.parent
 HAND_FREE = ROOT / "scripts" / "hand_free"
@@ -54,7 +55,7 @@ def values(suite):
     tried = {"impulse": set(), "phase": set(), "payload": set(), "slope": set(), "friction": set()}
     for trial in suite.trials:
         for d in trial.disturbances:
-            if type(d).__name__ == "Push":
+            if isinstance(d, Push):
                 tried["impulse"].add(round(float(np.linalg.norm(d.force)) * d.duration, 6))
                 tried["phase"].add(d.percent)
             else:
