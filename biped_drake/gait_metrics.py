@@ -33,6 +33,16 @@ def pelvic_tilt_deg(q, position_names):
     return np.degrees([RollPitchYaw(RotationMatrix(Quaternion(w))).pitch_angle() for w in quats])
 
 
+def stride_cv(lengths):
+    """The strides' coefficient of variation, SD over |mean| (a walk backward strides
+    negative lengths, and its CV is as large as the same walk forward), None with no
+    strides or a mean of 0."""
+    lengths = np.asarray(lengths, dtype=float)
+    if not len(lengths) or lengths.mean() == 0.0:
+        return None
+    return float(lengths.std() / abs(lengths.mean()))
+
+
 def analyze(log, body_weight_N, skip_cycles=2):
     """Per-stride lists and a summary, as saved in metrics.json["gait"]."""
     t, q = log["t"], log["q"]
@@ -88,7 +98,7 @@ def analyze(log, body_weight_N, skip_cycles=2):
         "left_cycle_time_s": [s[2] for s in left_strides],
         "summary": {
             "stride_length_m": gait_cycles.summarize(lengths),
-            "stride_cv": float(lengths.std() / lengths.mean()) if len(lengths) else None,
+            "stride_cv": stride_cv(lengths),
             "cycle_time_s": gait_cycles.summarize(cycle_times),
             "right_step_length_m": gait_cycles.summarize(right_steps),
             "left_step_length_m": gait_cycles.summarize(left_steps),

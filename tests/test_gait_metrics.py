@@ -83,6 +83,13 @@ def test_strides_and_steps_between_the_ankles(synthetic):
     assert g["summary"]["stride_cv"] == pytest.approx(0.0, abs=1e-9)
 
 
+def test_the_stride_cv_of_a_walk_backward_is_as_large_as_forward():
+    """A search that read a backward walk's CV as negative would be paid to walk backward."""
+    assert gait_metrics.stride_cv([0.5, 0.7]) == pytest.approx(0.1 / 0.6)
+    assert gait_metrics.stride_cv([-0.5, -0.7]) == pytest.approx(0.1 / 0.6)
+    assert gait_metrics.stride_cv([]) is None and gait_metrics.stride_cv([0.2, -0.2]) is None
+
+
 def test_a_stance_foot_that_turns_after_3_s_is_measured(synthetic):
     """The right hip, straight, rotated from 0 to 0.3 rad over the right stance that begins
     at 3.7 s: its foot turns 0.3 rad (17.2°) on the ground. A turn of 1 rad in the stance
