@@ -1,5 +1,5 @@
 # The start of the 0.5 m/s search with double support (docs/hand_free.md, "A person's speed"):
-# speeds.yaml's 0.5 m/s gait as its params (no other gait, its legs colliding), up to 0.1 s of double
+# speeds.yaml's 0.5 m/s gait as its params (no other gait, its legs colliding), 0.05 s of double
 # support with the trailing ankle pushing off toward 0 rad.
 plant: {contact_model: hydroelastic_with_fallback}
 contact: {legs_collide: true}
@@ -13,4 +13,4 @@ controller:
     stance_ankle: -0.0329202923, stance_knee: 0.167160986, step_time_max: 1.0, step_time_min: 0.379047384, step_width: 0.0,
     swing_ankle: 0.191273784, swing_hip_early: 0.527468394, swing_hip_late: -0.115659608, swing_knee_early: 1.24561043,
     torso_kd: 136.1354, torso_kp: 489.118725, torso_lean: 0.0342811721,
-    double_support: 0.1, push_off_ankle: 0.0}
+    double_support: 0.05, push_off_ankle: 0.0}
