@@ -46,15 +46,6 @@ def test_the_longest_step_ends_whatever_the_foot_does():
     assert step(stance=1, since=1.0, t=1.69, contact=False) == (1, 1.0, True)
 
 
-def test_the_swing_begins_after_the_double_support():
-    phase = [simbicon.swing_phase(t, False, double_support=0.1, early_time=0.25)
-             for t in (0.0, 0.099, 0.1, 0.349, 0.35)]
-    assert phase == ["double", "double", "early", "early", "late"]
-    # The trailing foot's toe-off ends it; the start's swing foot is already up.
-    assert simbicon.swing_phase(0.05, True, double_support=0.1, early_time=0.25) == "early"
-    assert simbicon.swing_phase(0.0, False, double_support=0.0, early_time=0.25) == "early"  # off: SIMBICON's swap
-
-
 # ---------------------------------------------------------------- the laws
 
 
@@ -236,8 +227,6 @@ def test_pd():
     ({"hip_kp": -1.0}, "controller.params.hip_kp must be >= 0"),
     ({"stiffness": 0.0}, "controller.params.stiffness must be > 0"),
     ({"step_time_min": 0.5, "step_time_max": 0.4}, "step_time_max (0.4) must be >= step_time_min (0.5)"),
-    ({"double_support": -0.1}, "controller.params.double_support must be >= 0"),
-    ({"double_support": 0.7}, "double_support (0.7) must be < step_time_max (0.7): the swing must begin"),
     ({"first_stance": "middle"}, "first_stance must be 'right' or 'left'"),
     ({"stance_hip_yaw": "foot"}, "controller.params.stance_hip_yaw must be one of trunk, leg, vertical, got 'foot'"),
     ({"cd": float("nan")}, "controller.params.cd must be finite"),
@@ -340,27 +329,6 @@ def test_the_swing_knee_and_ankle_get_their_pd_moments(system, walker, plant, sc
     assert given[knee] == pytest.approx(p.knee_kp * (p.swing_knee_early - theta[knee]) - p.knee_kd * 1.5, abs=1e-3)
     assert given[ankle] == pytest.approx(p.ankle_kp * (p.swing_ankle - theta[ankle]) + p.swing_ankle_kd * 2.0,
                                          abs=1e-3)
-
-
-def test_in_double_support_the_trailing_leg_pushes_off(walker, plant, scenario):
-    """Just after the swap (the start) with double_support on, the new swing leg is asked
-    for no hip flexion or adduction moment, its knee for the stance knee's PD and its ankle
-    for the push-off's PD with the stance ankle's gains."""
-    double = simbicon.make(walker, double_support=0.1, push_off_ankle=-0.25)
-    x, _ = initial_state(plant, scenario)
-    names = plant.GetVelocityNames(add_model_instance_prefix=False)
-    nq = plant.num_positions()
-    x[nq + names.index("right_knee_w")] = 1.5
-    x[nq + names.index("right_ankle_w")] = -2.0
-    given, theta, omega = _given_at_start(double, walker, plant, x)
-    p = double._p
-    knee, ankle = walker.index("right_knee"), walker.index("right_ankle")
-    assert given[knee] == pytest.approx(p.knee_kp * (p.stance_knee - theta[knee]) - p.knee_kd * 1.5, abs=1e-3)
-    assert given[ankle] == pytest.approx(p.ankle_kp * (-0.25 - theta[ankle]) + p.ankle_kd * 2.0, abs=1e-3)
-    for joint in ("right_hip_flexion", "right_hip_adduction"):
-        assert given[walker.index(joint)] == pytest.approx(0.0, abs=1e-3)
-    swinging, _, _ = _given_at_start(simbicon.make(walker), walker, plant, x)
-    assert abs(swinging[walker.index("right_hip_flexion")]) > 1.0  # without it the swing hip drives at once
 
 
 def test_the_counter_rotations_signs_in_the_model(plant):

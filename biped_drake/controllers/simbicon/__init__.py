@@ -7,9 +7,7 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
 - **Its own clock.** A step is a state: one leg stands, the other swings. The swing
   lasts at least `step_time_min` and ends at the swing foot's contact (once it has lifted)
   or at `step_time_max`; the legs then swap (`step_update`). The schedule's 1.85 s cycle
-  plays no part: the cadence is the walk's own. With `double_support` the new swing foot
-  pushes off after the swap, until it leaves the ground or that long, before it swings
-  (`swing_phase`): a slow walk's step is then longer than its swing.
+  plays no part: the cadence is the walk's own.
 - **Swing leg in the world.** The swing thigh's angle from vertical follows a target
   with SIMBICON's balance feedback θ = θ0 + cd·d + cv·v, where d and v are the centre of
   mass's position over the stance ankle and its velocity along the heading, less
@@ -67,8 +65,7 @@ from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placemen
                                                    speed_goal, speed_loop, stance_hip_moments,
                                                    stance_hip_moments_holding_rotation,
                                                    stance_hip_moments_holding_vertical, step_update, swing_hip_angles,
-                                                   swing_hip_rotation_target, swing_phase, travel_speed,
-                                                   trunk_counter_rotation)
+                                                   swing_hip_rotation_target, travel_speed, trunk_counter_rotation)
 from biped_drake.controllers.simbicon.params import (GAIT_PARAMS, SIDES, STANCE_HIP_YAW, Gait, SimbiconParams, gait_at,
                                                      load_params)
 from biped_drake.controllers.simbicon.system import SimbiconController, make
@@ -77,4 +74,4 @@ __all__ = ["GAIT_PARAMS", "SIDES", "STANCE_HIP_YAW", "Gait", "SimbiconController
            "foot_placement", "gait_at", "hip_moment", "line_heading", "load_params", "make", "pd", "speed_goal",
            "speed_loop", "stance_hip_moments", "stance_hip_moments_holding_rotation",
            "stance_hip_moments_holding_vertical", "step_update", "swing_hip_angles", "swing_hip_rotation_target",
-           "swing_phase", "travel_speed", "trunk_counter_rotation"]
+           "travel_speed", "trunk_counter_rotation"]

@@ -18,17 +18,6 @@ def step_update(stance, since, lifted, *, t, swing_contact, step_time_min, step_
     return stance, since, lifted
 
 
-def swing_phase(elapsed, lifted, *, double_support, early_time):
-    """The swing leg's part of the step `elapsed` (s) after the swap: "double" while its
-    foot, not yet `lifted` since the swap, still carries the body, for at most
-    `double_support` s (the trailing foot pushing off; the double support ends at its
-    toe-off), then "early" until `early_time` s after that most (knee flexed, hip driving
-    forward), then "late"."""
-    if elapsed < double_support and not lifted:
-        return "double"
-    return "early" if elapsed < double_support + early_time else "late"
-
-
 def speed_goal(t, *, start, target, ramp):
     """The speed loop's goal (m/s) at time t (s): from `start` toward `target` at `ramp` (m/s²)."""
     return target + math.copysign(max(abs(start - target) - ramp * t, 0.0), start - target)

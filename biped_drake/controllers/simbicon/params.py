@@ -33,8 +33,6 @@ class SimbiconParams:
     step_time_min: float = _default("step_time_min")
     step_time_max: float = _default("step_time_max")
     early_time: float = _default("early_time")
-    double_support: float = _default("double_support")
-    push_off_ankle: float = _default("push_off_ankle")
     swing_hip_early: float = _default("swing_hip_early")
     swing_hip_late: float = _default("swing_hip_late")
     cd: float = _default("cd")
@@ -75,9 +73,9 @@ class SimbiconParams:
 
 
 _POSITIVE = ("step_time_min", "step_time_max", "stiffness", "speed_ramp")
-_NON_NEGATIVE = ("double_support", "speed_ki", "line_gain", "line_yaw_max", "early_time", "torso_kp", "torso_kd",
-                 "lumbar_kp", "lumbar_kd", "hip_kp", "hip_kd", "hip_rotation_kp", "hip_rotation_kd", "knee_kp",
-                 "knee_kd", "ankle_kp", "ankle_kd", "swing_ankle_kd")
+_NON_NEGATIVE = ("speed_ki", "line_gain", "line_yaw_max", "early_time", "torso_kp", "torso_kd", "lumbar_kp",
+                 "lumbar_kd", "hip_kp", "hip_kd", "hip_rotation_kp", "hip_rotation_kd", "knee_kp", "knee_kd",
+                 "ankle_kp", "ankle_kd", "swing_ankle_kd")
 
 
 def load_params(params) -> SimbiconParams:
@@ -119,9 +117,6 @@ def _check_ranges(p, prefix, suffix=""):
     if p.step_time_max < p.step_time_min:
         raise ConfigError(f"{prefix}step_time_max ({p.step_time_max}) must be >= step_time_min "
                           f"({p.step_time_min}){suffix}")
-    if not p.double_support < p.step_time_max:
-        raise ConfigError(f"{prefix}double_support ({p.double_support}) must be < step_time_max ({p.step_time_max}): "
-                          f"the swing must begin before the step ends{suffix}")
     if p.foot_clearance is not None and not p.foot_clearance >= 0:
         raise ConfigError(f"{prefix}foot_clearance must be >= 0 m (or null: off), got {p.foot_clearance}{suffix}")
     if not p.line_yaw_max < math.pi / 2:

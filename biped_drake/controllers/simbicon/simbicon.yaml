@@ -10,16 +10,6 @@ first_stance: left  # the scenario's posture is the right heel strike: the left 
 step_time_min: 0.3  # s
 step_time_max: 0.7  # s
 early_time: 0.25  # s: the swing's first part (knee flexed, hip driving forward)
-# Double support: after the swap, until the new swing foot leaves the ground and for at
-# most double_support s, it pushes off (its knee at stance_knee, its ankle toward
-# push_off_ankle with the stance ankle's gains, its thigh's flexion and adduction given no
-# moment); the swing begins then, its early_time counted from double_support. A person's foot is down about 60 % of the cycle,
-# both about 10 % after each heel strike, longer the slower the walk (Perry & Burnfield,
-# Gait Analysis, 2nd ed. 2010, ch. 2): without it a step lasts about a swing, and a slow
-# walk's strides are short.
-# 0: off (SIMBICON's, the legs swapping roles at the touchdown).
-double_support: 0.0  # s
-push_off_ankle: -0.2  # rad (plantarflexion -)
 
 # Swing leg: the hip in the world frame (the thigh's angle forward of vertical), SIMBICON's
 # balance feedback θ = θ0 + cd·d + cv·v added, with d and v the centre of mass's position

@@ -9,9 +9,9 @@ from pydrake.systems.framework import EventStatus, LeafSystem
 from biped_drake import control
 from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placement, line_heading, pd, speed_goal,
                                                    speed_loop, stance_hip_moments, stance_hip_moments_holding_rotation,
-                                                   stance_hip_moments_holding_vertical, step_update, swing_hip_angles,
-                                                   swing_hip_rotation_target, swing_phase, travel_speed,
-                                                   trunk_counter_rotation)
+                                                   stance_hip_moments_holding_vertical,
+                                                   step_update, swing_hip_angles, swing_hip_rotation_target,
+                                                   travel_speed, trunk_counter_rotation)
 from biped_drake.controllers.simbicon.params import SIDES, SimbiconParams, gait_at, load_params
 from biped_drake.hat_control import rotation_vector
 
@@ -165,12 +165,10 @@ class SimbiconController(LeafSystem):
         goal, walker = self._goal(context), self._walker
         heading_target = context.get_discrete_state(self._line).GetAtIndex(1)
         p, R_RefW, stiffness = self._gait_at(goal, heading_target)
-        stance, since, lifted = context.get_discrete_state(self._step).get_value()
+        stance, since, _ = context.get_discrete_state(self._step).get_value()
         stance = int(stance)
         swing = 1 - stance
-        phase = swing_phase(context.get_time() - since, lifted > 0.5, double_support=p.double_support,
-                            early_time=p.early_time)
-        early = phase == "early"
+        early = context.get_time() - since < p.early_time
         x = self._state_port.Eval(context)
         theta, omega = x[walker.q_index], x[walker.rate_index]
         poses = self._poses_port.Eval(context)
@@ -204,22 +202,16 @@ class SimbiconController(LeafSystem):
         flexion_target, adduction_target = swing_hip_angles(forward, sideways, swing=swing,
                                                             pelvis_pitch=pelvis.pitch_angle(),
                                                             pelvis_roll=pelvis.roll_angle())
-        if phase != "double":  # in double support the trailing thigh is left to follow the body
-            moment[flexion] = pd(p.hip_kp, p.hip_kd, flexion_target, theta[flexion], omega[flexion])
-            moment[adduction] = pd(p.hip_kp, p.hip_kd, adduction_target, theta[adduction], omega[adduction])
+        moment[flexion] = pd(p.hip_kp, p.hip_kd, flexion_target, theta[flexion], omega[flexion])
+        moment[adduction] = pd(p.hip_kp, p.hip_kd, adduction_target, theta[adduction], omega[adduction])
         toes = 0.0
         if p.stance_hip_yaw != "trunk":
             toes = swing_hip_rotation_target(math.remainder(heading_target - pelvis.yaw_angle(), 2 * math.pi),
                                              swing=swing)
         moment[rotation] = pd(p.hip_rotation_kp, p.hip_rotation_kd, toes, theta[rotation], omega[rotation])
-        if phase == "double":  # the trailing foot still on the ground: a stance knee, its ankle pushing off
-            swing_knee, swing_ankle = (p.stance_knee, p.knee_kp, p.knee_kd), (p.push_off_ankle, p.ankle_kp, p.ankle_kd)
-        else:
-            swing_knee = (p.swing_knee_early if early else p.swing_knee_late, p.knee_kp, p.knee_kd)
-            swing_ankle = (p.swing_ankle, p.ankle_kp, p.swing_ankle_kd)
         for joint, target, kp, kd in (
-                (self._knee[swing], *swing_knee),
-                (self._ankle[swing], *swing_ankle),
+                (self._knee[swing], p.swing_knee_early if early else p.swing_knee_late, p.knee_kp, p.knee_kd),
+                (self._ankle[swing], p.swing_ankle, p.ankle_kp, p.swing_ankle_kd),
                 (self._knee[stance], p.stance_knee, p.knee_kp, p.knee_kd),
                 (self._ankle[stance], p.stance_ankle, p.ankle_kp, p.ankle_kd)):
             moment[joint] = pd(kp, kd, target, theta[joint], omega[joint])
