@@ -1,0 +1,178 @@
+"""The plant's floor: how fast the walk's MultibodyPlant steps with no Python in the loop.
+
+    python scripts/plant_floor.py [--duration 5] [--repeats 3] [--segment 0.5]
+
+The default walk (point contact, its 5 ms step) is logged for `--duration` s. The
+generalized forces that its Python systems gave the plant at each step (the actuators', the
+passive moments', and the HAT's wrench as Jᵀ·F at the point it acts on) are then replayed
+open loop by a TrajectorySource into the same plant, its implicit damping's compensation a
+MatrixGain as in the walk: every system left is Drake's own C++, and each step is the walk's
+plant step (the contact solve, the articulated body algorithm, geometry). Its time per step
+by CPU time, beside the walk's and MuJoCo's humanoid's at the same step (benchmark.py's
+anchor; skipped if mujoco is not installed), says what the Python systems cost and bounds
+the same-step ratio that moving every one of them to C++ could reach.
+How closely the replay follows the walk (its pelvis's largest distance from the log's) is
+printed beside it: a replay that fell would step a different contact problem.
+"""
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import TrajectorySource
+from pydrake.trajectories import PiecewisePolynomial
+
+from biped_drake import implicit_damping
+from biped_drake.config import load_scenario
+from biped_drake.diagram import build_diagram, connect_joint_moments, make_plant
+from biped_drake.passive import PassiveParams
+
+sys.path.insert(0, str(Path(__file__).parent))
+from benchmark import mujoco_humanoid  # noqa: E402
+
+
+def logged_walk(scenario):
+    """(CPU s per step, times, [q; v] per sample, the generalized forces (nv) per sample, the
+    plant's damping) of the walk: its diagram as `biped-drake walk` builds it, logging on."""
+    walk = build_diagram(scenario)
+    simulator = Simulator(walk.diagram)
+    context = simulator.get_mutable_context()
+    walk.plant.SetPositionsAndVelocities(walk.plant.GetMyMutableContextFromRoot(context), walk.initial_state)
+    simulator.Initialize()
+    began = time.process_time()
+    simulator.AdvanceTo(scenario.duration)
+    cpu = time.process_time() - began
+    state = walk.state_logger.FindLog(context)
+    logs = {name: logger.FindLog(context).data().T for name, logger in walk.loggers.items()}
+    times, x = state.sample_times(), state.data().T
+    forces = logs["actuator_moment"] + logs["passive_moment"] + hat_generalized_forces(walk, x, logs["hat_wrench"])
+    damping = implicit_damping.plant_damping(scenario.numerics, PassiveParams.from_config(scenario.passive),
+                                             walk.walker.actuator, walk.walker.table.levels)
+    return cpu / (len(times) - 1), times, x, forces, damping
+
+
+def hat_generalized_forces(walk, x, wrenches):
+    """Jᵀ·F per sample: the HAT controller's wrench [moment; force] (world) at the whole-body
+    centre of mass, as a point of the HAT, in generalized forces."""
+    plant = walk.plant
+    context = plant.CreateDefaultContext()
+    hat = plant.GetBodyByName("hat")
+    tau = np.zeros((len(x), plant.num_velocities()))
+    for i, (state, wrench) in enumerate(zip(x, wrenches)):
+        plant.SetPositionsAndVelocities(context, state)
+        X_WH = hat.EvalPoseInWorld(context)
+        p_HCm = X_WH.inverse() @ plant.CalcCenterOfMassPositionInWorld(context)
+        J = plant.CalcJacobianSpatialVelocity(context, JacobianWrtVariable.kV, hat.body_frame(), p_HCm,
+                                              plant.world_frame(), plant.world_frame())
+        tau[i] = J.T @ wrench
+    return tau
+
+
+def replay_diagram(scenario, times, forces, damping):
+    """The plant and the forces' TrajectorySource."""
+    builder = DiagramBuilder()
+    plant, _, _ = make_plant(scenario, builder, damping)
+    source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(times, forces.T)))
+    connect_joint_moments(builder, plant, [source.get_output_port()], damping)
+    return builder.Build(), plant
+
+
+def replay(scenario, times, x, forces, damping, segment):
+    """(CPU s per plant step, the pelvis's largest distance (m) from the log's) of the replay,
+    in segments of `segment` samples each started from the walk's state: replayed open
+    loop, a walk's rounding errors grow about tenfold every 0.1 s."""
+    diagram, plant = replay_diagram(scenario, times, forces, damping)
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    plant_context = plant.GetMyMutableContextFromRoot(context)
+    pelvis = slice(4, 7)  # pelvis_x, _y, _z of the floating base's positions
+    cpu, gap = 0.0, 0.0
+    for start in range(0, len(times) - 1, segment):
+        end = min(start + segment, len(times) - 1)
+        context.SetTime(times[start])
+        plant.SetPositionsAndVelocities(plant_context, x[start])
+        simulator.Initialize()
+        began = time.process_time()
+        simulator.AdvanceTo(times[end])
+        cpu += time.process_time() - began
+        gap = max(gap, float(np.linalg.norm(plant.GetPositions(plant_context)[pelvis] - x[end, pelvis])))
+    return cpu / (len(times) - 1), gap
+
+
+def check(args):
+    """A one-line message naming the first bad argument, or None."""
+    for name, value, ok in (("--duration", args.duration, args.duration > 0),
+                            ("--repeats", args.repeats, args.repeats >= 1),
+                            ("--segment", args.segment, 0 < args.segment <= args.duration)):
+        if not ok:
+            bound = {"--repeats": ">= 1", "--segment": "> 0 and <= --duration"}.get(name, "> 0")
+            return f"{name} must be {bound}, got {value:g}"
+    return None
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--duration", type=float, default=5.0, help="s of the walk replayed")
+    parser.add_argument("--repeats", type=int, default=3, help="rounds, each in the order ABC or CBA")
+    parser.add_argument("--segment", type=float, default=0.5, help="s replayed from each of the walk's states")
+    args = parser.parse_args()
+    error = check(args)
+    if error:
+        print(f"plant_floor.py: error: {error}", file=sys.stderr)
+        return 2
+    try:
+        import gymnasium  # noqa: F401
+        import mujoco  # noqa: F401
+        anchor = True
+    except ImportError:
+        anchor = False  # the walk against its plant alone still says what Python costs
+    scenario = load_scenario()
+    scenario.duration = args.duration
+    step = scenario.plant.time_step
+    _, times, x, forces, damping = logged_walk(scenario)
+    runs = {"walk": [], "plant": [], "mujoco": []}
+    gaps, contacts = [], []
+    for i in range(args.repeats):
+        # ABC then CBA: a drift of the machine's speed within a round cancels.
+        for which in ("walk", "plant", "mujoco")[::1 if i % 2 else -1]:
+            if which == "walk":
+                runs[which].append(logged_walk(scenario)[0])
+            elif which == "plant":
+                per_step, gap = replay(scenario, times, x, forces, damping, round(args.segment / step))
+                runs[which].append(per_step)
+                gaps.append(gap)
+            elif anchor:
+                _, cpu_rate, ncon, _ = mujoco_humanoid(args.duration, step)
+                runs[which].append(step / cpu_rate)
+                contacts.append(ncon)
+    median = {name: 1e6 * statistics.median(r) for name, r in runs.items() if r}
+    print(f"µs a step by CPU time, {1e3 * step:g} ms steps, the default walk's first {args.duration:g} s, "
+          f"median of {args.repeats} rounds:")
+    print(f"  the walk (its diagram as `biped-drake walk` builds it, logging on): {median['walk']:.0f}")
+    print(f"  its plant alone, its Python systems' forces replayed: {median['plant']:.0f} "
+          f"(the pelvis within {1e3 * max(gaps):.2g} mm of the walk's); the Python systems' share of the walk's step "
+          f"{100 * (1 - median['plant'] / median['walk']):.0f} %")
+    if not anchor:
+        print("  MuJoCo: not installed (pip install -e .[benchmark])")
+        return 0
+    print(f"  MuJoCo's humanoid held toward its start pose: {median['mujoco']:.0f} "
+          f"({statistics.mean(contacts):.1f} contacts a step)")
+    for name in ("walk", "plant"):
+        ratios = [m / w for m, w in zip(runs["mujoco"], runs[name])]
+        print(f"same-step ratio, MuJoCo / the {name}: {statistics.median(ratios):.2f} "
+              f"(rounds: {', '.join(f'{r:.2f}' for r in ratios)}; the goal 0.5)")
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:
+        print("plant_floor.py: interrupted", file=sys.stderr)
+        sys.exit(130)
