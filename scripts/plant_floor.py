@@ -1,6 +1,6 @@
 """The plant's floor: how fast the walk's MultibodyPlant steps with no Python in the loop.
 
-    python scripts/plant_floor.py [--duration 5] [--repeats 3] [--segment 0.5]
+    python scripts/plant_floor.py [--duration 5] [--repeats 3] [--segment S]
 
 The default walk (point contact, its 5 ms step) is logged for `--duration` s. The
 generalized forces that its Python systems gave the plant at each step (the actuators', the
@@ -8,9 +8,9 @@ passive moments', and the HAT's wrench as Jᵀ·F at the point it acts on) are t
 open loop by a TrajectorySource into the same plant, its implicit damping's compensation a
 MatrixGain as in the walk: every system left is Drake's own C++, and each step is the walk's
 plant step (the contact solve, the articulated body algorithm, geometry). Its time per step
-by CPU time, beside the walk's and MuJoCo's humanoid's at the same step (benchmark.py's
-anchor; skipped if mujoco is not installed), says what the Python systems cost and bounds
-the same-step ratio that moving every one of them to C++ could reach.
+by CPU time, beside the walk's (logging on and off) and MuJoCo's humanoid's at the same
+step (benchmark.py's anchor; skipped if mujoco is not installed), says what everything
+but the plant costs and bounds the same-step ratio that taking it out of Python could reach.
 How closely the replay follows the walk (its pelvis's largest distance from the log's) is
 printed beside it: a replay that fell would step a different contact problem.
 """
@@ -37,24 +37,30 @@ sys.path.insert(0, str(Path(__file__).parent))
 from benchmark import mujoco_humanoid  # noqa: E402
 
 
-def logged_walk(scenario):
-    """(CPU s per step, times, [q; v] per sample, the generalized forces (nv) per sample, the
-    plant's damping) of the walk: its diagram as `biped-drake walk` builds it, logging on."""
-    walk = build_diagram(scenario)
+def timed_walk(scenario, log):
+    """(CPU s per plant step, the WalkingDiagram, its context) of the walk's diagram
+    (`build_diagram`'s, as `biped-drake walk` builds it, with no fall monitor), logging on
+    or off."""
+    walk = build_diagram(scenario, log=log)
     simulator = Simulator(walk.diagram)
     context = simulator.get_mutable_context()
     walk.plant.SetPositionsAndVelocities(walk.plant.GetMyMutableContextFromRoot(context), walk.initial_state)
     simulator.Initialize()
     began = time.process_time()
     simulator.AdvanceTo(scenario.duration)
-    cpu = time.process_time() - began
+    return (time.process_time() - began) / round(scenario.duration / walk.plant.time_step()), walk, context
+
+
+def logged_forces(walk, context, scenario):
+    """(times, [q; v] per sample, the generalized forces (nv) the Python systems gave the
+    plant per sample, the plant's joint damping) of a logged walk."""
     state = walk.state_logger.FindLog(context)
     logs = {name: logger.FindLog(context).data().T for name, logger in walk.loggers.items()}
     times, x = state.sample_times(), state.data().T
     forces = logs["actuator_moment"] + logs["passive_moment"] + hat_generalized_forces(walk, x, logs["hat_wrench"])
     damping = implicit_damping.plant_damping(scenario.numerics, PassiveParams.from_config(scenario.passive),
                                              walk.walker.actuator, walk.walker.table.levels)
-    return cpu / (len(times) - 1), times, x, forces, damping
+    return times, x, forces, damping
 
 
 def hat_generalized_forces(walk, x, wrenches):
@@ -91,7 +97,8 @@ def replay(scenario, times, x, forces, damping, segment):
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
     plant_context = plant.GetMyMutableContextFromRoot(context)
-    pelvis = slice(4, 7)  # pelvis_x, _y, _z of the floating base's positions
+    first = plant.GetBodyByName("pelvis").floating_positions_start() + 4  # after its quaternion
+    pelvis = slice(first, first + 3)
     cpu, gap = 0.0, 0.0
     for start in range(0, len(times) - 1, segment):
         end = min(start + segment, len(times) - 1)
@@ -105,24 +112,26 @@ def replay(scenario, times, x, forces, damping, segment):
     return cpu / (len(times) - 1), gap
 
 
-def check(args):
-    """A one-line message naming the first bad argument, or None."""
-    for name, value, ok in (("--duration", args.duration, args.duration > 0),
-                            ("--repeats", args.repeats, args.repeats >= 1),
-                            ("--segment", args.segment, 0 < args.segment <= args.duration)):
-        if not ok:
-            bound = {"--repeats": ">= 1", "--segment": "> 0 and <= --duration"}.get(name, "> 0")
-            return f"{name} must be {bound}, got {value:g}"
+def check(args, step):
+    """A one-line message naming the first bad argument (`step`: the plant's, s), or None."""
+    if not args.duration >= step:
+        return f"--duration must be at least the plant's step, {step:g} s, got {args.duration:g}"
+    if args.repeats < 1:
+        return f"--repeats must be >= 1, got {args.repeats}"
+    if args.segment is not None and not step <= args.segment <= args.duration:
+        return f"--segment must be between the plant's step, {step:g} s, and --duration, got {args.segment:g}"
     return None
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--duration", type=float, default=5.0, help="s of the walk replayed")
-    parser.add_argument("--repeats", type=int, default=3, help="rounds, each in the order ABC or CBA")
-    parser.add_argument("--segment", type=float, default=0.5, help="s replayed from each of the walk's states")
+    parser.add_argument("--repeats", type=int, default=3, help="rounds, in the order ABCD or DCBA")
+    parser.add_argument("--segment", type=float, help="s replayed from each of the walk's states (0.5 at most)")
     args = parser.parse_args()
-    error = check(args)
+    scenario = load_scenario()
+    step = scenario.plant.time_step
+    error = check(args, step)
     if error:
         print(f"plant_floor.py: error: {error}", file=sys.stderr)
         return 2
@@ -131,37 +140,39 @@ def main():
         import mujoco  # noqa: F401
         anchor = True
     except ImportError:
-        anchor = False  # the walk against its plant alone still says what Python costs
-    scenario = load_scenario()
-    scenario.duration = args.duration
-    step = scenario.plant.time_step
-    _, times, x, forces, damping = logged_walk(scenario)
-    runs = {"walk": [], "plant": [], "mujoco": []}
+        anchor = False  # the walk against its plant alone still says what the rest costs
+    scenario.duration = step * round(args.duration / step)
+    segment = round(min(args.segment or 0.5, scenario.duration) / step)
+    times, x, forces, damping = logged_forces(*timed_walk(scenario, log=True)[1:], scenario)
+    runs = {"walk": [], "walk, logging off": [], "plant": [], "mujoco": []}
     gaps, contacts = [], []
     for i in range(args.repeats):
-        # ABC then CBA: a drift of the machine's speed within a round cancels.
-        for which in ("walk", "plant", "mujoco")[::1 if i % 2 else -1]:
-            if which == "walk":
-                runs[which].append(logged_walk(scenario)[0])
+        # DCBA then ABCD: a drift of the machine's speed within a round cancels.
+        for which in tuple(runs)[::1 if i % 2 else -1]:
+            if which.startswith("walk"):
+                runs[which].append(timed_walk(scenario, log=which == "walk")[0])
             elif which == "plant":
-                per_step, gap = replay(scenario, times, x, forces, damping, round(args.segment / step))
+                per_step, gap = replay(scenario, times, x, forces, damping, segment)
                 runs[which].append(per_step)
                 gaps.append(gap)
             elif anchor:
-                _, cpu_rate, ncon, _ = mujoco_humanoid(args.duration, step)
+                _, cpu_rate, ncon, _ = mujoco_humanoid(scenario.duration, step)
                 runs[which].append(step / cpu_rate)
                 contacts.append(ncon)
     median = {name: 1e6 * statistics.median(r) for name, r in runs.items() if r}
-    print(f"µs a step by CPU time, {1e3 * step:g} ms steps, the default walk's first {args.duration:g} s, "
+    print(f"µs a step by CPU time, {1e3 * step:g} ms steps, the default walk's first {scenario.duration:g} s, "
           f"median of {args.repeats} rounds:")
-    print(f"  the walk (its diagram as `biped-drake walk` builds it, logging on): {median['walk']:.0f}")
+    print(f"  the walk's diagram (build_diagram's, no fall monitor), logging on: {median['walk']:.0f}; "
+          f"off: {median['walk, logging off']:.0f}")
     print(f"  its plant alone, its Python systems' forces replayed: {median['plant']:.0f} "
-          f"(the pelvis within {1e3 * max(gaps):.2g} mm of the walk's); the Python systems' share of the walk's step "
-          f"{100 * (1 - median['plant'] / median['walk']):.0f} %")
+          f"(the pelvis within {1e3 * max(gaps):.2g} mm of the walk's)")
+    print(f"  everything but the plant (the Python systems, the loggers, the diagram's own dispatch): "
+          f"{100 * (1 - median['plant'] / median['walk']):.0f} % of the walk's step; with logging off "
+          f"{100 * (1 - median['plant'] / median['walk, logging off']):.0f} %")
     if not anchor:
         print("  MuJoCo: not installed (pip install -e .[benchmark])")
         return 0
-    print(f"  MuJoCo's humanoid held toward its start pose: {median['mujoco']:.0f} "
+    print(f"  MuJoCo's humanoid held toward its start pose, mj_step from Python: {median['mujoco']:.0f} "
           f"({statistics.mean(contacts):.1f} contacts a step)")
     for name in ("walk", "plant"):
         ratios = [m / w for m, w in zip(runs["mujoco"], runs[name])]
