@@ -442,12 +442,12 @@ def test_the_robust_walkers_falls_are_the_pages():
     kept scorecard."""
     page = (DOCS / "hand_free.md").read_text()
     for key, falls, said in (
-            ("suite", ["push_backward_80Ns_at_50pct", "push_left_60Ns_at_10pct", "push_left_60Ns_at_50pct",
-                       "push_left_80Ns_at_10pct", "push_left_80Ns_at_50pct", "friction_0.4"],
-             "| backward 80 N·s at 50 %; left 60 and 80 N·s at both phases; the 0.4 friction |"),
-            ("heldout", ["push_forward_80Ns_at_30pct", "push_forward_80Ns_at_70pct", "push_backward_80Ns_at_30pct",
+            ("suite", ["push_left_60Ns_at_50pct", "push_left_80Ns_at_10pct", "push_left_80Ns_at_50pct",
+                       "friction_0.4"],
+             "| left 60 N·s at 50 % and 80 N·s at both phases; the 0.4 friction |"),
+            ("heldout", ["push_forward_60Ns_at_70pct", "push_forward_80Ns_at_30pct", "push_forward_80Ns_at_70pct",
                          "push_left_60Ns_at_30pct", "push_left_80Ns_at_30pct", "push_left_80Ns_at_70pct"],
-             "| forward 80 N·s at both phases; backward 80 N·s at 30 %; left 60 N·s at 30 % and 80 N·s at both |")):
+             "| forward 60 N·s at 70 % and 80 N·s at both phases; left 60 N·s at 30 % and 80 N·s at both |")):
         assert [t["trial"] for t in _card(f"robust_{key}")["trials"] if not t["survived"]] == falls
         assert said in page
 

@@ -38,13 +38,14 @@ def test_the_start_is_the_speeds_walker_at_09_as_one_gait_on_4_cm_meshes(start):
         dump_scenario(speeds)
 
 
-def test_the_walker_is_the_start_but_for_the_searched_params(start, space):
+def test_the_walker_is_the_start_but_for_the_searched_params_and_the_speed_loops_cut(start, space):
     walker = load_scenario(HAND_FREE / "robust.yaml")
-    searched = [d.path for d in space.parameters]
+    searched = [d.path for d in space.parameters] + ["controller.params.speed_error_max"]
     moved = start
     for path in searched:
         moved = with_field(moved, path, walker.controller.params[path.rsplit(".", 1)[1]])
     assert dump_scenario(moved) == dump_scenario(walker)
+    assert walker.controller.params["speed_error_max"] == 0.3
     for d in space.parameters:  # inside the space's bounds
         assert d.lower <= walker.controller.params[d.path.rsplit(".", 1)[1]] <= d.upper, d.path
 

@@ -118,6 +118,15 @@ def test_the_speed_loop_integrates_each_steps_error():
     assert simbicon.speed_loop(0.0, goal=0.5, speed=0.9, gain=0.5) == pytest.approx(-0.2)
 
 
+def test_the_speed_loop_cuts_a_strides_error():
+    """A stride a push stopped (0 m/s against a goal of 0.9) moves the integral by gain x
+    the cut, 0.3 x 0.3, not 0.3 x 0.9; a smaller error is taken whole, either sign."""
+    assert simbicon.speed_loop(0.0, goal=0.9, speed=0.0, gain=0.3, error_max=0.3) == pytest.approx(0.09)
+    assert simbicon.speed_loop(0.0, goal=0.9, speed=2.0, gain=0.3, error_max=0.3) == pytest.approx(-0.09)
+    assert simbicon.speed_loop(0.1, goal=0.9, speed=0.8, gain=0.3, error_max=0.3) == pytest.approx(0.13)
+    assert simbicon.speed_loop(0.0, goal=0.9, speed=0.0, gain=0.3) == pytest.approx(0.27)  # None: not cut
+
+
 def test_the_travel_speed_is_the_paths_not_its_projection_on_the_heading():
     turned = np.array([np.cos(0.25), np.sin(0.25)])  # the trunk yawed 14° off the path
     assert simbicon.travel_speed(np.array([0.6, 0.0]), 0.5, turned) == pytest.approx(1.2)
@@ -233,6 +242,8 @@ def test_pd():
     ({"speed_ramp": 0.0}, "controller.params.speed_ramp must be > 0"),
     ({"speed_ki": -0.1}, "controller.params.speed_ki must be >= 0"),
     ({"line_gain": -0.1}, "controller.params.line_gain must be >= 0"),
+    ({"speed_error_max": 0.0}, "controller.params.speed_error_max must be > 0 m/s (or null: off), got 0.0"),
+    ({"speed_error_max": float("nan")}, "controller.params.speed_error_max must be finite"),
     ({"line_yaw_max": -0.1}, "controller.params.line_yaw_max must be >= 0"),
     ({"line_yaw_max": 2.0}, "controller.params.line_yaw_max must be < 1.5708 rad"),
     ({"speed_target": 1.0, "gaits": [{"speed": 1.0, "params": {"line_yaw_max": 2.0}}]},

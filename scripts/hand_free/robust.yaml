@@ -4,7 +4,9 @@
 # candidate 5; the walk and six trials at impulses, phases, loads and slopes no shipped suite
 # tries); the rest are speeds.yaml's at 0.9 m/s. Every HAT gain 0, a 75 kg man's strength,
 # hydroelastic feet, the legs colliding, the stance hip holding the vertical; the speed loop
-# ramps from the start's 0.5 m/s to 0.9 at 0.1 m/s².
+# ramps from the start's 0.5 m/s to 0.9 at 0.1 m/s², each stride's error cut to ±0.3 m/s
+# (speed_error_max, after the search: a backward push that stopped a stride wound the
+# integral up, and the walk ran until it fell; the one value tried on the suites).
 plant:
   contact_model: hydroelastic_with_fallback
 contact:
@@ -28,6 +30,7 @@ controller:
     speed_target: 0.9
     speed_ramp: 0.1
     speed_ki: 0.3
+    speed_error_max: 0.3
     swing_hip_early: 0.43906313322760987
     swing_hip_late: -0.08292942581860148
     cd: 0.6802530674098428

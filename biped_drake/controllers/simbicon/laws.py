@@ -33,12 +33,16 @@ def travel_speed(displacement, duration, heading):
     return speed if np.dot(displacement, heading) >= 0 else -speed
 
 
-def speed_loop(integral, *, goal, speed, gain):
+def speed_loop(integral, *, goal, speed, gain, error_max=None):
     """The speed loop's integral (m/s) after a step, the stride that ended with it having
-    gone at `speed` (m/s): moved by `gain` times the error, goal - speed. The law's
-    reference is the goal plus this integral, so the walk settles at the goal whatever
-    reference that takes."""
-    return integral + gain * (goal - speed)
+    gone at `speed` (m/s): moved by `gain` times the error, goal - speed, cut to
+    ±`error_max` (m/s; None: not cut). The law's reference is the goal plus this integral,
+    so the walk settles at the goal whatever reference that takes; the cut keeps a stride
+    that a push stopped from winding the integral up, after which the walk would run."""
+    error = goal - speed
+    if error_max is not None:
+        error = max(-error_max, min(error_max, error))
+    return integral + gain * error
 
 
 def line_heading(offset, *, gain, most):

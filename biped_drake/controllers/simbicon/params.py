@@ -40,6 +40,7 @@ class SimbiconParams:
     speed_reference: float = _default("speed_reference")
     speed_target: Optional[float] = _default("speed_target")
     speed_ki: float = _default("speed_ki")
+    speed_error_max: Optional[float] = _default("speed_error_max")
     speed_ramp: float = _default("speed_ramp")
     line_gain: float = _default("line_gain")
     line_yaw_max: float = _default("line_yaw_max")
@@ -117,6 +118,8 @@ def _check_ranges(p, prefix, suffix=""):
     if p.step_time_max < p.step_time_min:
         raise ConfigError(f"{prefix}step_time_max ({p.step_time_max}) must be >= step_time_min "
                           f"({p.step_time_min}){suffix}")
+    if p.speed_error_max is not None and not p.speed_error_max > 0:
+        raise ConfigError(f"{prefix}speed_error_max must be > 0 m/s (or null: off), got {p.speed_error_max}{suffix}")
     if p.foot_clearance is not None and not p.foot_clearance >= 0:
         raise ConfigError(f"{prefix}foot_clearance must be >= 0 m (or null: off), got {p.foot_clearance}{suffix}")
     if not p.line_yaw_max < math.pi / 2:

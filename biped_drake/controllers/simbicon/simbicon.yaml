@@ -34,6 +34,10 @@ speed_target: null  # m/s
 # Per step. 0.3 swung simbicon.yaml's walk (cv 0.3) held to 0.5 m/s between 1.0 and -0.1
 # m/s about every 9 s (stride CV 78 % over 100 s); 0.1 held it (8 % over 40 s).
 speed_ki: 0.1
+# m/s, or null: off. Each stride's error is cut to ±this before the integral takes it: a
+# stride that a push stopped (its mean speed near 0) otherwise winds the reference up by
+# speed_ki x the whole goal, and the walk runs after it.
+speed_error_max: null
 speed_ramp: 0.25  # m/s^2
 # Holding a line: at each step the trunk's heading target turns toward the start's line
 # (world y of the centre of mass at the first sample) by line_gain times the centre of

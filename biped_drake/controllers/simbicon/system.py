@@ -117,7 +117,7 @@ class SimbiconController(LeafSystem):
             speed = travel_speed(com[:2] - stride_start, t - stride_began, self._heading(context))
             integral = context.get_discrete_state(self._speed_integral).GetAtIndex(0)
             discrete_state.set_value(self._speed_integral, [speed_loop(
-                integral, goal=goal, speed=speed, gain=p.speed_ki)])
+                integral, goal=goal, speed=speed, gain=p.speed_ki, error_max=p.speed_error_max)])
             before, start = [*start, since], com[:2]
         discrete_state.set_value(self._stride, [*start, *before])
 
