@@ -17,7 +17,9 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
   through the pelvis's tilt (`swing_hip_angles`).
 - **Speed.** With `speed_target` set, an integral loop over strides moves the law's
   speed reference until the centre of mass's mean speed over each stride is the goal
-  (`speed_loop`, `travel_speed`), the goal ramping from the start's speed (`speed_goal`);
+  (`speed_loop`, `travel_speed`; each stride's error cut to `speed_error_max` if set, so
+  a push that stops the walk does not wind it up), the goal ramping from the start's speed
+  (`speed_goal`);
   `gaits` lists the params that differ by speed, interpolated at the goal (`gait_at`),
   since a cadence and stride fit for one speed walk only near it.
 - **A line.** With `line_gain` > 0, at each swap the trunk's heading target turns toward
