@@ -411,12 +411,14 @@ def test_the_swing_hip_is_kept_from_crossing_the_stance_foot(walker, plant, scen
     assert asked[None] > asked[0.1] + 50  # the law alone adducts it, toward the left foot
 
 
-def test_at_a_swap_the_speed_loop_takes_the_strides_mean_speed(walker, plant, scenario):
+@pytest.mark.parametrize("cut, first, second", [(None, -0.025, -0.05), (0.1, 0.0, 0.0)])
+def test_at_a_swap_the_speed_loop_takes_the_strides_mean_speed(walker, plant, scenario, cut, first, second):
     """A left stance that began at 0 s with the centre of mass 0.3 m behind, ending at
     0.4 s: the goal is 0.5 + 0.25·0.4 = 0.6 m/s. The first step alone went 0.75 m/s, so the
     integral moves from 0.05 by 0.5·(0.6 - 0.75) to -0.025, and the next step starts here.
-    With a step before it that began at -0.4 s 0.64 m behind, the stride went 0.8 m/s: -0.05."""
-    system = simbicon.make(walker, speed_target=1.0, speed_ki=0.5, speed_ramp=0.25)
+    With a step before it that began at -0.4 s 0.64 m behind, the stride went 0.8 m/s: -0.05.
+    With speed_error_max 0.1 each error is cut to -0.1: 0.05 - 0.05 = 0 both times."""
+    system = simbicon.make(walker, speed_target=1.0, speed_ki=0.5, speed_ramp=0.25, speed_error_max=cut)
     # The lifted right foot lands.
     context, com, heading = _context_at(system, plant, initial_state(plant, scenario)[0], contact=[1.0, 1.0])
     behind = com[:2] - 0.3 * heading
@@ -429,11 +431,11 @@ def test_at_a_swap_the_speed_loop_takes_the_strides_mean_speed(walker, plant, sc
     after = system.EvalUniquePeriodicDiscreteUpdate(context)
     assert after.get_vector(step).value() == pytest.approx([0.0, 0.4, 0.0])
     assert after.get_vector(stride).value() == pytest.approx([com[0], com[1], *behind, 0.0])
-    assert after.get_vector(integral).value() == pytest.approx([-0.025])
+    assert after.get_vector(integral).value() == pytest.approx([first])
     assert after.get_vector(first_speed).value() == pytest.approx([0.5])  # kept from the first sample
     stride_start = com[:2] - 0.64 * heading
     context.SetDiscreteState(stride, [*behind, *stride_start, -0.4])
-    assert system.EvalUniquePeriodicDiscreteUpdate(context).get_vector(integral).value() == pytest.approx([-0.05])
+    assert system.EvalUniquePeriodicDiscreteUpdate(context).get_vector(integral).value() == pytest.approx([second])
 
 
 def test_the_system_takes_the_gait_at_the_loops_goal(walker, plant, scenario):

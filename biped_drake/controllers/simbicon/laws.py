@@ -40,8 +40,8 @@ def speed_loop(integral, *, goal, speed, gain, error_max=None):
     so the walk settles at the goal whatever reference that takes; the cut keeps a stride
     that a push stopped from winding the integral up, after which the walk would run."""
     error = goal - speed
-    if error_max is not None:
-        error = max(-error_max, min(error_max, error))
+    if error_max is not None:  # the error first: a NaN stays NaN
+        error = min(max(error, -error_max), error_max)
     return integral + gain * error
 
 

@@ -103,7 +103,8 @@ def load_params(params) -> SimbiconParams:
 
 
 # Params a gait may change: the numbers of the step, the targets and the gains (the speed
-# loop's too), not the speed loop's goal, which chooses the gait.
+# loop's too), not the speed loop's goal, which chooses the gait, nor a param that may be
+# null (foot_clearance, speed_error_max).
 GAIT_PARAMS = tuple(f.name for f in dataclasses.fields(SimbiconParams)
                     if f.type is float and f.name not in ("speed_reference", "speed_ramp"))
 
