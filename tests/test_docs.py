@@ -414,6 +414,15 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
     ("docs/hand_free.md", lambda: "| held-out (43) | {} (the balance controller with the hand: {}) | {} | {} |".format(
         _card("robust_heldout")["survived"], _card("balance_heldout")["survived"], _largest(_card("robust_heldout")),
         _as_a_body(_card("robust_heldout")))),
+    ("docs/hand_free.md", lambda: "in {} of the shipped suite's {} recoveries a foot turns {:.1f}–{:.0f}°".format(
+        *_not_a_body(_card("robust_suite"))[:1], _card("robust_suite")["survived"],
+        *_not_a_body(_card("robust_suite"))[1:])),
+    ("docs/hand_free.md", lambda: "in {} of the held-out suite's {} a foot turns {:.0f}–{:.0f}°".format(
+        *_not_a_body(_card("robust_heldout"))[:1], _card("robust_heldout")["survived"],
+        *_not_a_body(_card("robust_heldout"))[1:])),
+    ("docs/hand_free.md", lambda: "every push is survived up to {} N·s forward / backward / left on the shipped "
+                                  "suite (the goal: 30 / 80 / 45) and {} on the held-out one".format(
+        _as_a_body_pushes(_card("robust_suite")), _as_a_body_pushes(_card("robust_heldout")))),
     ("README.md", lambda: "`scripts/hand_free/robust.yaml`) survives {} of 45 ({} as a body),".format(
         _card("robust_suite")["survived"], _as_a_body(_card("robust_suite")))),
     ("README.md", lambda: "every payload and slope, pushes up to {} N·s, and {} of 43".format(
@@ -421,6 +430,33 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
     ("README.md", lambda: "On the held-out suite it survives {} of 43 (the balance controller with the hand: "
                           "{})".format(_card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"])),
 ]
+
+
+def _not_a_body(card):
+    """(how many, the least and the most a foot turned (deg)) of the survivors that do not
+    count as a body."""
+    from biped_drake.walk_checks import LEG_OVERLAP_M, STANCE_FOOT_TURN_DEG
+
+    turns = [t["stance_foot_turn_deg"] for t in card["trials"] if t["survived"]
+             and (t["leg_overlap_m"] > LEG_OVERLAP_M or t["stance_foot_turn_deg"] > STANCE_FOOT_TURN_DEG)]
+    return len(turns), min(turns), max(turns)
+
+
+def _as_a_body_pushes(card):
+    """Forward / backward / left: the largest impulse (N·s) up to which every push, at
+    each phase, is survived as a body."""
+    import re
+
+    from biped_drake.walk_checks import LEG_OVERLAP_M, STANCE_FOOT_TURN_DEG
+
+    limits = []
+    for direction in ("forward", "backward", "left"):
+        pushes = sorted((float(m.group(1)), t["survived"] and t["leg_overlap_m"] <= LEG_OVERLAP_M
+                         and t["stance_foot_turn_deg"] <= STANCE_FOOT_TURN_DEG)
+                        for t in card["trials"] for m in [re.match(rf"push_{direction}_(\d+)Ns_at", t["trial"])] if m)
+        failed = [impulse for impulse, body in pushes if not body]
+        limits.append(max(i for i, _ in pushes if not failed or i < min(failed)))
+    return " / ".join(f"{v:g}" for v in limits)
 
 
 def _four_ways(card):
