@@ -306,12 +306,17 @@ def _tried(card, direction):
     return f"{survived:g}" + (" (all tried)" if survived >= card["largest_impulse_tried_N_s"][direction] else "")
 
 
-def _as_a_body(card):
-    """Survived trials whose legs stayed apart and feet gripped (`biped-drake check`'s bounds)."""
+def _as_body(trial):
+    """A scorecard row survived with its legs apart and its feet gripping (`biped-drake check`'s bounds)."""
     from biped_drake.walk_checks import LEG_OVERLAP_M, STANCE_FOOT_TURN_DEG
 
-    return sum(t["survived"] and t["leg_overlap_m"] <= LEG_OVERLAP_M
-               and t["stance_foot_turn_deg"] <= STANCE_FOOT_TURN_DEG for t in card["trials"])
+    return bool(trial["survived"] and trial["leg_overlap_m"] <= LEG_OVERLAP_M
+                and trial["stance_foot_turn_deg"] <= STANCE_FOOT_TURN_DEG)
+
+
+def _as_a_body(card):
+    """Survived trials whose legs stayed apart and feet gripped."""
+    return sum(_as_body(t) for t in card["trials"])
 
 
 def _pressed_less(before, after):
@@ -422,7 +427,8 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
         *_not_a_body(_card("robust_heldout"))[1:])),
     ("docs/hand_free.md", lambda: "every push is survived up to {} N·s forward / backward / left on the shipped "
                                   "suite (the goal: 30 / 80 / 45) and {} on the held-out one".format(
-        _as_a_body_pushes(_card("robust_suite")), _as_a_body_pushes(_card("robust_heldout")))),
+        _as_a_body_pushes(_card("robust_suite"), "default"),
+        _as_a_body_pushes(_card("robust_heldout"), ROOT / "scripts" / "heldout_suite.yaml"))),
     ("README.md", lambda: "`scripts/hand_free/robust.yaml`) survives {} of 45 ({} as a body),".format(
         _card("robust_suite")["survived"], _as_a_body(_card("robust_suite")))),
     ("README.md", lambda: "every payload and slope, pushes up to {} N·s, and {} of 43".format(
@@ -435,28 +441,20 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
 def _not_a_body(card):
     """(how many, the least and the most a foot turned (deg)) of the survivors that do not
     count as a body."""
-    from biped_drake.walk_checks import LEG_OVERLAP_M, STANCE_FOOT_TURN_DEG
-
-    turns = [t["stance_foot_turn_deg"] for t in card["trials"] if t["survived"]
-             and (t["leg_overlap_m"] > LEG_OVERLAP_M or t["stance_foot_turn_deg"] > STANCE_FOOT_TURN_DEG)]
+    turns = [t["stance_foot_turn_deg"] for t in card["trials"] if t["survived"] and not _as_body(t)]
     return len(turns), min(turns), max(turns)
 
 
-def _as_a_body_pushes(card):
-    """Forward / backward / left: the largest impulse (N·s) up to which every push, at
-    each phase, is survived as a body."""
-    import re
+def _as_a_body_pushes(card, suite):
+    """Forward / backward / left: `evaluate`'s headline of `suite`'s scorecard `card` with
+    survival read as surviving as a body."""
+    from biped_drake import evaluate
 
-    from biped_drake.walk_checks import LEG_OVERLAP_M, STANCE_FOOT_TURN_DEG
-
-    limits = []
-    for direction in ("forward", "backward", "left"):
-        pushes = sorted((float(m.group(1)), t["survived"] and t["leg_overlap_m"] <= LEG_OVERLAP_M
-                         and t["stance_foot_turn_deg"] <= STANCE_FOOT_TURN_DEG)
-                        for t in card["trials"] for m in [re.match(rf"push_{direction}_(\d+)Ns_at", t["trial"])] if m)
-        failed = [impulse for impulse, body in pushes if not body]
-        limits.append(max(i for i, _ in pushes if not failed or i < min(failed)))
-    return " / ".join(f"{v:g}" for v in limits)
+    suite = evaluate.load_suite(suite)
+    rows = {t["trial"]: t for t in card["trials"]}
+    results = [{"ok": True, "row": {**rows[t.name], "survived": _as_body(rows[t.name])}} for t in suite.trials]
+    headline = evaluate.headline(suite, results)
+    return " / ".join(f"{headline[d]:g}" for d in ("forward", "backward", "left"))
 
 
 def _four_ways(card):
