@@ -292,7 +292,7 @@ SCORECARDS = {name: DOCS / "results" / f"{name}.json"
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
                            "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_0.9_heldout",
                            "speeds_1.3_heldout", "speeds_0.9_mesh4_suite", "speeds_0.9_mesh4_heldout", "robust_suite",
-                           "robust_heldout")}
+                           "robust_heldout", "open_loop_heldout")}
 
 
 def _card(name):
@@ -386,8 +386,8 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
                                   "one".format(
         *(n for card in (_card("simbicon_suite"), _card("simbicon_heldout"))
           for n in (card["survived"] - _as_a_body(card), card["survived"])))),
-    ("docs/hand_free.md", lambda: "| held-out (43) | {} (the balance controller with the hand: {}) | {} |".format(
-        _card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"],
+    ("docs/hand_free.md", lambda: "| held-out (43) | {} (the open loop with the full hand: {}) | {} |".format(
+        _card("simbicon_heldout")["survived"], _card("open_loop_heldout")["survived"],
         _largest(_card("simbicon_heldout")))),
     ("docs/hand_free.md", lambda: "| shipped (45), 0.9 m/s | {} | {} |".format(
         _card("speeds_0.9_suite")["survived"], _largest(_card("speeds_0.9_suite")))),
@@ -412,13 +412,23 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
     *(("docs/hand_free.md", lambda key=key: "press the legs under 5 mm where they pressed {:.1f}–{:.1f} |".format(
         *_pressed_less(_card(f"speeds_0.9_{key}"), _card(f"speeds_0.9_mesh4_{key}"))))
       for key in ("suite", "heldout")),
-    ("docs/hand_free.md", lambda: "| shipped (45) | {} (the open loop with the full hand: {}) | {} (open loop: {}) "
-                                  "| {} |".format(
-        _card("robust_suite")["survived"], _card("open_loop_suite")["survived"], _largest(_card("robust_suite")),
-        _largest(_card("open_loop_suite")), _as_a_body(_card("robust_suite")))),
-    ("docs/hand_free.md", lambda: "| held-out (43) | {} (the balance controller with the hand: {}) | {} | {} |".format(
-        _card("robust_heldout")["survived"], _card("balance_heldout")["survived"], _largest(_card("robust_heldout")),
-        _as_a_body(_card("robust_heldout")))),
+    *(("docs/hand_free.md", lambda suite=suite, key=key, n=n, path=path: (
+        "| {} ({}) | {} (the open loop with the full hand: {}) | {} (open loop: {}) "
+        "| {}; {} (open loop: {}; {}) |").format(
+        suite, n, _card(f"robust_{key}")["survived"], _card(f"open_loop_{key}")["survived"],
+        _largest(_card(f"robust_{key}")), _largest(_card(f"open_loop_{key}")), _as_a_body(_card(f"robust_{key}")),
+        _as_a_body_pushes(_card(f"robust_{key}"), path), _as_a_body(_card(f"open_loop_{key}")),
+        _as_a_body_pushes(_card(f"open_loop_{key}"), path)))
+      for suite, key, n, path in (("shipped", "suite", 45, "default"),
+                                  ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml"))),
+    ("docs/hand_free.md", lambda: "the open loop survives {} of its 43 (`docs/results/open_loop_heldout.json`; "
+                                  "it falls only to the forward 80 N·s at 70 %)".format(
+        _card("open_loop_heldout")["survived"])),
+    ("docs/hand_free.md", lambda: "and {} of its {} recoveries pass one leg {:.0f}–{:.0f} mm into the other "
+                                  "({} of its {} on the shipped suite, {:.0f}–{:.0f} mm); as a body could, "
+                                  "it survives {} and {}".format(
+        *_crossed(_card("open_loop_heldout")), *_crossed(_card("open_loop_suite")),
+        _as_a_body(_card("open_loop_heldout")), _as_a_body(_card("open_loop_suite")))),
     ("docs/hand_free.md", lambda: "in {} of the shipped suite's {} recoveries a foot turns {:.1f}–{:.0f}°".format(
         *_not_a_body(_card("robust_suite"))[:1], _card("robust_suite")["survived"],
         *_not_a_body(_card("robust_suite"))[1:])),
@@ -433,8 +443,10 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
         _card("robust_suite")["survived"], _as_a_body(_card("robust_suite")))),
     ("README.md", lambda: "every payload and slope, pushes up to {} N·s, and {} of 43".format(
         _largest(_card("robust_suite")), _card("robust_heldout")["survived"])),
-    ("README.md", lambda: "On the held-out suite it survives {} of 43 (the balance controller with the hand: "
-                          "{})".format(_card("simbicon_heldout")["survived"], _card("balance_heldout")["survived"])),
+    ("README.md", lambda: "On the held-out suite it survives {} of 43 (the open loop with the hand: "
+                          "{})".format(_card("simbicon_heldout")["survived"], _card("open_loop_heldout")["survived"])),
+    ("README.md", lambda: "and {} of 43 held-out (the open loop with the hand: {})".format(
+        _card("robust_heldout")["survived"], _card("open_loop_heldout")["survived"])),
 ]
 
 
@@ -443,6 +455,16 @@ def _not_a_body(card):
     count as a body."""
     turns = [t["stance_foot_turn_deg"] for t in card["trials"] if t["survived"] and not _as_body(t)]
     return len(turns), min(turns), max(turns)
+
+
+def _crossed(card):
+    """(how many, of how many survivors, the least and the most overlap (mm)) of the
+    survivors whose legs pass more than the check allows into each other."""
+    from biped_drake.walk_checks import LEG_OVERLAP_M
+
+    survivors = [t for t in card["trials"] if t["survived"]]
+    mm = [1000 * t["leg_overlap_m"] for t in survivors if t["leg_overlap_m"] > LEG_OVERLAP_M]
+    return len(mm), len(survivors), min(mm), max(mm)
 
 
 def _as_a_body_pushes(card, suite):
