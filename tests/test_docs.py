@@ -292,7 +292,7 @@ SCORECARDS = {name: DOCS / "results" / f"{name}.json"
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
                            "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_0.9_heldout",
                            "speeds_1.3_heldout", "speeds_0.9_mesh4_suite", "speeds_0.9_mesh4_heldout", "robust_suite",
-                           "robust_heldout", "open_loop_heldout")}
+                           "robust_heldout", "open_loop_heldout", "robust_four_way")}
 
 
 def _card(name):
@@ -421,6 +421,15 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
         _as_a_body_pushes(_card(f"open_loop_{key}"), path)))
       for suite, key, n, path in (("shipped", "suite", 45, "default"),
                                   ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml"))),
+    ("docs/hand_free.md", lambda: "| {} (open loop: {}) | {}; {} (open loop: {}; {}) |".format(
+        _largest(_card("robust_four_way"), FOUR), _largest(_card("open_loop_four_way"), FOUR),
+        _as_a_body(_card("robust_four_way")), _as_a_body_pushes(_card("robust_four_way"), "four_way", FOUR),
+        _as_a_body(_card("open_loop_four_way")), _as_a_body_pushes(_card("open_loop_four_way"), "four_way", FOUR))),
+    ("docs/hand_free.md", lambda: "the open loop survives {} and the robust walker {}; as a body {} ({} of its "
+                                  "recoveries cross the legs, up to {:.0f} mm) and {}".format(
+        _card("open_loop_four_way")["survived"], _card("robust_four_way")["survived"],
+        _as_a_body(_card("open_loop_four_way")), *_crossed(_card("open_loop_four_way"))[:1],
+        _crossed(_card("open_loop_four_way"))[3], _as_a_body(_card("robust_four_way")))),
     ("docs/hand_free.md", lambda: "the open loop survives {} of its 43 (`docs/results/open_loop_heldout.json`; "
                                   "it falls only to the forward 80 N·s at 70 %)".format(
         _card("open_loop_heldout")["survived"])),
@@ -467,16 +476,19 @@ def _crossed(card):
     return len(mm), len(survivors), min(mm), max(mm)
 
 
-def _as_a_body_pushes(card, suite):
-    """Forward / backward / left: `evaluate`'s headline of `suite`'s scorecard `card` with
-    survival read as surviving as a body."""
+FOUR = ("forward", "backward", "left", "right")
+
+
+def _as_a_body_pushes(card, suite, directions=("forward", "backward", "left")):
+    """`evaluate`'s headline of `suite`'s scorecard `card`, in `directions`, with survival
+    read as surviving as a body."""
     from biped_drake import evaluate
 
     suite = evaluate.load_suite(suite)
     rows = {t["trial"]: t for t in card["trials"]}
     results = [{"ok": True, "row": {**rows[t.name], "survived": _as_body(rows[t.name])}} for t in suite.trials]
     headline = evaluate.headline(suite, results)
-    return " / ".join(f"{headline[d]:g}" for d in ("forward", "backward", "left"))
+    return " / ".join(f"{headline[d]:g}" for d in directions)
 
 
 def _four_ways(card):
@@ -484,8 +496,8 @@ def _four_ways(card):
         *(card["largest_impulse_survived_N_s"][d] for d in ("forward", "backward", "left", "right")))
 
 
-def _largest(card):
-    return " / ".join(f"{card['largest_impulse_survived_N_s'][d]:g}" for d in ("forward", "backward", "left"))
+def _largest(card, directions=("forward", "backward", "left")):
+    return " / ".join(f"{card['largest_impulse_survived_N_s'][d]:g}" for d in directions)
 
 
 def _nominal(card, work_unit):
@@ -503,7 +515,13 @@ def test_the_robust_walkers_falls_are_the_pages():
              "| left 60 N·s at 50 % and 80 N·s at both phases; the 0.4 friction |"),
             ("heldout", ["push_forward_60Ns_at_70pct", "push_forward_80Ns_at_30pct", "push_forward_80Ns_at_70pct",
                          "push_left_60Ns_at_30pct", "push_left_80Ns_at_30pct", "push_left_80Ns_at_70pct"],
-             "| forward 60 N·s at 70 % and 80 N·s at both phases; left 60 N·s at 30 % and 80 N·s at both |")):
+             "| forward 60 N·s at 70 % and 80 N·s at both phases; left 60 N·s at 30 % and 80 N·s at both |"),
+            ("four_way", ["push_forward_60Ns_at_25pct", "push_forward_80Ns_at_25pct", "push_forward_80Ns_at_75pct",
+                          "push_left_60Ns_at_0pct", "push_left_60Ns_at_50pct",
+                          *(f"push_left_80Ns_at_{p}pct" for p in (0, 25, 50, 75)), "push_right_60Ns_at_50pct",
+                          *(f"push_right_80Ns_at_{p}pct" for p in (0, 25, 50, 75)), "friction_0.4"],
+             "| forward 60 N·s at 25 % and 80 N·s at 25 and 75 %; left 60 N·s at 0 and 50 % and 80 N·s at all four; "
+             "right 60 N·s at 50 % and 80 N·s at all four; the 0.4 friction |")):
         assert [t["trial"] for t in _card(f"robust_{key}")["trials"] if not t["survived"]] == falls
         assert said in page
 
