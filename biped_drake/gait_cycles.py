@@ -83,6 +83,25 @@ def step_lengths(strikes, x_self, x_other):
     return x_self[strikes] - x_other[strikes]
 
 
+def step_widths(strikes, p_self, other_strikes, p_other):
+    """At each strike of a foot that falls between two strikes of the other: its ankle's
+    distance (m) from the line through the other ankle's positions at those two strikes,
+    in the horizontal plane (p_self, p_other: (n, 2) ankle x, y), the usual definition of
+    step width (the sideways distance between the feet, whichever way the walk heads)."""
+    widths = []
+    for i in strikes:
+        later = np.searchsorted(other_strikes, i)
+        if later == 0 or later == len(other_strikes):
+            continue
+        a, b = p_other[other_strikes[later - 1]], p_other[other_strikes[later]]
+        along = b - a
+        length = math.hypot(*along)
+        if length > 0.0:
+            offset = p_self[i] - a
+            widths.append(abs(along[0] * offset[1] - along[1] * offset[0]) / length)
+    return np.array(widths)
+
+
 def double_support_percent(right_contact, left_contact):
     return 100.0 * np.mean(right_contact & left_contact)
 

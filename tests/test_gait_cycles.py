@@ -92,3 +92,27 @@ def test_stance_turns_are_each_stances_heading_range():
     turns = gait_cycles.stance_turns(heading, strikes, offs)
     np.testing.assert_allclose(turns, np.degrees([0.3, 2 * np.pi - 3.1 - 3.0, 0.2]))
     np.testing.assert_allclose(gait_cycles.stance_turns(heading, strikes, offs, first=2), turns[1:])
+
+
+def test_step_widths_are_distances_from_the_other_feets_line():
+    # The left foot strikes at samples 0, 4 and 8 along y = 0.1, going +x; the right at 2
+    # and 6, at y = -0.05 and -0.1: widths 0.15 and 0.2 m. A strike before the other foot's
+    # first or after its last has no line and no width.
+    p_left = np.zeros((9, 2))
+    p_left[:, 0], p_left[:, 1] = 0.3 * np.arange(9), 0.1
+    p_right = np.array([[0.3 * k, -0.05 if k < 4 else -0.1] for k in range(9)])
+    left, right = np.array([0, 4, 8]), np.array([2, 6])
+    np.testing.assert_allclose(gait_cycles.step_widths(right, p_right, left, p_left), [0.15, 0.2])
+    # The left's strike at 4 lies between the right's at 2 and 6: the line from (0.6, -0.05)
+    # to (1.8, -0.1); the left ankle at (1.2, 0.1) is 0.175 m above the line's midpoint,
+    # 0.175·cos(atan(0.05 / 1.2)) from it.
+    np.testing.assert_allclose(gait_cycles.step_widths(left, p_left, right, p_right),
+                               [0.175 * np.cos(np.arctan2(0.05, 1.2))])
+
+
+def test_step_widths_follow_the_walks_heading():
+    # The same feet walking along y (rotated 90°): the widths do not change.
+    p_other = np.array([[0.0, 0.6 * k] for k in range(5)])
+    p_self = np.array([[0.12, 0.6 * k + 0.3] for k in range(5)])
+    np.testing.assert_allclose(gait_cycles.step_widths(np.array([1, 2]), p_self, np.array([0, 2, 4]), p_other),
+                               [0.12, 0.12])

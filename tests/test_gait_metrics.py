@@ -81,6 +81,13 @@ def test_strides_and_steps_between_the_ankles(synthetic):
     np.testing.assert_allclose(g["right_step_length_m"], ahead, atol=1e-9)
     np.testing.assert_allclose(g["left_step_length_m"], -ahead, atol=1e-9)
     assert g["summary"]["stride_cv"] == pytest.approx(0.0, abs=1e-9)
+    # Both ankles travel along x, so each strike's width is the ankles' y apart; the right's
+    # strikes at 1.3, 2.5 and 3.7 s and the left's at 0.7, 1.9 and 3.1 s lie between two of
+    # the other's (0.1 s and 4.3 s do not).
+    apart = origins["left_foot"][0, 1] - origins["right_foot"][0, 1]
+    assert apart == pytest.approx(2 * 0.085)
+    np.testing.assert_allclose(g["step_width_m"], [apart] * 6, atol=1e-9)
+    assert g["summary"]["step_width_m"]["count"] == 6
 
 
 def test_the_stride_cv_of_a_walk_backward_is_as_large_as_forward():

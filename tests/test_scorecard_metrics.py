@@ -109,3 +109,32 @@ def test_lateral_drift_is_the_pelvis_farthest_from_its_start_sideways(walks):
     drift = scorecard_metrics.row(scorecard_metrics.TrialRun(result.metrics, result.log, scenario))["lateral_drift_m"]
     assert drift == pytest.approx(np.abs(y - y[0]).max()) and drift > 0
     assert {m.name: m.unit for m in scorecard_metrics.METRICS}["lateral_drift_m"] == "m"
+
+
+def test_step_width_is_the_feet_apart_sideways_at_their_strikes():
+    """The mean over the walk's strikes after the transient of the striking ankle's distance
+    from the line through the other ankle at its strikes before and after, worked out from
+    the log; a straight walk along x reads nearly the ankles' y apart at each strike (the
+    ellipsoid feet roll, and an ankle moves a little in its stance)."""
+    from biped_drake import gait_cycles, model
+
+    scenario = dataclasses.replace(load_scenario(), duration=8.0)  # 4 cycles: 2 past the transient
+    result = run.simulate(scenario)
+    row = scorecard_metrics.row(scorecard_metrics.TrialRun(result.metrics, result.log, scenario))
+    _, origins = model.replay_points(result.log["q"])
+    xy = {side: origins[f"{side}_foot"][:, :2] for side in ("right", "left")}
+    strikes = {side: gait_cycles.contact_events(result.log["t"], result.log[f"{side}_foot_force"][:, 2])[0]
+               for side in ("right", "left")}
+    widths = []
+    for side, other in (("right", "left"), ("left", "right")):
+        for i in strikes[side][2:]:
+            before, after = strikes[other][strikes[other] < i], strikes[other][strikes[other] > i]
+            if len(before) and len(after):
+                a, b = xy[other][before[-1]], xy[other][after[0]]
+                (ux, uy), (px, py) = b - a, xy[side][i] - a
+                widths.append(abs(ux * py - uy * px) / np.hypot(ux, uy))
+    assert len(widths) >= 3 and row["step_width_m"] == pytest.approx(np.mean(widths))
+    apart = origins["left_foot"][:, 1] - origins["right_foot"][:, 1]
+    at_strikes = np.concatenate([strikes["right"][2:], strikes["left"][2:]])
+    assert row["step_width_m"] == pytest.approx(apart[at_strikes].mean(), abs=0.02)
+    assert {m.name: m.unit for m in scorecard_metrics.METRICS}["step_width_m"] == "m"
