@@ -84,7 +84,9 @@ class HatPdController(LeafSystem):
         self._R_RefW = RollPitchYaw(gains.reference_rpy).ToRotationMatrix().inverse().matrix()
         self._y_ref = float(y_ref)
         self._hat = plant.GetBodyByName("hat")
-        self._hat_index = self._hat.index()
+        # One force, refilled at every evaluation: set_value copies it into the output.
+        self._applied = ExternallyAppliedSpatialForce()
+        self._applied.body_index = self._hat.index()
         # A scratch plant context, overwritten from the input at every evaluation (it
         # carries nothing from one evaluation to the next).
         self._plant_context = plant.CreateDefaultContext()
@@ -105,15 +107,14 @@ class HatPdController(LeafSystem):
     def _calc_spatial_forces(self, context, output):
         plant, ctx = self._plant, self._plant_context
         plant.SetPositionsAndVelocities(ctx, self._state_port.Eval(context))
-        X_WH = self._hat.EvalPoseInWorld(ctx)
-        # numpy 3x3 products: cheaper than RotationMatrix and RigidTransform calls.
-        R_WH = X_WH.rotation().matrix()
+        # [R_WH | p_WH] in one call; numpy 3x3 products: cheaper than RotationMatrix and RigidTransform calls.
+        X_WH = self._hat.EvalPoseInWorld(ctx).GetAsMatrix34()
+        R_WH, p_WH = X_WH[:, :3], X_WH[:, 3]
         w_WH = self._hat.EvalSpatialVelocityInWorld(ctx).rotational()
         p_WCm = plant.CalcCenterOfMassPositionInWorld(ctx)
         v_WCm = plant.CalcCenterOfMassTranslationalVelocityInWorld(ctx)
-        applied = ExternallyAppliedSpatialForce()
-        applied.body_index = self._hat_index
-        applied.p_BoBq_B = (p_WCm - X_WH.translation()) @ R_WH  # R_WHᵀ·p_HoCm_W: the CoM in the HAT frame
+        applied = self._applied
+        applied.p_BoBq_B = (p_WCm - p_WH) @ R_WH  # R_WHᵀ·p_HoCm_W: the CoM in the HAT frame
         applied.F_Bq_W = SpatialForce(hat_wrench(R_error=R_WH @ self._R_RefW, w_WH=w_WH, p_WCm=p_WCm, v_WCm=v_WCm,
                                                  y_ref=self._y_ref, gains=self._gains))  # R_WH·R_WRefᵀ
         output.set_value([applied])

@@ -12,7 +12,10 @@ by CPU time, beside the walk's (logging on and off) and MuJoCo's humanoid's at t
 step (benchmark.py's anchor; skipped if mujoco is not installed), says what everything
 but the plant costs and bounds the same-step ratio that taking it out of Python could reach.
 How closely the replay follows the walk (its pelvis's largest distance from the log's) is
-printed beside it: a replay that fell would step a different contact problem.
+printed beside it: a replay that fell would step a different contact problem. The same replay
+with as many empty Python LeafSystems as the walk evaluates at every step (each reads the
+state and adds zeros to the forces) says what Python's systems cost before they compute
+anything: the floor of any walk whose systems are Python.
 """
 
 import argparse
@@ -24,7 +27,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.analysis import Simulator
-from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
@@ -80,20 +83,47 @@ def hat_generalized_forces(walk, x, wrenches):
     return tau
 
 
-def replay_diagram(scenario, times, forces, damping):
-    """The plant and the forces' TrajectorySource."""
+# The walk's Python systems that its every step evaluates: the schedule, the actuator, the
+# passive moments, the HAT controller, the foot forces (logged at every step) and the gait
+# phase estimator (updated at the log's rate, every step).
+WALK_PYTHON_SYSTEMS = 6
+
+
+class EmptyPythonSystem(LeafSystem):
+    """A Python system that reads the plant's state and gives zero generalized forces."""
+
+    def __init__(self, plant):
+        super().__init__()
+        self._state = self.DeclareVectorInputPort("state", plant.num_positions() + plant.num_velocities())
+        self.DeclareVectorOutputPort("generalized_force", plant.num_velocities(), self._calc,
+                                     prerequisites_of_calc={self._state.ticket()})
+
+    def _calc(self, context, output):
+        self._state.Eval(context)
+        output.SetZero()
+
+
+def replay_diagram(scenario, times, forces, damping, empty=0):
+    """The plant and the forces' TrajectorySource, with `empty` EmptyPythonSystems adding
+    their zeros to the forces."""
     builder = DiagramBuilder()
     plant, _, _ = make_plant(scenario, builder, damping)
     source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(times, forces.T)))
-    connect_joint_moments(builder, plant, [source.get_output_port()], damping)
+    sources = [source.get_output_port()]
+    for _ in range(empty):
+        system = builder.AddSystem(EmptyPythonSystem(plant))
+        builder.Connect(plant.get_state_output_port(), system.get_input_port())
+        sources.append(system.get_output_port())
+    connect_joint_moments(builder, plant, sources, damping)
     return builder.Build(), plant
 
 
-def replay(scenario, times, x, forces, damping, segment):
+def replay(scenario, times, x, forces, damping, segment, empty=0):
     """(CPU s per plant step, the pelvis's largest distance (m) from the log's) of the replay,
-    in segments of `segment` samples each started from the walk's state: replayed open
-    loop, a walk's rounding errors grow about tenfold every 0.1 s."""
-    diagram, plant = replay_diagram(scenario, times, forces, damping)
+    in segments of `segment` samples each started from the walk's state (replayed open
+    loop, a walk's rounding errors grow about tenfold every 0.1 s), with `empty`
+    EmptyPythonSystems."""
+    diagram, plant = replay_diagram(scenario, times, forces, damping, empty)
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
     plant_context = plant.GetMyMutableContextFromRoot(context)
@@ -144,15 +174,16 @@ def main():
     scenario.duration = step * round(args.duration / step)
     segment = round(min(args.segment or 0.5, scenario.duration) / step)
     times, x, forces, damping = logged_forces(*timed_walk(scenario, log=True)[1:], scenario)
-    runs = {"walk": [], "walk, logging off": [], "plant": [], "mujoco": []}
+    runs = {"walk": [], "walk, logging off": [], "plant": [], "plant, empty Python": [], "mujoco": []}
     gaps, contacts = [], []
     for i in range(args.repeats):
         # DCBA then ABCD: a drift of the machine's speed within a round cancels.
         for which in tuple(runs)[::1 if i % 2 else -1]:
             if which.startswith("walk"):
                 runs[which].append(timed_walk(scenario, log=which == "walk")[0])
-            elif which == "plant":
-                per_step, gap = replay(scenario, times, x, forces, damping, segment)
+            elif which.startswith("plant"):
+                empty = WALK_PYTHON_SYSTEMS if which == "plant, empty Python" else 0
+                per_step, gap = replay(scenario, times, x, forces, damping, segment, empty)
                 runs[which].append(per_step)
                 gaps.append(gap)
             elif anchor:
@@ -166,6 +197,9 @@ def main():
           f"off: {median['walk, logging off']:.0f}")
     print(f"  its plant alone, its Python systems' forces replayed: {median['plant']:.0f} "
           f"(the pelvis within {1e3 * max(gaps):.2g} mm of the walk's)")
+    print(f"  the same with {WALK_PYTHON_SYSTEMS} empty Python systems (the walk's per step) added: "
+          f"{median['plant, empty Python']:.0f}, {median['plant, empty Python'] - median['plant']:.1f} more "
+          f"(each {(median['plant, empty Python'] - median['plant']) / WALK_PYTHON_SYSTEMS:.1f})")
     print(f"  everything but the plant (the Python systems, the loggers, the diagram's own dispatch): "
           f"{100 * (1 - median['plant'] / median['walk']):.0f} % of the walk's step; with logging off "
           f"{100 * (1 - median['plant'] / median['walk, logging off']):.0f} %")
@@ -174,7 +208,7 @@ def main():
         return 0
     print(f"  MuJoCo's humanoid held toward its start pose, mj_step from Python: {median['mujoco']:.0f} "
           f"({statistics.mean(contacts):.1f} contacts a step)")
-    for name in ("walk", "plant"):
+    for name in ("walk", "plant", "plant, empty Python"):
         ratios = [m / w for m, w in zip(runs["mujoco"], runs[name])]
         print(f"same-step ratio, MuJoCo / the {name}: {statistics.median(ratios):.2f} "
               f"(rounds: {', '.join(f'{r:.2f}' for r in ratios)}; the goal 0.5)")

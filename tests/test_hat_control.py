@@ -77,3 +77,20 @@ def test_leaf_system_turns_toward_its_reference(plant):
     system.GetInputPort("state").FixValue(context, plant.GetPositionsAndVelocities(pc))
     w = system.GetOutputPort("wrench").Eval(context)
     np.testing.assert_allclose(w[:3], [0, 1000 * 0.2, 0], atol=1e-9)
+
+
+def test_each_context_keeps_its_own_force(plant):
+    """The system refills one force at every evaluation; each output holds a copy, so a
+    second context's evaluation does not change the first's."""
+    system = HatPdController(plant, GAINS, y_ref=0.0)
+    slow, fast = system.CreateDefaultContext(), system.CreateDefaultContext()
+    pc = plant.CreateDefaultContext()
+    for context, speed in ((slow, 0.3), (fast, 1.3)):
+        plant.SetVelocities(pc, np.r_[0, 0, 0, speed, 0, 0, np.zeros(13)])
+        system.GetInputPort("state").FixValue(context, plant.GetPositionsAndVelocities(pc))
+    (first,) = system.GetOutputPort("spatial_forces").Eval(slow)
+    system.GetOutputPort("spatial_forces").Eval(fast)
+    (again,) = system.GetOutputPort("spatial_forces").Eval(slow)
+    np.testing.assert_allclose(again.F_Bq_W.translational(), [0, 0, 0], atol=1e-9)
+    np.testing.assert_allclose(first.F_Bq_W.translational(), [0, 0, 0], atol=1e-9)
+    np.testing.assert_allclose(system.GetOutputPort("wrench").Eval(fast)[3:], [-100 * (1.3 - 0.3), 0, 0], atol=1e-9)

@@ -40,6 +40,9 @@ def test_the_replayed_forces_step_the_walk_again(logged):
     for segment in (100, 20):
         _, gap = plant_floor.replay(scenario, times, x, forces, damping, segment)
         assert gap < 1e-9
+    # The empty Python systems add zeros: the same steps.
+    _, gap = plant_floor.replay(scenario, times, x, forces, damping, 20, empty=plant_floor.WALK_PYTHON_SYSTEMS)
+    assert gap < 1e-9
     # Without the HAT's wrench it is another walk (measured: 0.33 m apart after 0.5 s).
     _, gap = plant_floor.replay(scenario, times, x, forces - hat_generalized, damping, 100)
     assert gap > 1e-3
@@ -101,3 +104,18 @@ def test_bad_arguments_are_one_line_errors(flags, message):
                          text=True)
     assert run.returncode == 2
     assert run.stderr.strip() == f"plant_floor.py: error: {message}"
+
+
+def test_the_empty_python_systems_are_evaluated_at_every_step(logged):
+    """Each empty system is in the forces' Adder, so the plant's step evaluates it: a count
+    of its calls over a replay is the replay's steps."""
+    scenario, _, _, times, x, forces, damping = logged
+    calls = []
+    original = plant_floor.EmptyPythonSystem._calc
+    plant_floor.EmptyPythonSystem._calc = lambda self, context, output: (calls.append(id(self)),
+                                                                         original(self, context, output))
+    try:
+        plant_floor.replay(scenario, times, x, forces, damping, 100, empty=2)
+    finally:
+        plant_floor.EmptyPythonSystem._calc = original
+    assert len(set(calls)) == 2 and len(calls) >= 2 * (len(times) - 1)
