@@ -83,22 +83,31 @@ def step_lengths(strikes, x_self, x_other):
     return x_self[strikes] - x_other[strikes]
 
 
-def step_widths(strikes, p_self, other_strikes, p_other):
-    """At each strike of a foot that falls between two strikes of the other: its ankle's
-    distance (m) from the line through the other ankle's positions at those two strikes,
-    in the horizontal plane (p_self, p_other: (n, 2) ankle x, y), the usual definition of
-    step width (the sideways distance between the feet, whichever way the walk heads)."""
+# m: a line of progression shorter than this (the other foot stepped nearly in place) has
+# no direction to measure a width across.
+SHORTEST_PROGRESSION_M = 0.1
+
+
+def step_widths(strikes, p_self, other_strikes, p_other, side):
+    """At each strike of a foot strictly between two strikes of the other: its ankle's
+    signed distance (m) from the other's line of progression, the line through the other
+    ankle's positions at those two strikes, in the horizontal plane (p_self, p_other: (n,
+    2) ankle x, y). This is the gait lab's base of support (GAITRite's heel-to-heel). `side`
+    is +1 for the left foot, -1 for the right: the width is positive with the foot on its
+    own side of the other's line, negative for a step that crosses it. A strike whose line
+    is under SHORTEST_PROGRESSION_M is left out; in a recovery whose steps go sideways the
+    line turns with them."""
+    other_strikes = np.asarray(other_strikes)
     widths = []
     for i in strikes:
-        later = np.searchsorted(other_strikes, i)
-        if later == 0 or later == len(other_strikes):
+        before, after = other_strikes[other_strikes < i], other_strikes[other_strikes > i]
+        if not len(before) or not len(after):
             continue
-        a, b = p_other[other_strikes[later - 1]], p_other[other_strikes[later]]
-        along = b - a
-        length = math.hypot(*along)
-        if length > 0.0:
-            offset = p_self[i] - a
-            widths.append(abs(along[0] * offset[1] - along[1] * offset[0]) / length)
+        a, b = p_other[before[-1]], p_other[after[0]]
+        (ux, uy), (px, py) = b - a, p_self[i] - a
+        length = math.hypot(ux, uy)
+        if length >= SHORTEST_PROGRESSION_M:
+            widths.append(side * (ux * py - uy * px) / length)  # +: to the left of the line's direction
     return np.array(widths)
 
 

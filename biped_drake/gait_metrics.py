@@ -7,7 +7,8 @@ strike where a foot's logged vertical contact force has stayed above `on_N` for
 below `off_N` as long. Cycles run from right heel strike to right heel strike; a stride
 is how far a foot's ankle (its frame origin) moved along x between two of its successive
 strikes, a step the striking foot's ankle x minus the other's, and a step width the
-striking ankle's sideways distance from the other's line between its strikes before and after. The first
+striking ankle's distance from the other's line of progression (its strikes before and
+after), negative for a step that crosses it. The first
 `skip_cycles` cycles are transient and left out of the summary. The flight and
 lowest-point checks stay geometric, on the collision ellipsoids' lowest points, and so
 does the legs' overlap: unless `contact.legs_collide`, the walk's contact lets the legs pass
@@ -71,8 +72,8 @@ def analyze(log, body_weight_N, skip_cycles=2):
     right_steps = gait_cycles.step_lengths(rs[skip_cycles:], right_ankle, left_ankle)
     left_steps = gait_cycles.step_lengths(ls[skip_cycles:], left_ankle, right_ankle)
     right_xy, left_xy = origins["right_foot"][:, :2], origins["left_foot"][:, :2]
-    widths = np.concatenate([gait_cycles.step_widths(rs[skip_cycles:], right_xy, ls, left_xy),
-                             gait_cycles.step_widths(ls[skip_cycles:], left_xy, rs, right_xy)])
+    widths = np.concatenate([gait_cycles.step_widths(rs[skip_cycles:], right_xy, ls, left_xy, side=-1),
+                             gait_cycles.step_widths(ls[skip_cycles:], left_xy, rs, right_xy, side=+1)])
     toe_off = gait_cycles.event_percent(right_offs, cycles)
     # How far each foot turned on the ground in its stances after 3 s (as the flight check).
     headings = model.foot_headings(rotations)
@@ -107,7 +108,7 @@ def analyze(log, body_weight_N, skip_cycles=2):
             "cycle_time_s": gait_cycles.summarize(cycle_times),
             "right_step_length_m": gait_cycles.summarize(right_steps),
             "left_step_length_m": gait_cycles.summarize(left_steps),
-            # People prefer 0.13 leg lengths, about 0.12 m (Donelan, Kram & Kuo 2001).
+            # People prefer 0.13 leg lengths, 0.12 m for 0.93 m legs (Donelan, Kram & Kuo 2001).
             "step_width_m": gait_cycles.summarize(widths),
             "cadence_steps_per_min": 120.0 / cycle_times.mean() if len(cycle_times) else None,
             "speed_m_per_s": float((x[-1] - x[0]) / duration) if duration > 0 else None,

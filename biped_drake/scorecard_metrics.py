@@ -135,7 +135,7 @@ METRICS = (
     Metric("speed_m_per_s", "m/s", "speed", lambda run: run.summary["speed_m_per_s"], on_page=True),
     Metric("stride_mean_m", "m", "stride", lambda run: run.summary["stride_length_m"]["mean"], on_page=True),
     Metric("stride_cv", "", "stride CV", lambda run: run.summary["stride_cv"], on_page=True),
-    # People prefer steps 0.13 leg lengths wide, about 0.12 m (Donelan, Kram & Kuo 2001).
+    # People prefer steps 0.13 leg lengths wide, 0.12 m for 0.93 m legs (Donelan, Kram & Kuo 2001).
     Metric("step_width_m", "m", "step width", lambda run: run.summary["step_width_m"]["mean"]),
     Metric("lateral_drift_m", "m", "lateral drift", lambda run: run.summary["lateral_drift_m"]),
     # A walk whose feet pass through each other is not one a body could walk.

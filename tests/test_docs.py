@@ -430,6 +430,21 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
         _card("open_loop_four_way")["survived"], _card("robust_four_way")["survived"],
         _as_a_body(_card("open_loop_four_way")), *_crossed(_card("open_loop_four_way"))[:1],
         _crossed(_card("open_loop_four_way"))[3], _as_a_body(_card("robust_four_way")))),
+    ("docs/hand_free.md", lambda: "and {} of the held-out suite's 43 (the open loop: {}); but a foot turns".format(
+        _card("robust_heldout")["survived"], _card("open_loop_heldout")["survived"])),
+    ("docs/hand_free.md", lambda: "and as a body could it survives {} and {}, where the open loop with the full hand, "
+                                  "whose legs pass through each other, survives {} and {}".format(
+        *(_as_a_body(_card(f"{walker}_{key}")) for walker in ("robust", "open_loop") for key in ("suite", "heldout")))),
+    ("docs/hand_free.md", lambda: "meets the bar's count on the shipped suite ({} against {}, though it falls to the "
+                                  "0.4 friction, which the open loop survives) and not on the held-out ({} against {}) "
+                                  "or the four-way one ({} against {}; {} of its {} falls are sideways pushes".format(
+        *(_card(f"{walker}_{key}")["survived"] for key in ("suite", "heldout", "four_way")
+          for walker in ("robust", "open_loop")),
+        *_sideways_falls(_card("robust_four_way")))),
+    ("docs/hand_free.md", lambda: "as a body it survives more than the open loop with the full hand on all three "
+                                  "({} against {}, {} against {}, {} against {})".format(
+        *(_as_a_body(_card(f"{walker}_{key}")) for key in ("suite", "heldout", "four_way")
+          for walker in ("robust", "open_loop")))),
     ("docs/hand_free.md", lambda: "the open loop survives {} of its 43 (`docs/results/open_loop_heldout.json`; "
                                   "it falls only to the forward 80 N·s at 70 %)".format(
         _card("open_loop_heldout")["survived"])),
@@ -464,6 +479,12 @@ def _not_a_body(card):
     count as a body."""
     turns = [t["stance_foot_turn_deg"] for t in card["trials"] if t["survived"] and not _as_body(t)]
     return len(turns), min(turns), max(turns)
+
+
+def _sideways_falls(card):
+    """(sideways pushes that fell it, all its falls)."""
+    falls = [t["trial"] for t in card["trials"] if not t["survived"]]
+    return sum(("_left_" in f or "_right_" in f) for f in falls), len(falls)
 
 
 def _crossed(card):

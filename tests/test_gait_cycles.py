@@ -102,17 +102,36 @@ def test_step_widths_are_distances_from_the_other_feets_line():
     p_left[:, 0], p_left[:, 1] = 0.3 * np.arange(9), 0.1
     p_right = np.array([[0.3 * k, -0.05 if k < 4 else -0.1] for k in range(9)])
     left, right = np.array([0, 4, 8]), np.array([2, 6])
-    np.testing.assert_allclose(gait_cycles.step_widths(right, p_right, left, p_left), [0.15, 0.2])
+    np.testing.assert_allclose(gait_cycles.step_widths(right, p_right, left, p_left, side=-1), [0.15, 0.2])
     # The left's strike at 4 lies between the right's at 2 and 6: the line from (0.6, -0.05)
     # to (1.8, -0.1); the left ankle at (1.2, 0.1) is 0.175 m above the line's midpoint,
     # 0.175·cos(atan(0.05 / 1.2)) from it.
-    np.testing.assert_allclose(gait_cycles.step_widths(left, p_left, right, p_right),
+    np.testing.assert_allclose(gait_cycles.step_widths(left, p_left, right, p_right, side=+1),
                                [0.175 * np.cos(np.arctan2(0.05, 1.2))])
 
 
-def test_step_widths_follow_the_walks_heading():
-    # The same feet walking along y (rotated 90°): the widths do not change.
-    p_other = np.array([[0.0, 0.6 * k] for k in range(5)])
-    p_self = np.array([[0.12, 0.6 * k + 0.3] for k in range(5)])
-    np.testing.assert_allclose(gait_cycles.step_widths(np.array([1, 2]), p_self, np.array([0, 2, 4]), p_other),
-                               [0.12, 0.12])
+def test_step_widths_follow_a_diagonal_walk():
+    # Feet 0.12 m apart walking at 30° from x: the other foot's line runs along the heading,
+    # so the width is 0.12 m however far ahead the striking foot lands.
+    c, s = np.cos(np.pi / 6), np.sin(np.pi / 6)
+    heading, normal = np.array([c, s]), np.array([-s, c])
+    p_right = np.array([0.6 * k * heading for k in range(5)])
+    p_left = np.array([(0.6 * k + 0.3) * heading + 0.12 * normal for k in range(5)])
+    np.testing.assert_allclose(gait_cycles.step_widths([1, 3], p_left, [0, 2, 4], p_right, side=+1), [0.12, 0.12])
+
+
+def test_a_step_that_crosses_the_other_feets_line_is_negative():
+    # The right foot lands 0.05 m to the left of the left foot's line: -0.05 m.
+    p_left = np.array([[0.0, 0.1], [0.3, 0.1], [0.6, 0.1]])
+    p_right = np.array([[0.0, 0.0], [0.3, 0.15], [0.6, 0.0]])
+    np.testing.assert_allclose(gait_cycles.step_widths([1], p_right, [0, 2], p_left, side=-1), [-0.05])
+
+
+def test_step_widths_need_a_line_of_progression():
+    # The other foot's strikes only 5 cm apart, or at the strike's own sample: no line, no width.
+    p_other = np.array([[0.0, 0.0], [0.02, 0.0], [0.05, 0.0]])
+    p_self = np.array([[0.0, 0.12], [0.03, 0.12], [0.06, 0.12]])
+    assert len(gait_cycles.step_widths([1], p_self, [0, 2], p_other, side=+1)) == 0
+    p_other[2, 0] = 0.6
+    np.testing.assert_allclose(gait_cycles.step_widths([1], p_self, [0, 2], p_other, side=+1), [0.12])
+    assert len(gait_cycles.step_widths([1], p_self, [0, 1], p_other, side=+1)) == 0  # 1 is not after 1

@@ -88,6 +88,10 @@ def test_strides_and_steps_between_the_ankles(synthetic):
     assert apart == pytest.approx(2 * 0.085)
     np.testing.assert_allclose(g["step_width_m"], [apart] * 6, atol=1e-9)
     assert g["summary"]["step_width_m"]["count"] == 6
+    # A transient cycle skipped leaves out each foot's first strike: the right's at 0.1 s
+    # had no width anyway, the left's at 0.7 s had one.
+    skipped = gait_metrics.analyze(log, 700.0, skip_cycles=1)
+    assert skipped["summary"]["step_width_m"]["count"] == 5
 
 
 def test_the_stride_cv_of_a_walk_backward_is_as_large_as_forward():

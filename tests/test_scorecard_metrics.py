@@ -126,13 +126,13 @@ def test_step_width_is_the_feet_apart_sideways_at_their_strikes():
     strikes = {side: gait_cycles.contact_events(result.log["t"], result.log[f"{side}_foot_force"][:, 2])[0]
                for side in ("right", "left")}
     widths = []
-    for side, other in (("right", "left"), ("left", "right")):
+    for side, other, sign in (("right", "left", -1), ("left", "right", 1)):
         for i in strikes[side][2:]:
             before, after = strikes[other][strikes[other] < i], strikes[other][strikes[other] > i]
             if len(before) and len(after):
                 a, b = xy[other][before[-1]], xy[other][after[0]]
                 (ux, uy), (px, py) = b - a, xy[side][i] - a
-                widths.append(abs(ux * py - uy * px) / np.hypot(ux, uy))
+                widths.append(sign * (ux * py - uy * px) / np.hypot(ux, uy))
     assert len(widths) >= 3 and row["step_width_m"] == pytest.approx(np.mean(widths))
     apart = origins["left_foot"][:, 1] - origins["right_foot"][:, 1]
     at_strikes = np.concatenate([strikes["right"][2:], strikes["left"][2:]])
