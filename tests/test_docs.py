@@ -292,7 +292,11 @@ SCORECARDS = {name: DOCS / "results" / f"{name}.json"
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
                            "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_0.9_heldout",
                            "speeds_1.3_heldout", "speeds_0.9_mesh4_suite", "speeds_0.9_mesh4_heldout", "robust_suite",
-                           "robust_heldout", "open_loop_heldout", "robust_four_way")}
+                           "robust_heldout", "open_loop_heldout", "robust_four_way", "narrow_suite", "narrow_heldout",
+                           "narrow_four_way")}
+
+
+FOUR = ("forward", "backward", "left", "right")  # the four-way suite's push directions
 
 
 def _card(name):
@@ -445,6 +449,19 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
                                   "({} against {}, {} against {}, {} against {})".format(
         *(_as_a_body(_card(f"{walker}_{key}")) for key in ("suite", "heldout", "four_way")
           for walker in ("robust", "open_loop")))),
+    *(("docs/hand_free.md", lambda suite=suite, key=key, n=n, path=path, directions=directions: (
+        "| {} ({}) | {} ({}; {}) | {} | {}; {} ({}; {}) |").format(
+        suite, n, _card(f"narrow_{key}")["survived"], _card(f"robust_{key}")["survived"],
+        _card(f"open_loop_{key}")["survived"], _largest(_card(f"narrow_{key}"), directions),
+        _as_a_body(_card(f"narrow_{key}")), _as_a_body_pushes(_card(f"narrow_{key}"), path, directions),
+        _as_a_body(_card(f"robust_{key}")), _as_a_body_pushes(_card(f"robust_{key}"), path, directions)))
+      for suite, key, n, path, directions in (
+          ("shipped", "suite", 45, "default", FOUR[:3]),
+          ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml", FOUR[:3]),
+          ("four-way", "four_way", 105, "four_way", FOUR))),
+    ("docs/hand_free.md", lambda: "it survives {} and {}, {} and {} as a body.".format(
+        _card("narrow_suite")["survived"], _card("narrow_heldout")["survived"],
+        _as_a_body(_card("narrow_suite")), _as_a_body(_card("narrow_heldout")))),
     ("docs/hand_free.md", lambda: "the open loop survives {} of its 43 (`docs/results/open_loop_heldout.json`; "
                                   "it falls only to the forward 80 N·s at 70 %)".format(
         _card("open_loop_heldout")["survived"])),
@@ -495,9 +512,6 @@ def _crossed(card):
     survivors = [t for t in card["trials"] if t["survived"]]
     mm = [1000 * t["leg_overlap_m"] for t in survivors if t["leg_overlap_m"] > LEG_OVERLAP_M]
     return len(mm), len(survivors), min(mm), max(mm)
-
-
-FOUR = ("forward", "backward", "left", "right")
 
 
 def _as_a_body_pushes(card, suite, directions=("forward", "backward", "left")):

@@ -86,3 +86,22 @@ def test_the_search_inputs_load(suite, goal):
 def test_it_walks_its_first_3_s():
     scenario = dataclasses.replace(load_scenario(HAND_FREE / "robust.yaml"), duration=3.0)
     assert not run.simulate(scenario).metrics["fell"]
+
+
+def test_the_narrow_walker_is_the_robust_one_but_for_the_searched_params(space):
+    """scripts/hand_free/narrow.yaml: robust.yaml with the 23 params of the narrow-steps
+    search's best, each inside the space, and that search's objective the robustness
+    search's with the step width's term added."""
+    robust, narrow = (load_scenario(HAND_FREE / f"{name}.yaml") for name in ("robust", "narrow"))
+    moved = robust
+    for d in space.parameters:
+        name = d.path.rsplit(".", 1)[1]
+        assert d.lower <= narrow.controller.params[name] <= d.upper, d.path
+        moved = with_field(moved, d.path, narrow.controller.params[name])
+    assert dump_scenario(moved) == dump_scenario(narrow)
+    assert narrow.controller.params["lateral_cv"] != robust.controller.params["lateral_cv"]
+    robustness = objective.load_objective(SEARCH / "objective.yaml")
+    narrowing = objective.load_objective(HAND_FREE / "narrow_search" / "objective.yaml")
+    assert narrowing.terms[:-1] == robustness.terms and narrowing.constraints == robustness.constraints
+    (width,) = narrowing.terms[-1:]
+    assert (width.metric, width.weight, width.target) == ("step_width_m", 100.0, 0.12)
