@@ -459,6 +459,11 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
           ("shipped", "suite", 45, "default", FOUR[:3]),
           ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml", FOUR[:3]),
           ("four-way", "four_way", 105, "four_way", FOUR))),
+    ("docs/hand_free.md", lambda: "survives fewer trials than `robust.yaml` on the shipped suite ({} against {}) "
+                                  "and the four-way one ({} against {}) and as many on the held-out one ({})".format(
+        _card("narrow_suite")["survived"], _card("robust_suite")["survived"], _card("narrow_four_way")["survived"],
+        _card("robust_four_way")["survived"],
+        _as_many(_card("narrow_heldout")["survived"], _card("robust_heldout")["survived"]))),
     ("docs/hand_free.md", lambda: "it survives {} and {}, {} and {} as a body.".format(
         _card("narrow_suite")["survived"], _card("narrow_heldout")["survived"],
         _as_a_body(_card("narrow_suite")), _as_a_body(_card("narrow_heldout")))),
@@ -496,6 +501,11 @@ def _not_a_body(card):
     count as a body."""
     turns = [t["stance_foot_turn_deg"] for t in card["trials"] if t["survived"] and not _as_body(t)]
     return len(turns), min(turns), max(turns)
+
+
+def _as_many(a, b):
+    """`a` if it is `b`, else what the page would have to say instead."""
+    return a if a == b else f"{a} against {b}"
 
 
 def _sideways_falls(card):

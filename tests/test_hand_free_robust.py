@@ -89,9 +89,9 @@ def test_it_walks_its_first_3_s():
 
 
 def test_the_narrow_walker_is_the_robust_one_but_for_the_searched_params(space):
-    """scripts/hand_free/narrow.yaml: robust.yaml with the 23 params of the narrow-steps
-    search's best, each inside the space, and that search's objective the robustness
-    search's with the step width's term added."""
+    """scripts/hand_free/narrow.yaml: robust.yaml with the 23 params of the robustness
+    search's space replaced (by the narrow-steps search's best), each inside the space, and
+    that search's objective the robustness search's with the step width's term added."""
     robust, narrow = (load_scenario(HAND_FREE / f"{name}.yaml") for name in ("robust", "narrow"))
     moved = robust
     for d in space.parameters:
