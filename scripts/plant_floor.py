@@ -13,9 +13,9 @@ step (benchmark.py's anchor; skipped if mujoco is not installed), says what ever
 but the plant costs and bounds the same-step ratio that taking it out of Python could reach.
 How closely the replay follows the walk (its pelvis's largest distance from the log's) is
 printed beside it: a replay that fell would step a different contact problem. The same replay
-with as many empty Python LeafSystems as the walk evaluates at every step (each reads the
-state and adds zeros to the forces) says what Python's systems cost before they compute
-anything: the floor of any walk whose systems are Python.
+with as many empty Python LeafSystems as the walk makes Python callbacks at every step (each
+reads the state and adds zeros to the forces) says what Python's systems cost before they
+compute anything: the floor of any walk whose systems are Python.
 """
 
 import argparse
@@ -83,9 +83,10 @@ def hat_generalized_forces(walk, x, wrenches):
     return tau
 
 
-# The walk's Python systems that its every step evaluates: the schedule, the actuator, the
-# passive moments, the HAT controller, the foot forces (logged at every step) and the gait
-# phase estimator (updated at the log's rate, every step).
+# The Python callbacks the walk makes at every step: the actuator's and the passive moments'
+# forces, the HAT controller's force and its logged wrench, the foot forces (logged at every
+# step) and the gait-phase estimator's update (at the log's rate, every step). The
+# schedule's activation is discrete state, read in C++.
 WALK_PYTHON_SYSTEMS = 6
 
 
@@ -197,7 +198,7 @@ def main():
           f"off: {median['walk, logging off']:.0f}")
     print(f"  its plant alone, its Python systems' forces replayed: {median['plant']:.0f} "
           f"(the pelvis within {1e3 * max(gaps):.2g} mm of the walk's)")
-    print(f"  the same with {WALK_PYTHON_SYSTEMS} empty Python systems (the walk's per step) added: "
+    print(f"  the same with {WALK_PYTHON_SYSTEMS} empty Python systems (the walk's callbacks a step) added: "
           f"{median['plant, empty Python']:.0f}, {median['plant, empty Python'] - median['plant']:.1f} more "
           f"(each {(median['plant, empty Python'] - median['plant']) / WALK_PYTHON_SYSTEMS:.1f})")
     print(f"  everything but the plant (the Python systems, the loggers, the diagram's own dispatch): "
