@@ -87,7 +87,7 @@ def hat_generalized_forces(walk, x, wrenches):
 # forces, the HAT controller's force and its logged wrench, the foot forces (logged at every
 # step) and the gait-phase estimator's update (at the log's rate, every step). The
 # schedule's activation is discrete state, read in C++.
-WALK_PYTHON_SYSTEMS = 6
+WALK_PYTHON_CALLBACKS = 6
 
 
 class EmptyPythonSystem(LeafSystem):
@@ -183,7 +183,7 @@ def main():
             if which.startswith("walk"):
                 runs[which].append(timed_walk(scenario, log=which == "walk")[0])
             elif which.startswith("plant"):
-                empty = WALK_PYTHON_SYSTEMS if which == "plant, empty Python" else 0
+                empty = WALK_PYTHON_CALLBACKS if which == "plant, empty Python" else 0
                 per_step, gap = replay(scenario, times, x, forces, damping, segment, empty)
                 runs[which].append(per_step)
                 gaps.append(gap)
@@ -198,9 +198,9 @@ def main():
           f"off: {median['walk, logging off']:.0f}")
     print(f"  its plant alone, its Python systems' forces replayed: {median['plant']:.0f} "
           f"(the pelvis within {1e3 * max(gaps):.2g} mm of the walk's)")
-    print(f"  the same with {WALK_PYTHON_SYSTEMS} empty Python systems (the walk's callbacks a step) added: "
+    print(f"  the same with {WALK_PYTHON_CALLBACKS} empty Python systems (the walk's callbacks a step) added: "
           f"{median['plant, empty Python']:.0f}, {median['plant, empty Python'] - median['plant']:.1f} more "
-          f"(each {(median['plant, empty Python'] - median['plant']) / WALK_PYTHON_SYSTEMS:.1f})")
+          f"(each {(median['plant, empty Python'] - median['plant']) / WALK_PYTHON_CALLBACKS:.1f})")
     print(f"  everything but the plant (the Python systems, the loggers, the diagram's own dispatch): "
           f"{100 * (1 - median['plant'] / median['walk']):.0f} % of the walk's step; with logging off "
           f"{100 * (1 - median['plant'] / median['walk, logging off']):.0f} %")

@@ -115,3 +115,14 @@ def test_a_stance_foot_that_turns_after_3_s_is_measured(synthetic):
     q[:, names.index("right_hip_rotation_q")] = rotation
     turned = gait_metrics.analyze({**log, "q": q}, 700.0, skip_cycles=0)
     assert turned["summary"]["stance_foot_turn_deg"] == pytest.approx(np.degrees(0.3), abs=1e-6)
+
+
+def test_a_persons_step_width_for_this_body_is_012_m(plant):
+    """The pages' "0.12 m for this body's 0.93 m legs": 0.13 leg lengths (Donelan, Kram &
+    Kuo 2001), the leg from the hip joint to the ground under the upright body's foot."""
+    context = plant.CreateDefaultContext()
+    lowest_points, _ = model.replay_points(plant.GetPositions(context)[None, :])
+    lowest = lowest_points["right_foot"][0, 2]
+    leg = plant.GetBodyByName("right_thigh").EvalPoseInWorld(context).translation()[2] - lowest
+    assert leg == pytest.approx(0.93, abs=0.005)
+    assert 0.13 * leg == pytest.approx(0.12, abs=0.005)

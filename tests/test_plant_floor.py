@@ -41,7 +41,7 @@ def test_the_replayed_forces_step_the_walk_again(logged):
         _, gap = plant_floor.replay(scenario, times, x, forces, damping, segment)
         assert gap < 1e-9
     # The empty Python systems add zeros: the same steps.
-    _, gap = plant_floor.replay(scenario, times, x, forces, damping, 20, empty=plant_floor.WALK_PYTHON_SYSTEMS)
+    _, gap = plant_floor.replay(scenario, times, x, forces, damping, 20, empty=plant_floor.WALK_PYTHON_CALLBACKS)
     assert gap < 1e-9
     # Without the HAT's wrench it is another walk (measured: 0.33 m apart after 0.5 s).
     _, gap = plant_floor.replay(scenario, times, x, forces - hat_generalized, damping, 100)
