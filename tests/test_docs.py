@@ -285,15 +285,15 @@ def test_the_pages_quote_the_paper_runs_figures():
 # balance_four_way.json (--suite four_way), simbicon_*.json (--config
 # scripts/hand_free/simbicon.yaml) and speeds_*_suite.json (--config
 # scripts/hand_free/speeds.yaml, at its 1.3 m/s and --set controller.params.speed_target=0.9; _heldout: --suite
-# scripts/heldout_suite.yaml; _mesh4_: with --set contact.hydroelastic_resolution_hint=0.04 too) and robust_*.json
-# (--config scripts/hand_free/robust.yaml).
+# scripts/heldout_suite.yaml; _mesh4_: with --set contact.hydroelastic_resolution_hint=0.04 too), robust_*.json
+# (--config scripts/hand_free/robust.yaml), narrow_*.json and forward_*.json (their own configs there).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
                            "simbicon_heldout", "speeds_0.9_suite", "speeds_1.3_suite", "speeds_0.9_heldout",
                            "speeds_1.3_heldout", "speeds_0.9_mesh4_suite", "speeds_0.9_mesh4_heldout", "robust_suite",
                            "robust_heldout", "open_loop_heldout", "robust_four_way", "narrow_suite", "narrow_heldout",
-                           "narrow_four_way")}
+                           "narrow_four_way", "forward_suite", "forward_heldout", "forward_four_way")}
 
 
 FOUR = ("forward", "backward", "left", "right")  # the four-way suite's push directions
@@ -459,6 +459,29 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
           ("shipped", "suite", 45, "default", FOUR[:3]),
           ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml", FOUR[:3]),
           ("four-way", "four_way", 105, "four_way", FOUR))),
+    *(("docs/hand_free.md", lambda suite=suite, key=key, n=n, path=path, directions=directions: (
+        "| {} ({}) | {} ({}; {}; {}) | {} | {}; {} |").format(
+        suite, n, *(_card(f"{walker}_{key}")["survived"] for walker in ("forward", "robust", "narrow", "open_loop")),
+        _largest(_card(f"forward_{key}"), directions), _as_a_body(_card(f"forward_{key}")),
+        _as_a_body_pushes(_card(f"forward_{key}"), path, directions)))
+      for suite, key, n, path, directions in (
+          ("shipped", "suite", 45, "default", FOUR[:3]),
+          ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml", FOUR[:3]),
+          ("four-way", "four_way", 105, "four_way", FOUR))),
+    ("docs/hand_free.md", lambda: "survives more than `robust.yaml` and `narrow.yaml` ({} and {}), and as a body {} "
+                                  "and {} (`robust.yaml` {} and {}, `narrow.yaml` {} and {})".format(
+        *(_card(f"forward_{key}")["survived"] for key in ("heldout", "four_way")),
+        *(_as_a_body(_card(f"{walker}_{key}")) for walker in ("forward", "robust", "narrow")
+          for key in ("heldout", "four_way")))),
+    ("docs/hand_free.md", lambda: "{} against {}, still over the open loop's {}. It stays short of the open loop's "
+                                  "{} and {}, and most of its falls there are sideways ({} of {} and {} of {})".format(
+        _card("forward_suite")["survived"], _card("robust_suite")["survived"], _card("open_loop_suite")["survived"],
+        _card("open_loop_heldout")["survived"], _card("open_loop_four_way")["survived"],
+        *_sideways_falls(_card("forward_heldout")), *_sideways_falls(_card("forward_four_way")))),
+    ("README.md", lambda: "searched again for forward pushes (`forward.yaml`), {}, {} held-out and {} of the four-way "
+                          "suite's 105 (the open loop with the hand: {})".format(
+        *(_card(f"forward_{key}")["survived"] for key in ("suite", "heldout", "four_way")),
+        _card("open_loop_four_way")["survived"])),
     ("docs/hand_free.md", lambda: "survives fewer trials than `robust.yaml` on the shipped suite ({} against {}) "
                                   "and the four-way one ({} against {}) and as many on the held-out one ({})".format(
         _card("narrow_suite")["survived"], _card("robust_suite")["survived"], _card("narrow_four_way")["survived"],

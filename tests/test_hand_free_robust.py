@@ -68,9 +68,10 @@ def values(suite):
     return tried
 
 
-@pytest.mark.parametrize("suite", ["suite", "suite_stage2"])
+@pytest.mark.parametrize("suite", [SEARCH / "suite.yaml", SEARCH / "suite_stage2.yaml",
+                                   HAND_FREE / "forward_search" / "suite.yaml"])
 def test_the_search_tried_no_impulse_phase_load_slope_or_friction_a_shipped_suite_does(suite):
-    searched = values(evaluate.load_suite(SEARCH / f"{suite}.yaml"))
+    searched = values(evaluate.load_suite(suite))
     assert all(searched[k] for k in ("impulse", "phase", "payload", "slope"))
     for shipped in ("default", "four_way", ROOT / "scripts" / "heldout_suite.yaml"):
         theirs = values(evaluate.load_suite(shipped))
@@ -88,20 +89,37 @@ def test_it_walks_its_first_3_s():
     assert not run.simulate(scenario).metrics["fell"]
 
 
-def test_the_narrow_walker_is_the_robust_one_but_for_the_searched_params(space):
-    """scripts/hand_free/narrow.yaml: robust.yaml with the 23 params of the robustness
-    search's space replaced (by the narrow-steps search's best), each inside the space, and
-    that search's objective the robustness search's with the step width's term added."""
-    robust, narrow = (load_scenario(HAND_FREE / f"{name}.yaml") for name in ("robust", "narrow"))
+@pytest.mark.parametrize("name", ["narrow", "forward"])
+def test_the_searched_again_walkers_are_the_robust_one_but_for_the_searched_params(space, name):
+    """scripts/hand_free/narrow.yaml and forward.yaml: robust.yaml with the 23 params of the
+    robustness search's space replaced (by their searches' bests), each inside the space."""
+    robust, walker = (load_scenario(HAND_FREE / f"{n}.yaml") for n in ("robust", name))
     moved = robust
     for d in space.parameters:
-        name = d.path.rsplit(".", 1)[1]
-        assert d.lower <= narrow.controller.params[name] <= d.upper, d.path
-        moved = with_field(moved, d.path, narrow.controller.params[name])
-    assert dump_scenario(moved) == dump_scenario(narrow)
-    assert narrow.controller.params["lateral_cv"] != robust.controller.params["lateral_cv"]
+        param = d.path.rsplit(".", 1)[1]
+        assert d.lower <= walker.controller.params[param] <= d.upper, d.path
+        moved = with_field(moved, d.path, walker.controller.params[param])
+    assert dump_scenario(moved) == dump_scenario(walker)
+    assert walker.controller.params["lateral_cv"] != robust.controller.params["lateral_cv"]
+
+
+def test_the_narrow_search_is_the_robustness_one_with_the_step_width_held():
+    """narrow_search/objective.yaml: the robustness search's objective with the step
+    width's term added."""
     robustness = objective.load_objective(SEARCH / "objective.yaml")
     narrowing = objective.load_objective(HAND_FREE / "narrow_search" / "objective.yaml")
     assert narrowing.terms[:-1] == robustness.terms and narrowing.constraints == robustness.constraints
     (width,) = narrowing.terms[-1:]
     assert (width.metric, width.weight, width.target) == ("step_width_m", 100.0, 0.12)
+
+
+def test_the_forward_search_is_the_robustness_one_with_two_forward_pushes():
+    """forward_search/suite.yaml: the robustness search's seven trials, then forward pushes
+    of 70 N·s at 15 and 40 % of the right leg's 4th cycle."""
+    robustness = evaluate.load_suite(SEARCH / "suite.yaml")
+    forward = evaluate.load_suite(HAND_FREE / "forward_search" / "suite.yaml")
+    assert forward.duration == robustness.duration
+    assert forward.trials[:7] == robustness.trials
+    pushes = [t.disturbances for t in forward.trials[7:]]
+    assert [(p.force, p.duration, p.cycle, p.percent, p.leg) for (p,) in pushes] == [
+        ([700.0, 0.0, 0.0], 0.1, 4, 15.0, "right"), ([700.0, 0.0, 0.0], 0.1, 4, 40.0, "right")]
