@@ -478,6 +478,10 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
         _card("forward_suite")["survived"], _card("robust_suite")["survived"], _card("open_loop_suite")["survived"],
         _card("open_loop_heldout")["survived"], _card("open_loop_four_way")["survived"],
         *_sideways_falls(_card("forward_heldout")), *_sideways_falls(_card("forward_four_way")))),
+    ("docs/hand_free.md", lambda: "searched again for forward pushes (`forward.yaml`) survives {} and {} of those two "
+                                  "({} of the shipped suite), {} of its {} four-way falls sideways".format(
+        *(_card(f"forward_{key}")["survived"] for key in ("heldout", "four_way", "suite")),
+        *_sideways_falls(_card("forward_four_way")))),
     ("README.md", lambda: "searched again for forward pushes (`forward.yaml`), {}, {} held-out and {} of the four-way "
                           "suite's 105 (the open loop with the hand: {})".format(
         *(_card(f"forward_{key}")["survived"] for key in ("suite", "heldout", "four_way")),
