@@ -286,7 +286,8 @@ def test_the_pages_quote_the_paper_runs_figures():
 # scripts/hand_free/simbicon.yaml) and speeds_*_suite.json (--config
 # scripts/hand_free/speeds.yaml, at its 1.3 m/s and --set controller.params.speed_target=0.9; _heldout: --suite
 # scripts/heldout_suite.yaml; _mesh4_: with --set contact.hydroelastic_resolution_hint=0.04 too), robust_*.json
-# (--config scripts/hand_free/robust.yaml), narrow_*.json and forward_*.json (their own configs there).
+# (--config scripts/hand_free/robust.yaml), narrow_*.json and forward_*.json (--config
+# scripts/hand_free/narrow.yaml, forward.yaml).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
@@ -469,31 +470,51 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
           ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml", FOUR[:3]),
           ("four-way", "four_way", 105, "four_way", FOUR))),
     ("docs/hand_free.md", lambda: "survives more than `robust.yaml` and `narrow.yaml` ({} and {}), and as a body {} "
-                                  "and {} (`robust.yaml` {} and {}, `narrow.yaml` {} and {})".format(
+                                  "and {}, more than `robust.yaml`'s {} and {} and fewer than `narrow.yaml`'s {} and "
+                                  "{}".format(
         *(_card(f"forward_{key}")["survived"] for key in ("heldout", "four_way")),
         *(_as_a_body(_card(f"{walker}_{key}")) for walker in ("forward", "robust", "narrow")
           for key in ("heldout", "four_way")))),
-    ("docs/hand_free.md", lambda: "{} against {}, still over the open loop's {}. It stays short of the open loop's "
-                                  "{} and {}, and most of its falls there are sideways ({} of {} and {} of {})".format(
-        _card("forward_suite")["survived"], _card("robust_suite")["survived"], _card("open_loop_suite")["survived"],
+    ("docs/hand_free.md", lambda: "{} against {}, still over the open loop's {}.".format(
+        *(_card(f"{walker}_suite")["survived"] for walker in ("forward", "robust", "open_loop")))),
+    ("docs/hand_free.md", lambda: "Its gain on forward pushes is one a suite: {} of the held-out suite's {} and {} of "
+                                  "the four-way suite's {} (`robust.yaml` {} and {}, `narrow.yaml`, never searched "
+                                  "with one, {} and {})".format(
+        *_forward_pushes(_card("forward_heldout")), *_forward_pushes(_card("forward_four_way")),
+        *(_forward_pushes(_card(f"{walker}_{key}"))[0] for walker in ("robust", "narrow")
+          for key in ("heldout", "four_way")))),
+    ("docs/hand_free.md", lambda: "It stays short of the open loop's {} and {}, and most of its falls there are "
+                                  "sideways ({} of {} and {} of {})".format(
         _card("open_loop_heldout")["survived"], _card("open_loop_four_way")["survived"],
         *_sideways_falls(_card("forward_heldout")), *_sideways_falls(_card("forward_four_way")))),
-    ("docs/hand_free.md", lambda: "searched again for forward pushes (`forward.yaml`) survives {} and {} of those two "
-                                  "({} of the shipped suite), {} of its {} four-way falls sideways".format(
+    ("docs/hand_free.md", lambda: "searched again with forward pushes (`forward.yaml`) survives {} and {} of the "
+                                  "held-out and four-way suites ({} of the shipped one); {} of its {} four-way falls "
+                                  "are sideways".format(
         *(_card(f"forward_{key}")["survived"] for key in ("heldout", "four_way", "suite")),
         *_sideways_falls(_card("forward_four_way")))),
-    ("README.md", lambda: "searched again for forward pushes (`forward.yaml`), {}, {} held-out and {} of the four-way "
-                          "suite's 105 (the open loop with the hand: {})".format(
-        *(_card(f"forward_{key}")["survived"] for key in ("suite", "heldout", "four_way")),
-        _card("open_loop_four_way")["survived"])),
+    ("CHANGELOG.md", lambda: "it survives {} / {} / {} of the shipped, held-out and four-way suites (robust.yaml "
+                             "{} / {} / {}) and {} / {} / {} as a body ({} / {} / {})".format(
+        *(_card(f"{walker}_{key}")["survived"] for walker in ("forward", "robust")
+          for key in ("suite", "heldout", "four_way")),
+        *(_as_a_body(_card(f"{walker}_{key}")) for walker in ("forward", "robust")
+          for key in ("suite", "heldout", "four_way")))),
+    ("README.md", lambda: "Searched again with forward pushes (`scripts/hand_free/forward.yaml`) it survives {} of "
+                          "45, {} held-out and {} of the four-way suite's 105 (`robust.yaml`: {}, {}, {}; the open "
+                          "loop with the hand: {}, {}, {};".format(
+        *(_card(f"{walker}_{key}")["survived"] for walker in ("forward", "robust", "open_loop")
+          for key in ("suite", "heldout", "four_way")))),
     ("docs/hand_free.md", lambda: "survives fewer trials than `robust.yaml` on the shipped suite ({} against {}) "
                                   "and the four-way one ({} against {}) and as many on the held-out one ({})".format(
         _card("narrow_suite")["survived"], _card("robust_suite")["survived"], _card("narrow_four_way")["survived"],
         _card("robust_four_way")["survived"],
         _as_many(_card("narrow_heldout")["survived"], _card("robust_heldout")["survived"]))),
-    ("docs/hand_free.md", lambda: "it survives {} and {}, {} and {} as a body.".format(
+    ("docs/hand_free.md", lambda: "it survives {} and {}, {} and {} as a body; searched again with forward pushes "
+                                  "(`scripts/hand_free/forward.yaml`) {} and {}, and {} of the four-way suite's 105 "
+                                  "(the open loop: {})".format(
         _card("narrow_suite")["survived"], _card("narrow_heldout")["survived"],
-        _as_a_body(_card("narrow_suite")), _as_a_body(_card("narrow_heldout")))),
+        _as_a_body(_card("narrow_suite")), _as_a_body(_card("narrow_heldout")),
+        *(_card(f"forward_{key}")["survived"] for key in ("suite", "heldout", "four_way")),
+        _card("open_loop_four_way")["survived"])),
     ("docs/hand_free.md", lambda: "the open loop survives {} of its 43 (`docs/results/open_loop_heldout.json`; "
                                   "it falls only to the forward 80 N·s at 70 %)".format(
         _card("open_loop_heldout")["survived"])),
@@ -539,6 +560,12 @@ def _sideways_falls(card):
     """(sideways pushes that fell it, all its falls)."""
     falls = [t["trial"] for t in card["trials"] if not t["survived"]]
     return sum(("_left_" in f or "_right_" in f) for f in falls), len(falls)
+
+
+def _forward_pushes(card):
+    """(forward pushes survived, forward pushes tried)."""
+    forward = [t["survived"] for t in card["trials"] if "_forward_" in t["trial"]]
+    return sum(forward), len(forward)
 
 
 def _crossed(card):
@@ -596,6 +623,34 @@ def test_the_robust_walkers_falls_are_the_pages():
              "right 60 N·s at 50 % and 80 N·s at all four; the 0.4 friction |")):
         assert [t["trial"] for t in _card(f"robust_{key}")["trials"] if not t["survived"]] == falls
         assert said in page
+
+
+def test_the_forward_walkers_trades_with_the_robust_one_are_the_pages():
+    """docs/hand_free.md's "Searched with forward pushes": the trials forward.yaml survives
+    that robust.yaml falls to, and the other way, on each suite; and the orderings it states."""
+    page = " ".join((DOCS / "hand_free.md").read_text().split())
+    for key, saved, lost, said in (
+            ("heldout", ["push_forward_60Ns_at_70pct", "push_forward_80Ns_at_70pct"], ["push_forward_60Ns_at_30pct"],
+             "on the held-out suite it survives the forward 60 and 80 N·s at 70 % and falls to the forward 60 at 30 %"),
+            ("four_way", ["push_forward_60Ns_at_25pct", "push_left_60Ns_at_0pct", "push_right_60Ns_at_50pct",
+                          "push_right_80Ns_at_75pct"], ["push_left_45Ns_at_50pct", "push_right_60Ns_at_0pct"],
+             "(the forward 60 N·s at 25 %, the left 60 at 0 %, the right 60 at 50 % and 80 at 75 %) and falls to "
+             "two that `robust.yaml` survives (the left 45 N·s at 50 %, the right 60 at 0 %)"),
+            ("suite", [], ["push_left_45Ns_at_50pct", "push_left_60Ns_at_10pct"],
+             "falls to two left pushes that `robust.yaml` survives (45 N·s at 50 %, 60 at 10 %)")):
+        forward, robust = ({t["trial"]: t["survived"] for t in _card(f"{w}_{key}")["trials"]}
+                           for w in ("forward", "robust"))
+        assert [n for n in forward if forward[n] and not robust[n]] == saved, key
+        assert [n for n in forward if robust[n] and not forward[n]] == lost, key
+        assert said in page
+    survived = {(w, k): _card(f"{w}_{k}")["survived"] for w in ("forward", "robust", "narrow", "open_loop")
+                for k in ("suite", "heldout", "four_way")}
+    for key in ("heldout", "four_way"):  # more than the other two, short of the open loop
+        assert survived["robust", key] < survived["forward", key] < survived["open_loop", key]
+        assert survived["narrow", key] < survived["forward", key]
+        sideways, falls = _sideways_falls(_card(f"forward_{key}"))
+        assert sideways > falls / 2  # "most of its falls there are sideways"
+    assert survived["open_loop", "suite"] < survived["forward", "suite"] < survived["robust", "suite"]
 
 
 def test_the_pages_quote_the_kept_scorecards():

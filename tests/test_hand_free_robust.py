@@ -1,4 +1,5 @@
-"""scripts/hand_free/robust.yaml and its search (docs/hand_free.md, "A robust walker")."""
+"""scripts/hand_free/robust.yaml, the walkers searched again from it (narrow.yaml,
+forward.yaml) and their searches (docs/hand_free.md, "A robust walker")."""
 
 import dataclasses
 from pathlib import Path
@@ -69,7 +70,8 @@ def values(suite):
 
 
 @pytest.mark.parametrize("suite", [SEARCH / "suite.yaml", SEARCH / "suite_stage2.yaml",
-                                   HAND_FREE / "forward_search" / "suite.yaml"])
+                                   HAND_FREE / "forward_search" / "suite.yaml"],
+                         ids=["robust", "robust_stage2", "forward"])
 def test_the_search_tried_no_impulse_phase_load_slope_or_friction_a_shipped_suite_does(suite):
     searched = values(evaluate.load_suite(suite))
     assert all(searched[k] for k in ("impulse", "phase", "payload", "slope"))
