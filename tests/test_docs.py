@@ -483,8 +483,8 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
         *_forward_pushes(_card("forward_heldout")), *_forward_pushes(_card("forward_four_way")),
         *(_forward_pushes(_card(f"{walker}_{key}"))[0] for walker in ("robust", "narrow")
           for key in ("heldout", "four_way")))),
-    ("docs/hand_free.md", lambda: "It stays short of the open loop's {} and {}, and most of its falls there are "
-                                  "sideways ({} of {} and {} of {})".format(
+    ("docs/hand_free.md", lambda: "`forward.yaml` stays short of the open loop's {} and {}, and most of its falls "
+                                  "there are sideways ({} of {} and {} of {})".format(
         _card("open_loop_heldout")["survived"], _card("open_loop_four_way")["survived"],
         *_sideways_falls(_card("forward_heldout")), *_sideways_falls(_card("forward_four_way")))),
     ("docs/hand_free.md", lambda: "searched again with forward pushes (`forward.yaml`) survives {} and {} of the "
