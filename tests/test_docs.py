@@ -298,6 +298,10 @@ SCORECARDS = {name: DOCS / "results" / f"{name}.json"
 
 
 FOUR = ("forward", "backward", "left", "right")  # the four-way suite's push directions
+# (the pages' name, the kept scorecards' key, its trials, the suite `evaluate` loads, its push directions)
+THREE_SUITES = (("shipped", "suite", 45, "default", FOUR[:3]),
+                ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml", FOUR[:3]),
+                ("four-way", "four_way", 105, "four_way", FOUR))
 
 
 def _card(name):
@@ -456,19 +460,13 @@ SCORECARD_QUOTES = [  # (page, what it must say, from the scorecards)
         _card(f"open_loop_{key}")["survived"], _largest(_card(f"narrow_{key}"), directions),
         _as_a_body(_card(f"narrow_{key}")), _as_a_body_pushes(_card(f"narrow_{key}"), path, directions),
         _as_a_body(_card(f"robust_{key}")), _as_a_body_pushes(_card(f"robust_{key}"), path, directions)))
-      for suite, key, n, path, directions in (
-          ("shipped", "suite", 45, "default", FOUR[:3]),
-          ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml", FOUR[:3]),
-          ("four-way", "four_way", 105, "four_way", FOUR))),
+      for suite, key, n, path, directions in THREE_SUITES),
     *(("docs/hand_free.md", lambda suite=suite, key=key, n=n, path=path, directions=directions: (
         "| {} ({}) | {} ({}; {}; {}) | {} | {}; {} |").format(
         suite, n, *(_card(f"{walker}_{key}")["survived"] for walker in ("forward", "robust", "narrow", "open_loop")),
         _largest(_card(f"forward_{key}"), directions), _as_a_body(_card(f"forward_{key}")),
         _as_a_body_pushes(_card(f"forward_{key}"), path, directions)))
-      for suite, key, n, path, directions in (
-          ("shipped", "suite", 45, "default", FOUR[:3]),
-          ("held-out", "heldout", 43, ROOT / "scripts" / "heldout_suite.yaml", FOUR[:3]),
-          ("four-way", "four_way", 105, "four_way", FOUR))),
+      for suite, key, n, path, directions in THREE_SUITES),
     ("docs/hand_free.md", lambda: "survives more than `robust.yaml` and `narrow.yaml` ({} and {}), and as a body {} "
                                   "and {}, more than `robust.yaml`'s {} and {} and fewer than `narrow.yaml`'s {} and "
                                   "{}".format(
