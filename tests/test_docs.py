@@ -288,7 +288,8 @@ def test_the_pages_quote_the_paper_runs_figures():
 # scripts/heldout_suite.yaml; _mesh4_: with --set contact.hydroelastic_resolution_hint=0.04 too), robust_*.json
 # (--config scripts/hand_free/robust.yaml), narrow_*.json and forward_*.json (--config
 # scripts/hand_free/narrow.yaml, forward.yaml), speeds_slow_*.json (as speeds_*, with
-# --config scripts/hand_free/speeds_slow.yaml).
+# --config scripts/hand_free/speeds_slow.yaml), speeds_soft_sideways_*.json (as speeds_*, with --config
+# scripts/hand_free/speeds_soft_sideways.yaml).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
@@ -297,7 +298,9 @@ SCORECARDS = {name: DOCS / "results" / f"{name}.json"
                            "robust_heldout", "open_loop_heldout", "robust_four_way", "narrow_suite", "narrow_heldout",
                            "narrow_four_way", "forward_suite", "forward_heldout", "forward_four_way",
                            "speeds_slow_0.9_suite", "speeds_slow_1.3_suite", "speeds_slow_0.9_heldout",
-                           "speeds_slow_1.3_heldout")}
+                           "speeds_slow_1.3_heldout", "speeds_soft_sideways_0.9_suite",
+                           "speeds_soft_sideways_1.3_suite", "speeds_soft_sideways_0.9_heldout",
+                           "speeds_soft_sideways_1.3_heldout")}
 
 
 FOUR = ("forward", "backward", "left", "right")  # the four-way suite's push directions
@@ -689,6 +692,76 @@ def test_the_slow_walkers_trades_with_the_speeds_one_are_the_pages():
             "`speeds.yaml`, and at 1.3 m/s it falls to the 2° uphill") in page
     assert ("at 0.9 m/s it falls to the forward 80 N·s at 30 % and the 3° downhill, which `speeds.yaml` walks, and "
             "at 1.3 m/s it survives the same trials") in page
+
+
+def test_the_soft_sideways_walkers_trades_with_the_speeds_one_are_the_pages():
+    """docs/hand_free.md's speeds_soft_sideways.yaml paragraph: its survived counts and as a
+    body on the shipped and held-out suites against speeds.yaml's, and the trials it survives
+    that speeds.yaml falls to and the other way at each speed."""
+    page = " ".join((DOCS / "hand_free.md").read_text().split())
+    left_10, left_70 = (["push_left_45Ns_at_10pct", "push_left_60Ns_at_10pct"],
+                        ["push_left_45Ns_at_70pct", "push_left_60Ns_at_70pct"])
+    for speed, key, saved, lost in (
+            ("0.9", "suite", ["push_left_30Ns_at_50pct"], left_10),
+            ("1.3", "suite", ["push_left_30Ns_at_50pct"], [*left_10, "slope_up_2deg"]),
+            ("0.9", "heldout", ["push_forward_80Ns_at_70pct", "push_backward_60Ns_at_30pct"],
+             ["push_forward_80Ns_at_30pct", *left_70]),
+            ("1.3", "heldout", ["push_forward_80Ns_at_30pct", "push_forward_80Ns_at_70pct",
+                                "push_backward_60Ns_at_70pct"], left_70)):
+        assert _trades(_card(f"speeds_soft_sideways_{speed}_{key}"), _card(f"speeds_{speed}_{key}")) == \
+            (saved, lost), (speed, key)
+    cards = {(w, v, k): _card(f"speeds{w}_{v}_{k}") for w in ("_soft_sideways", "") for v in ("0.9", "1.3")
+             for k in ("suite", "heldout")}
+    counts = [cards[w, v, k]["survived"] for w in ("_soft_sideways", "") for k in ("suite", "heldout")
+              for v in ("0.9", "1.3")]
+    assert ("it survives {} of the shipped suite's 45 at 0.9 m/s and {} at 1.3 (`speeds.yaml`: {} and {}) and {} and "
+            "{} of the held-out suite's 43 ({} and {};").format(*counts[:2], *counts[4:6], *counts[2:4],
+                                                                 *counts[6:]) in page
+    bodies = [_as_a_body(cards[w, v, k]) for w in ("_soft_sideways", "") for k in ("suite", "heldout")
+              for v in ("0.9", "1.3")]
+    assert ("As a body could it survives as many or more: {} and {} of the shipped suite, {} and {} of the held-out "
+            "one (`speeds.yaml`: {}, {}, {} and {}).").format(*bodies) in page
+    assert ("On the shipped suite it falls at both speeds to the left 45 and 60 N·s at 10 % (at 1.3 m/s to the 2° "
+            "uphill too) and survives the left 30 N·s at 50 %, which fell `speeds.yaml`; on the held-out one it falls "
+            "to the left 45 and 60 N·s at 70 % (at 0.9 m/s to the forward 80 N·s at 30 % too) and survives forward "
+            "and backward pushes that fell `speeds.yaml` (at 0.9 m/s the forward 80 N·s at 70 % and the backward 60 "
+            "at 30 %; at 1.3 m/s the forward 80 N·s at both phases and the backward 60 at 70 %)") in page
+    left = {(w, k): {sum(t["survived"] for t in cards[w, v, k]["trials"] if "_left_" in t["trial"])
+                     for v in ("0.9", "1.3")} for w in ("_soft_sideways", "") for k in ("suite", "heldout")}
+    assert (left["_soft_sideways", "suite"], left["_soft_sideways", "heldout"], left["", "suite"],
+            left["", "heldout"]) == ({6}, {5}, {7}, {7})
+    assert ("it survives 6 of each suite's 12 on the shipped suite and 5 on the held-out one, at both speeds "
+            "(`speeds.yaml`: 7 and 7)") in page
+
+
+def test_the_soft_sideways_walkers_hand_table_is_the_pages():
+    """docs/hand_free.md's table of speeds_soft_sideways.yaml with the hand: each row of the
+    kept docs/results/speeds_soft_sideways_hand_table.csv, as the page prints it, and the
+    ranges its sentence gives for the shipped gains."""
+    import csv
+
+    page = (DOCS / "hand_free.md").read_text()
+    rows = list(csv.DictReader((DOCS / "results" / "speeds_soft_sideways_hand_table.csv").open()))
+    assert [(r["speed_target_m_per_s"], float(r["hat_scale"]), r["fell"]) for r in rows] == \
+        [(v, scale, "no") for v in ("0.9", "1.1", "1.3") for scale in (1.0, 0.5, 0.0)]
+
+    def g(x):
+        return f"{float(x):.3g}"
+
+    for r in rows:
+        hand = float(r["hat_scale"]) > 0
+        assert "| {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+            r["speed_target_m_per_s"], g(r["hat_scale"]), r["checks_failed"].replace("<=", "≤"),
+            g(r["speed_m_per_s"]), round(float(r["cadence_steps_per_min"])),
+            " / ".join(g(r[f"hat_moment_{a}_rms"]) for a in "xyz") if hand else "–",
+            f"{g(r['hat_force_x_percent_bw'])} / {g(r['hat_force_y_percent_bw'])}" if hand else "–",
+            round(float(r["hat_work_J"])), g(r["cost_of_transport"])) in page
+    shipped = [r for r in rows if float(r["hat_scale"]) == 1.0]
+    ranges = [(min(float(r[c]) for r in shipped), max(float(r[c]) for r in shipped))
+              for c in ("hat_moment_y_rms", "hat_force_x_percent_bw", "hat_force_y_percent_bw")]
+    assert "the pitch moment {:.3g}–{:.3g} N·m RMS, the forces {:.2f}–{:.2f} % BW forward and {:.3g}–{:.3g} % " \
+        "sideways".format(*ranges[0], *ranges[1], *ranges[2]) in " ".join(page.split())
+    assert all(float(r["hat_force_y_percent_bw"]) <= 2.0 and float(r["hat_moment_y_rms"]) <= 20.0 for r in shipped)
 
 
 def test_which_walkers_fall_to_the_0_4_friction_is_the_pages():
