@@ -289,7 +289,7 @@ def test_the_pages_quote_the_paper_runs_figures():
 # (--config scripts/hand_free/robust.yaml), narrow_*.json and forward_*.json (--config
 # scripts/hand_free/narrow.yaml, forward.yaml), speeds_slow_*.json (as speeds_*, with
 # --config scripts/hand_free/speeds_slow.yaml), speeds_soft_sideways_*.json (as speeds_*, with --config
-# scripts/hand_free/speeds_soft_sideways.yaml).
+# scripts/hand_free/speeds_soft_sideways.yaml; _no_push_: with controller.params.lateral_cv_push 0).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
@@ -300,7 +300,9 @@ SCORECARDS = {name: DOCS / "results" / f"{name}.json"
                            "speeds_slow_0.9_suite", "speeds_slow_1.3_suite", "speeds_slow_0.9_heldout",
                            "speeds_slow_1.3_heldout", "speeds_soft_sideways_0.9_suite",
                            "speeds_soft_sideways_1.3_suite", "speeds_soft_sideways_0.9_heldout",
-                           "speeds_soft_sideways_1.3_heldout")}
+                           "speeds_soft_sideways_1.3_heldout", "speeds_soft_sideways_no_push_0.9_suite",
+                           "speeds_soft_sideways_no_push_1.3_suite", "speeds_soft_sideways_no_push_0.9_heldout",
+                           "speeds_soft_sideways_no_push_1.3_heldout")}
 
 
 FOUR = ("forward", "backward", "left", "right")  # the four-way suite's push directions
@@ -695,43 +697,42 @@ def test_the_slow_walkers_trades_with_the_speeds_one_are_the_pages():
 
 
 def test_the_soft_sideways_walkers_trades_with_the_speeds_one_are_the_pages():
-    """docs/hand_free.md's speeds_soft_sideways.yaml paragraph: its survived counts and as a
-    body on the shipped and held-out suites against speeds.yaml's, and the trials it survives
-    that speeds.yaml falls to and the other way at each speed."""
+    """docs/hand_free.md's speeds_soft_sideways.yaml paragraphs: its survived counts and as a
+    body on the shipped and held-out suites against speeds.yaml's, the trials it survives
+    that speeds.yaml falls to and the other way at each speed, and without the push's term
+    the left pushes it fell to and its counts."""
     page = " ".join((DOCS / "hand_free.md").read_text().split())
-    left_10, left_70 = (["push_left_45Ns_at_10pct", "push_left_60Ns_at_10pct"],
-                        ["push_left_45Ns_at_70pct", "push_left_60Ns_at_70pct"])
     for speed, key, saved, lost in (
-            ("0.9", "suite", ["push_left_30Ns_at_50pct"], left_10),
-            ("1.3", "suite", ["push_left_30Ns_at_50pct"], [*left_10, "slope_up_2deg"]),
-            ("0.9", "heldout", ["push_forward_80Ns_at_70pct", "push_backward_60Ns_at_30pct"],
-             ["push_forward_80Ns_at_30pct", *left_70]),
+            ("0.9", "suite", ["push_left_30Ns_at_50pct"], []),
+            ("1.3", "suite", ["push_left_30Ns_at_50pct"], ["slope_up_2deg"]),
+            ("0.9", "heldout", ["push_forward_80Ns_at_70pct", "push_backward_60Ns_at_30pct"], []),
             ("1.3", "heldout", ["push_forward_80Ns_at_30pct", "push_forward_80Ns_at_70pct",
-                                "push_backward_60Ns_at_70pct"], left_70)):
+                                "push_backward_60Ns_at_70pct"], [])):
         assert _trades(_card(f"speeds_soft_sideways_{speed}_{key}"), _card(f"speeds_{speed}_{key}")) == \
             (saved, lost), (speed, key)
-    cards = {(w, v, k): _card(f"speeds{w}_{v}_{k}") for w in ("_soft_sideways", "") for v in ("0.9", "1.3")
-             for k in ("suite", "heldout")}
-    counts = [cards[w, v, k]["survived"] for w in ("_soft_sideways", "") for k in ("suite", "heldout")
-              for v in ("0.9", "1.3")]
-    assert ("it survives {} of the shipped suite's 45 at 0.9 m/s and {} at 1.3 (`speeds.yaml`: {} and {}) and {} and "
-            "{} of the held-out suite's 43 ({} and {};").format(*counts[:2], *counts[4:6], *counts[2:4],
-                                                                 *counts[6:]) in page
-    bodies = [_as_a_body(cards[w, v, k]) for w in ("_soft_sideways", "") for k in ("suite", "heldout")
-              for v in ("0.9", "1.3")]
-    assert ("As a body could it survives as many or more: {} and {} of the shipped suite, {} and {} of the held-out "
-            "one (`speeds.yaml`: {}, {}, {} and {}).").format(*bodies) in page
-    assert ("On the shipped suite it falls at both speeds to the left 45 and 60 N·s at 10 % (at 1.3 m/s to the 2° "
-            "uphill too) and survives the left 30 N·s at 50 %, which fell `speeds.yaml`; on the held-out one it falls "
-            "to the left 45 and 60 N·s at 70 % (at 0.9 m/s to the forward 80 N·s at 30 % too) and survives forward "
-            "and backward pushes that fell `speeds.yaml` (at 0.9 m/s the forward 80 N·s at 70 % and the backward 60 "
-            "at 30 %; at 1.3 m/s the forward 80 N·s at both phases and the backward 60 at 70 %)") in page
-    left = {(w, k): {sum(t["survived"] for t in cards[w, v, k]["trials"] if "_left_" in t["trial"])
-                     for v in ("0.9", "1.3")} for w in ("_soft_sideways", "") for k in ("suite", "heldout")}
-    assert (left["_soft_sideways", "suite"], left["_soft_sideways", "heldout"], left["", "suite"],
-            left["", "heldout"]) == ({6}, {5}, {7}, {7})
-    assert ("it survives 6 of each suite's 12 on the shipped suite and 5 on the held-out one, at both speeds "
-            "(`speeds.yaml`: 7 and 7)") in page
+    assert ("It survives every trial that `speeds.yaml` survives but the 2° uphill at 1.3 m/s, and more: the left "
+            "30 N·s at 50 % of the shipped suite at both speeds, and of the held-out one at 0.9 m/s the forward 80 "
+            "N·s at 70 % and the backward 60 at 30 %, at 1.3 m/s the forward 80 N·s at both phases and the backward "
+            "60 at 70 %.") in page
+    order = [(v, k) for k in ("suite", "heldout") for v in ("0.9", "1.3")]
+    ours, theirs, without = ([_card(f"speeds{w}_{v}_{k}") for v, k in order]
+                             for w in ("_soft_sideways", "", "_soft_sideways_no_push"))
+    assert ("With no hand it survives {} of the shipped suite's 45 at 0.9 m/s and {} at 1.3 (`speeds.yaml`: {} and {}) "
+            "and {} and {} of the held-out suite's 43 ({} and {};").format(
+        *(c["survived"] for c in ours[:2]), *(c["survived"] for c in theirs[:2]),
+        *(c["survived"] for c in ours[2:]), *(c["survived"] for c in theirs[2:])) in page
+    assert ("As a body could it survives {} and {} of the shipped suite and {} and {} of the held-out one "
+            "(`speeds.yaml`: {}, {}, {} and {}).").format(*map(_as_a_body, ours), *map(_as_a_body, theirs)) in page
+    assert "Without the push's term it survived {}, {}, {} and {}".format(*(c["survived"] for c in without)) in page
+    left = {"suite": ["push_left_45Ns_at_10pct", "push_left_60Ns_at_10pct"],
+            "heldout": ["push_left_45Ns_at_70pct", "push_left_60Ns_at_70pct"]}
+    for (speed, key), card in zip(order, without):
+        falls = _trades(card, _card(f"speeds_{speed}_{key}"))[1]
+        assert set(left[key]) <= set(falls), (speed, key)
+        assert all(_survived_by_trial(c)[t] for c in (_card(f"speeds_soft_sideways_{speed}_{key}"),
+                                                      _card(f"speeds_{speed}_{key}")) for t in left[key])
+    assert ("So softened, it fell to left pushes that `speeds.yaml` survives (the 45 and 60 N·s at 10 % of the shipped "
+            "suite and at 70 % of the held-out one, at both speeds)") in page
 
 
 def test_the_soft_sideways_walkers_hand_table_is_the_pages():

@@ -179,9 +179,10 @@ def test_speeds_slow_is_speeds_with_the_slow_gait_at_05_and_speeds_05_gait_at_06
 
 def test_speeds_soft_sideways_is_speeds_with_its_fast_gaits_sideways_gains_at_06():
     """speeds_soft_sideways.yaml: speeds.yaml but for the 0.8 and 1.3 m/s gaits' sideways
-    placement gains, 0.6 times speeds.yaml's, and the 0.8 m/s gait's step width, 0.015 rad
-    outward; the 0.5 and 0.7 m/s gaits, every other param and the rest of the scenario are
-    speeds.yaml's."""
+    placement gains, 0.6 times speeds.yaml's, the 0.8 m/s gait's step width, 0.015 rad
+    outward, and a push's sideways velocity met with lateral_cv_push 0.3 (the band
+    simbicon.yaml's); the 0.5 and 0.7 m/s gaits, every other param and the rest of the
+    scenario are speeds.yaml's."""
     soft, speeds = load_scenario(ROOT / "scripts" / "hand_free" / "speeds_soft_sideways.yaml"), load_scenario(SPEEDS)
     gaits, theirs = soft.controller.params["gaits"], speeds.controller.params["gaits"]
     assert [g["speed"] for g in gaits] == [g["speed"] for g in theirs] == [0.5, 0.7, 0.8, 1.3]
@@ -194,6 +195,8 @@ def test_speeds_soft_sideways_is_speeds_with_its_fast_gaits_sideways_gains_at_06
             {k: v for k, v in its["params"].items() if k not in softened}
     assert [g["params"]["step_width"] for g in gaits[2:]] == [0.015, 0.0]
     assert [g["params"]["step_width"] for g in theirs[2:]] == [0.0, 0.0]
+    off = simbicon.load_params(speeds.controller.params).lateral_cv_push
+    assert (soft.controller.params["lateral_cv_push"], off) == (0.3, 0.0)
     with_its_gaits = dataclasses.replace(soft, controller=dataclasses.replace(
-        soft.controller, params={**soft.controller.params, "gaits": theirs}))
+        soft.controller, params={**soft.controller.params, "lateral_cv_push": off, "gaits": theirs}))
     assert dump_scenario(with_its_gaits) == dump_scenario(speeds)

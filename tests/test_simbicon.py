@@ -53,6 +53,13 @@ def test_foot_placement_is_simbicons_linear_law():
     assert simbicon.foot_placement(0.1, 0.5, 0.2, 0.04, 1.0) == pytest.approx(0.1 + 0.02 + 0.2)
 
 
+def test_beyond_band_is_the_velocitys_part_past_the_band():
+    assert simbicon.beyond_band(0.5, 0.3) == pytest.approx(0.2)
+    assert simbicon.beyond_band(-0.5, 0.3) == pytest.approx(-0.2)
+    assert simbicon.beyond_band(0.29, 0.3) == 0.0 and simbicon.beyond_band(-0.3, 0.3) == 0.0
+    assert simbicon.beyond_band(0.4, 0.0) == 0.4
+
+
 def _thigh_direction(flexion, adduction, side, roll, pitch):
     """The swing thigh's downward unit vector in world, from model.py's axes: the pelvis
     turned by roll about x, then pitch about y; the hip by flexion about -y, then
@@ -409,6 +416,23 @@ def test_the_swing_hip_is_kept_from_crossing_the_stance_foot(walker, plant, scen
     expected = p.hip_kp * (target - theta[adduction]) - p.hip_kd * omega[adduction]
     assert asked[0.1] == pytest.approx(expected, abs=1e-3)
     assert asked[None] > asked[0.1] + 50  # the law alone adducts it, toward the left foot
+
+
+def test_a_sideways_velocity_past_the_band_moves_the_swing_foot_further(walker, plant, scenario):
+    """At the start (left stance) with the body moving 0.4 m/s to the left, lateral_cv_push
+    0.5 with a band of 0.3 m/s asks the right hip's adduction for hip_kp·0.5·(0.4 - 0.3)
+    more (the swing thigh's sideways target 0.05 rad further toward +y, the right hip's
+    adduction +); with the band at 0.5 m/s, nothing more."""
+    x, _ = initial_state(plant, scenario)
+    nq = plant.num_positions()
+    x[nq + plant.GetVelocityNames(add_model_instance_prefix=False).index("pelvis_vy")] = 0.4
+    adduction = walker.index("right_hip_adduction")
+    asked = {push: _given_at_start(simbicon.make(walker, lateral_cv_push=gain, lateral_push_band=band), walker,
+                                   plant, x)[0][adduction]
+             for push, (gain, band) in {"off": (0.0, 0.3), "on": (0.5, 0.3), "wide": (0.5, 0.5)}.items()}
+    p = simbicon.make(walker)._p
+    assert asked["on"] - asked["off"] == pytest.approx(p.hip_kp * 0.5 * 0.1, abs=1e-3)
+    assert asked["wide"] == asked["off"]
 
 
 @pytest.mark.parametrize("cut, first, second", [(None, -0.025, -0.05), (0.1, 0.0, 0.0)])

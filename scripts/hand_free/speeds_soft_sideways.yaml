@@ -1,16 +1,17 @@
-# speeds.yaml with its 0.8 and 1.3 m/s gaits' sideways foot placement softer
-# (docs/hand_free.md, "The hand against the walker's own sideways balance"): their lateral_cd
-# and lateral_cv 0.6 times speeds.yaml's, and the 0.8 m/s gait's step_width 0.015 rad outward
-# (0 in speeds.yaml). With the shipped HAT gains (scripts/hand_scale_table.py --hand shipped
-# --hand-pitch walker) the hand's sideways force is 1.61, 1.62 and 1.85 % BW RMS at 0.9, 1.1
-# and 1.3 m/s, within goal 3's 2 % (speeds.yaml: 2.05, 2.36 and 2.88; on average the hand
-# still pushes it forward, 0.3-1.8 N, as it does speeds.yaml); with no hand its 100 s walks
-# there pass every check of `biped-drake check`, as speeds.yaml's do. At 0.5 and 0.7 m/s its
-# walks are speeds.yaml's (the 0.5 and 0.7 gaits are the same, and the goal never passes 0.7).
-# Without the 0.8 gait's step width the legs pressed more than 5 mm into each other with the
-# hand on at 0.9 and 1.1 m/s. It survives 34 of the shipped suite's 45 trials at 0.9 m/s and
-# 31 at 1.3, and 33 and 30 of the held-out suite's 43 (speeds.yaml: 35, 33, 34 and 29): it
-# falls to left pushes of 45 and 60 N·s that speeds.yaml survives.
+# speeds.yaml with its 0.8 and 1.3 m/s gaits' sideways foot placement softer and a term for a
+# push (docs/hand_free.md, "The hand against the walker's own sideways balance"): their
+# lateral_cd and lateral_cv 0.6 times speeds.yaml's, the 0.8 m/s gait's step_width 0.015 rad
+# outward (0 in speeds.yaml), and lateral_cv_push 0.3 rad·s/m on the centre of mass's sideways
+# velocity beyond simbicon.yaml's band, ±0.4 m/s. With the shipped HAT gains
+# (scripts/hand_scale_table.py --hand shipped --hand-pitch walker) the hand's sideways force
+# is 1.64, 1.61 and 1.86 % BW RMS at 0.9, 1.1 and 1.3 m/s, within goal 3's 2 % (speeds.yaml:
+# 2.05, 2.36 and 2.88; as in every walk with the hand on, the hand still pushes it forward on
+# average); with no hand its 100 s walks there pass every check of `biped-drake check`, as
+# speeds.yaml's do. Its 0.5 and 0.7 m/s gaits are speeds.yaml's. Without the 0.8 gait's step
+# width the legs pressed more than 5 mm into each other with the hand on at 0.9 and 1.1 m/s;
+# without the push's term it fell to left pushes of 45 and 60 N·s that speeds.yaml survives.
+# With no hand it survives 36 of the shipped suite's 45 trials at 0.9 m/s and 33 at 1.3, and
+# 36 and 32 of the held-out suite's 43 (speeds.yaml: 35, 33, 34 and 29).
 # `--set controller.params.speed_target=0.9` walks 0.9 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
@@ -34,6 +35,7 @@ controller:
     speed_target: 1.3
     speed_ramp: 0.1
     line_gain: 0.05
+    lateral_cv_push: 0.3
     gaits:
     - speed: 0.5
       params: {swing_hip_early: 0.527468394, swing_hip_late: -0.115659608, cd: 0.847238027, cv: 0.259294664, lateral_cd: 0.380562599,

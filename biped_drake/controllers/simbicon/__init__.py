@@ -13,8 +13,10 @@ Panne 2010 ("Generalized biped walking control", ACM Trans. Graph. 29(4)):
   mass's position over the stance ankle and its velocity along the heading, less
   `speed_reference` (a larger one places the foot less far ahead, and the walk settles
   faster; not at that speed: docs/hand_free.md measures the map); sideways the
-  same law, plus a step width (`foot_placement`). The world angles become hip angles
-  through the pelvis's tilt (`swing_hip_angles`).
+  same law, plus a step width (`foot_placement`), and with `lateral_cv_push` a gain on
+  the sideways velocity beyond ±`lateral_push_band` (`beyond_band`), a push's and not
+  the walk's own sway. The world angles become hip angles through the pelvis's tilt
+  (`swing_hip_angles`).
 - **Speed.** With `speed_target` set, an integral loop over strides moves the law's
   speed reference until the centre of mass's mean speed over each stride is the goal
   (`speed_loop`, `travel_speed`; each stride's error cut to `speed_error_max` if set, so
@@ -63,8 +65,8 @@ leg holding its rotation) walks the 100 s on hydroelastic feet and falls at 1.58
 points.
 """
 
-from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placement, hip_moment, line_heading, pd,
-                                                   speed_goal, speed_loop, stance_hip_moments,
+from biped_drake.controllers.simbicon.laws import (beyond_band, foot_clearance, foot_placement, hip_moment,
+                                                   line_heading, pd, speed_goal, speed_loop, stance_hip_moments,
                                                    stance_hip_moments_holding_rotation,
                                                    stance_hip_moments_holding_vertical, step_update, swing_hip_angles,
                                                    swing_hip_rotation_target, travel_speed, trunk_counter_rotation)
@@ -72,8 +74,8 @@ from biped_drake.controllers.simbicon.params import (GAIT_PARAMS, SIDES, STANCE_
                                                      load_params)
 from biped_drake.controllers.simbicon.system import SimbiconController, make
 
-__all__ = ["GAIT_PARAMS", "SIDES", "STANCE_HIP_YAW", "Gait", "SimbiconController", "SimbiconParams", "foot_clearance",
-           "foot_placement", "gait_at", "hip_moment", "line_heading", "load_params", "make", "pd", "speed_goal",
-           "speed_loop", "stance_hip_moments", "stance_hip_moments_holding_rotation",
+__all__ = ["GAIT_PARAMS", "SIDES", "STANCE_HIP_YAW", "Gait", "SimbiconController", "SimbiconParams", "beyond_band",
+           "foot_clearance", "foot_placement", "gait_at", "hip_moment", "line_heading", "load_params", "make", "pd",
+           "speed_goal", "speed_loop", "stance_hip_moments", "stance_hip_moments_holding_rotation",
            "stance_hip_moments_holding_vertical", "step_update", "swing_hip_angles", "swing_hip_rotation_target",
            "travel_speed", "trunk_counter_rotation"]

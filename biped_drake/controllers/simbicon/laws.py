@@ -60,6 +60,12 @@ def foot_placement(base, gain_d, gain_v, d, v):
     return base + gain_d * d + gain_v * v
 
 
+def beyond_band(v, band):
+    """The part of `v` beyond ±`band` (m/s): 0 within it, v - band·sign(v) outside, so a gain
+    on it acts on a push's velocity and not on the walk's own sway."""
+    return math.copysign(max(abs(v) - band, 0.0), v)
+
+
 def foot_clearance(sideways, *, outward, hip, stance_ankle, clearance, reach):
     """The swing thigh's sideways target (rad toward +y) kept where the swing ankle lands at
     least `clearance` (m) outward of the stance ankle: a leg of `reach` (m, hip to ankle)

@@ -47,6 +47,8 @@ class SimbiconParams:
     lateral_cd: float = _default("lateral_cd")
     lateral_cv: float = _default("lateral_cv")
     step_width: float = _default("step_width")
+    lateral_cv_push: float = _default("lateral_cv_push")
+    lateral_push_band: float = _default("lateral_push_band")
     foot_clearance: Optional[float] = _default("foot_clearance")
     trunk_counter_rotation: float = _default("trunk_counter_rotation")
     swing_knee_early: float = _default("swing_knee_early")
@@ -74,7 +76,8 @@ class SimbiconParams:
 
 
 _POSITIVE = ("step_time_min", "step_time_max", "stiffness", "speed_ramp")
-_NON_NEGATIVE = ("speed_ki", "line_gain", "line_yaw_max", "early_time", "torso_kp", "torso_kd", "lumbar_kp",
+_NON_NEGATIVE = ("speed_ki", "line_gain", "line_yaw_max", "early_time", "lateral_cv_push", "lateral_push_band",
+                 "torso_kp", "torso_kd", "lumbar_kp",
                  "lumbar_kd", "hip_kp", "hip_kd", "hip_rotation_kp", "hip_rotation_kd", "knee_kp", "knee_kd",
                  "ankle_kp", "ankle_kd", "swing_ankle_kd")
 

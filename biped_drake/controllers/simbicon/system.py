@@ -7,11 +7,11 @@ from pydrake.math import RollPitchYaw
 from pydrake.systems.framework import EventStatus, LeafSystem
 
 from biped_drake import control
-from biped_drake.controllers.simbicon.laws import (foot_clearance, foot_placement, line_heading, pd, speed_goal,
-                                                   speed_loop, stance_hip_moments, stance_hip_moments_holding_rotation,
-                                                   stance_hip_moments_holding_vertical,
-                                                   step_update, swing_hip_angles, swing_hip_rotation_target,
-                                                   travel_speed, trunk_counter_rotation)
+from biped_drake.controllers.simbicon.laws import (beyond_band, foot_clearance, foot_placement, line_heading, pd,
+                                                   speed_goal, speed_loop, stance_hip_moments,
+                                                   stance_hip_moments_holding_rotation,
+                                                   stance_hip_moments_holding_vertical, step_update, swing_hip_angles,
+                                                   swing_hip_rotation_target, travel_speed, trunk_counter_rotation)
 from biped_drake.controllers.simbicon.params import SIDES, SimbiconParams, gait_at, load_params
 from biped_drake.hat_control import rotation_vector
 
@@ -192,7 +192,8 @@ class SimbiconController(LeafSystem):
         width = p.step_width if swing == 1 else -p.step_width  # outward: -y for the right foot
         forward = foot_placement(p.swing_hip_early if early else p.swing_hip_late, p.cd, p.cv, d_forward,
                                  v_forward - self._speed_reference(context, goal))
-        sideways = foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways)
+        sideways = (foot_placement(width, p.lateral_cd, p.lateral_cv, d_sideways, v_sideways)
+                    + p.lateral_cv_push * beyond_band(v_sideways, p.lateral_push_band))
         if p.foot_clearance is not None:
             hip = (poses[self._hip_axes[swing][0][0]] @ self._hip_axes[swing][0][1]).translation()
             ankle = poses[self._feet[swing]].translation()
