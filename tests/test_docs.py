@@ -722,8 +722,9 @@ def test_the_soft_sideways_walkers_trades_with_the_speeds_one_are_the_pages():
         *(c["survived"] for c in ours[:2]), *(c["survived"] for c in theirs[:2]),
         *(c["survived"] for c in ours[2:]), *(c["survived"] for c in theirs[2:])) in page
     assert ("As a body could it survives {} and {} of the shipped suite and {} and {} of the held-out one "
-            "(`speeds.yaml`: {}, {}, {} and {}).").format(*map(_as_a_body, ours), *map(_as_a_body, theirs)) in page
-    assert "Without the push's term it survived {}, {}, {} and {}".format(*(c["survived"] for c in without)) in page
+            "(`speeds.yaml`: {}, {}, {} and {}):").format(*map(_as_a_body, ours), *map(_as_a_body, theirs)) in page
+    assert "Without the push's term it survived {}, {}, {} and {}, as a body {}, {}, {} and {}".format(
+        *(c["survived"] for c in without), *map(_as_a_body, without)) in page
     left = {"suite": ["push_left_45Ns_at_10pct", "push_left_60Ns_at_10pct"],
             "heldout": ["push_left_45Ns_at_70pct", "push_left_60Ns_at_70pct"]}
     for (speed, key), card in zip(order, without):
@@ -763,6 +764,39 @@ def test_the_soft_sideways_walkers_hand_table_is_the_pages():
     assert "the pitch moment {:.3g}–{:.3g} N·m RMS, the forces {:.2f}–{:.2f} % BW forward and {:.3g}–{:.3g} % " \
         "sideways".format(*ranges[0], *ranges[1], *ranges[2]) in " ".join(page.split())
     assert all(float(r["hat_force_y_percent_bw"]) <= 2.0 and float(r["hat_moment_y_rms"]) <= 20.0 for r in shipped)
+
+
+def test_the_soft_sideways_walkers_figures_elsewhere_are_its_kept_ones():
+    """The status paragraph, the README, the CHANGELOG and the walker's header quote
+    speeds_soft_sideways.yaml's kept figures: the shipped hand's sideways range, the survived
+    and as-a-body counts against speeds.yaml's; and the band the pages give is
+    simbicon.yaml's."""
+    import csv
+
+    from biped_drake.controllers import simbicon
+
+    rows = list(csv.DictReader((DOCS / "results" / "speeds_soft_sideways_hand_table.csv").open()))
+    sideways = sorted(float(r["hat_force_y_percent_bw"]) for r in rows if float(r["hat_scale"]) == 1.0)
+    span = f"{sideways[0]:.3g}–{sideways[-1]:.3g} %"
+    order = [(v, k) for k in ("suite", "heldout") for v in ("0.9", "1.3")]
+    ours, theirs = ([_card(f"speeds{w}_{v}_{k}") for v, k in order] for w in ("_soft_sideways", ""))
+    survived = "{}, {}, {} and {}".format(*(c["survived"] for c in theirs))
+    bodies = "{}, {}, {} and {}".format(*map(_as_a_body, ours)), "{}, {}, {} and {}".format(*map(_as_a_body, theirs))
+    header = (ROOT / "scripts" / "hand_free" / "speeds_soft_sideways.yaml").read_text().split("\nplant:")[0]
+    texts = {name: " ".join(text.replace("# ", "").split()) for name, text in (
+        ("status", (DOCS / "hand_free.md").read_text().split("\n\n")[1]), ("README", (ROOT / "README.md").read_text()),
+        ("CHANGELOG", (ROOT / "CHANGELOG.md").read_text()), ("header", header))}
+    for name, text in texts.items():
+        assert f"{ours[0]['survived']} and {ours[1]['survived']} of the shipped suite" in text, name
+        assert survived in text and bodies[0] in text and bodies[1] in text, name
+    for name in ("status", "README", "CHANGELOG"):
+        assert span in texts[name], name
+    assert "{:.3g}, {:.3g} and {:.3g} % BW RMS".format(
+        *(float(r["hat_force_y_percent_bw"]) for r in rows if float(r["hat_scale"]) == 1.0)) in texts["header"]
+    band = simbicon.load_params({}).lateral_push_band
+    assert f"±{band:g} m/s" in texts["header"]
+    assert f"beyond ±{band:g} m/s (`lateral_push_band`; `simbicon.beyond_band`)" in \
+        " ".join((DOCS / "hand_free.md").read_text().split())
 
 
 def test_which_walkers_fall_to_the_0_4_friction_is_the_pages():

@@ -241,6 +241,8 @@ def test_pd():
 @pytest.mark.parametrize("params, message", [
     ({"cdd": 0.5}, "cdd"),
     ({"hip_kp": -1.0}, "controller.params.hip_kp must be >= 0"),
+    ({"lateral_cv_push": -0.1}, "controller.params.lateral_cv_push must be >= 0"),
+    ({"lateral_push_band": -0.1}, "controller.params.lateral_push_band must be >= 0"),
     ({"stiffness": 0.0}, "controller.params.stiffness must be > 0"),
     ({"step_time_min": 0.5, "step_time_max": 0.4}, "step_time_max (0.4) must be >= step_time_min (0.5)"),
     ({"first_stance": "middle"}, "first_stance must be 'right' or 'left'"),

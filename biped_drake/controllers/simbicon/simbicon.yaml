@@ -53,9 +53,9 @@ step_width: 0.0  # rad
 # rad·s/m and m/s: a push's sideways velocity is met with lateral_cv_push more, on the
 # centre of mass's sideways velocity beyond ±lateral_push_band (beyond_band); within the
 # band, the walk's own sway, the law is the one above. 0: off. Measured only with
-# speeds_soft_sideways.yaml (docs/hand_free.md): its walks' own sway passed 0.3 m/s (at 1.3
-# m/s with the hand on its legs then pressed together) and seldom passes 0.4; a 45 N·s push
-# on its 75 kg is 0.6 m/s.
+# speeds_soft_sideways.yaml (docs/hand_free.md): with the band at 0.3 m/s its 1.3 m/s walk
+# with the hand on pressed the legs together; at 0.4 its walks' figures moved by up to 2 %
+# from the law's without the term. A 45 N·s push on its 75 kg is 0.6 m/s.
 lateral_cv_push: 0.0
 lateral_push_band: 0.4
 # m, or null: off. The walk's contact lets the legs pass through each other (`biped-drake
