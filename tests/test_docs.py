@@ -766,6 +766,23 @@ def test_the_soft_sideways_walkers_hand_table_is_the_pages():
     assert all(float(r["hat_force_y_percent_bw"]) <= 2.0 and float(r["hat_moment_y_rms"]) <= 20.0 for r in shipped)
 
 
+def test_the_sideways_gains_table_at_05_is_the_pages():
+    """docs/hand_free.md's table of speeds.yaml at 0.5 m/s with every gait's sideways gains
+    times f: each f's sideways force and hand's work with the shipped hand and its fall with
+    no hand, from the kept docs/results/speeds_sideways_gains_0.5.csv."""
+    import csv
+
+    page = (DOCS / "hand_free.md").read_text()
+    rows = {(r["lateral_gain_scale"], float(r["hat_scale"])): r
+            for r in csv.DictReader((DOCS / "results" / "speeds_sideways_gains_0.5.csv").open())}
+    assert sorted(rows) == sorted((f, s) for f in ("0.6", "0.3", "0") for s in (1.0, 0.0))
+    for f in ("0.6", "0.3", "0"):
+        hand, alone = rows[f, 1.0], rows[f, 0.0]
+        assert hand["fell"] == "no" and alone["fell"].startswith("at ")
+        assert "| {} | {:.3g}, {} | falls {} |".format(f, float(hand["hat_force_y_percent_bw"]),
+                                                      round(float(hand["hat_work_J"])), alone["fell"]) in page
+
+
 def test_the_soft_sideways_walkers_figures_elsewhere_are_its_kept_ones():
     """The status paragraph, the README, the CHANGELOG and the walker's header quote
     speeds_soft_sideways.yaml's kept figures: the shipped hand's sideways range, the survived
