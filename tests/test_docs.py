@@ -696,6 +696,23 @@ def test_the_slow_walkers_trades_with_the_speeds_one_are_the_pages():
             "at 1.3 m/s it survives the same trials") in page
 
 
+# The speeds walkers' kept scorecards in the order their pages list them: shipped then
+# held-out suite, each at 0.9 then 1.3 m/s.
+SPEEDS_CARDS = [(v, k) for k in ("suite", "heldout") for v in ("0.9", "1.3")]
+
+
+def _speeds_cards(walker=""):
+    """speeds{walker}'s kept scorecards in SPEEDS_CARDS' order ("": speeds.yaml's)."""
+    return [_card(f"speeds{walker}_{v}_{k}") for v, k in SPEEDS_CARDS]
+
+
+def _csv_rows(name):
+    """The rows of docs/results/{name}.csv."""
+    import csv
+
+    return list(csv.DictReader((DOCS / "results" / f"{name}.csv").open()))
+
+
 def test_the_soft_sideways_walkers_trades_with_the_speeds_one_are_the_pages():
     """docs/hand_free.md's speeds_soft_sideways.yaml paragraphs: its survived counts and as a
     body on the shipped and held-out suites against speeds.yaml's, the trials it survives
@@ -714,9 +731,7 @@ def test_the_soft_sideways_walkers_trades_with_the_speeds_one_are_the_pages():
             "30 N·s at 50 % of the shipped suite at both speeds, and of the held-out one at 0.9 m/s the forward 80 "
             "N·s at 70 % and the backward 60 at 30 %, at 1.3 m/s the forward 80 N·s at both phases and the backward "
             "60 at 70 %.") in page
-    order = [(v, k) for k in ("suite", "heldout") for v in ("0.9", "1.3")]
-    ours, theirs, without = ([_card(f"speeds{w}_{v}_{k}") for v, k in order]
-                             for w in ("_soft_sideways", "", "_soft_sideways_no_push"))
+    ours, theirs, without = map(_speeds_cards, ("_soft_sideways", "", "_soft_sideways_no_push"))
     assert ("With no hand it survives {} of the shipped suite's 45 at 0.9 m/s and {} at 1.3 (`speeds.yaml`: {} and {}) "
             "and {} and {} of the held-out suite's 43 ({} and {};").format(
         *(c["survived"] for c in ours[:2]), *(c["survived"] for c in theirs[:2]),
@@ -727,7 +742,7 @@ def test_the_soft_sideways_walkers_trades_with_the_speeds_one_are_the_pages():
         *(c["survived"] for c in without), *map(_as_a_body, without)) in page
     left = {"suite": ["push_left_45Ns_at_10pct", "push_left_60Ns_at_10pct"],
             "heldout": ["push_left_45Ns_at_70pct", "push_left_60Ns_at_70pct"]}
-    for (speed, key), card in zip(order, without):
+    for (speed, key), card in zip(SPEEDS_CARDS, without):
         falls = _trades(card, _card(f"speeds_{speed}_{key}"))[1]
         assert set(left[key]) <= set(falls), (speed, key)
         assert all(_survived_by_trial(c)[t] for c in (_card(f"speeds_soft_sideways_{speed}_{key}"),
@@ -740,10 +755,8 @@ def test_the_soft_sideways_walkers_hand_table_is_the_pages():
     """docs/hand_free.md's table of speeds_soft_sideways.yaml with the hand: each row of the
     kept docs/results/speeds_soft_sideways_hand_table.csv, as the page prints it, and the
     ranges its sentence gives for the shipped gains."""
-    import csv
-
     page = (DOCS / "hand_free.md").read_text()
-    rows = list(csv.DictReader((DOCS / "results" / "speeds_soft_sideways_hand_table.csv").open()))
+    rows = _csv_rows("speeds_soft_sideways_hand_table")
     assert [(r["speed_target_m_per_s"], float(r["hat_scale"]), r["fell"]) for r in rows] == \
         [(v, scale, "no") for v in ("0.9", "1.1", "1.3") for scale in (1.0, 0.5, 0.0)]
 
@@ -770,11 +783,8 @@ def test_the_sideways_gains_table_at_05_is_the_pages():
     """docs/hand_free.md's table of speeds.yaml at 0.5 m/s with every gait's sideways gains
     times f: each f's sideways force and hand's work with the shipped hand and its fall with
     no hand, from the kept docs/results/speeds_sideways_gains_0.5.csv."""
-    import csv
-
     page = (DOCS / "hand_free.md").read_text()
-    rows = {(r["lateral_gain_scale"], float(r["hat_scale"])): r
-            for r in csv.DictReader((DOCS / "results" / "speeds_sideways_gains_0.5.csv").open())}
+    rows = {(r["lateral_gain_scale"], float(r["hat_scale"])): r for r in _csv_rows("speeds_sideways_gains_0.5")}
     assert sorted(rows) == sorted((f, s) for f in ("0.6", "0.3", "0") for s in (1.0, 0.0))
     for f in ("0.6", "0.3", "0"):
         hand, alone = rows[f, 1.0], rows[f, 0.0]
@@ -788,15 +798,12 @@ def test_the_soft_sideways_walkers_figures_elsewhere_are_its_kept_ones():
     speeds_soft_sideways.yaml's kept figures: the shipped hand's sideways range, the survived
     and as-a-body counts against speeds.yaml's; and the band the pages give is
     simbicon.yaml's."""
-    import csv
-
     from biped_drake.controllers import simbicon
 
-    rows = list(csv.DictReader((DOCS / "results" / "speeds_soft_sideways_hand_table.csv").open()))
+    rows = _csv_rows("speeds_soft_sideways_hand_table")
     sideways = sorted(float(r["hat_force_y_percent_bw"]) for r in rows if float(r["hat_scale"]) == 1.0)
     span = f"{sideways[0]:.3g}–{sideways[-1]:.3g} %"
-    order = [(v, k) for k in ("suite", "heldout") for v in ("0.9", "1.3")]
-    ours, theirs = ([_card(f"speeds{w}_{v}_{k}") for v, k in order] for w in ("_soft_sideways", ""))
+    ours, theirs = _speeds_cards("_soft_sideways"), _speeds_cards()
     survived = "{}, {}, {} and {}".format(*(c["survived"] for c in theirs))
     bodies = "{}, {}, {} and {}".format(*map(_as_a_body, ours)), "{}, {}, {} and {}".format(*map(_as_a_body, theirs))
     header = (ROOT / "scripts" / "hand_free" / "speeds_soft_sideways.yaml").read_text().split("\nplant:")[0]

@@ -187,10 +187,10 @@ def test_speeds_soft_sideways_is_speeds_with_its_fast_gaits_sideways_gains_at_06
     gaits, theirs = soft.controller.params["gaits"], speeds.controller.params["gaits"]
     assert [g["speed"] for g in gaits] == [g["speed"] for g in theirs] == [0.5, 0.7, 0.8, 1.3]
     assert gaits[:2] == theirs[:2]
+    softened = {"lateral_cd", "lateral_cv", "step_width"}
     for ours, its in zip(gaits[2:], theirs[2:]):
         for name in ("lateral_cd", "lateral_cv"):
             assert ours["params"][name] == pytest.approx(0.6 * its["params"][name], rel=1e-12), (ours["speed"], name)
-        softened = {"lateral_cd", "lateral_cv", "step_width"}
         assert {k: v for k, v in ours["params"].items() if k not in softened} == \
             {k: v for k, v in its["params"].items() if k not in softened}
     assert [g["params"]["step_width"] for g in gaits[2:]] == [0.015, 0.0]

@@ -77,9 +77,8 @@ class SimbiconParams:
 
 _POSITIVE = ("step_time_min", "step_time_max", "stiffness", "speed_ramp")
 _NON_NEGATIVE = ("speed_ki", "line_gain", "line_yaw_max", "early_time", "lateral_cv_push", "lateral_push_band",
-                 "torso_kp", "torso_kd", "lumbar_kp",
-                 "lumbar_kd", "hip_kp", "hip_kd", "hip_rotation_kp", "hip_rotation_kd", "knee_kp", "knee_kd",
-                 "ankle_kp", "ankle_kd", "swing_ankle_kd")
+                 "torso_kp", "torso_kd", "lumbar_kp", "lumbar_kd", "hip_kp", "hip_kd", "hip_rotation_kp",
+                 "hip_rotation_kd", "knee_kp", "knee_kd", "ankle_kp", "ankle_kd", "swing_ankle_kd")
 
 
 def load_params(params) -> SimbiconParams:
