@@ -696,6 +696,33 @@ def test_the_slow_walkers_trades_with_the_speeds_one_are_the_pages():
             "at 1.3 m/s it survives the same trials") in page
 
 
+
+def test_the_slow_walkers_hand_table_is_the_pages():
+    """docs/hand_free.md's speeds_slow.yaml with the hand, from the kept
+    docs/results/speeds_slow_hand_table.csv: its 0.5 m/s walks fall when the page says, and
+    from 0.7 m/s up each sideways force is within 0.2 % BW of speeds.yaml's on the page's
+    table with the hand, and the 1× ones are quoted beside them."""
+    text = (DOCS / "hand_free.md").read_text()
+    page = " ".join(text.split())
+    rows = {(r["speed_target_m_per_s"], float(r["hat_scale"])): r for r in _csv_rows("speeds_slow_hand_table")}
+    speeds = ("0.5", "0.7", "0.9", "1.1", "1.3")
+    assert sorted(rows) == sorted((v, scale) for v in speeds for scale in (1.0, 0.5))
+    assert "it falls {}, and {} with half the hand, where with no hand it walks the 100 s".format(
+        rows["0.5", 1.0]["fell"], rows["0.5", 0.5]["fell"]) in page
+    table = text.split("**The hand back on, at a speed.**")[1].split('("walks 100 s"')[0]
+    theirs = {}
+    for line in table.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 10 and cells[0] in speeds:
+            theirs[cells[0], float(cells[1])] = float(cells[7].split(" / ")[1])
+    for v in speeds[1:]:
+        for scale in (1.0, 0.5):
+            assert rows[v, scale]["fell"] == "no"
+            assert abs(float(rows[v, scale]["hat_force_y_percent_bw"]) - theirs[v, scale]) <= 0.2, (v, scale)
+    assert "at 1× its sideways forces are {}, {}, {} and {} % BW (`speeds.yaml`'s in that table: {}, {}, {} and " \
+        "{})".format(*(f"{float(rows[v, 1.0]['hat_force_y_percent_bw']):.3g}" for v in speeds[1:]),
+                     *(f"{theirs[v, 1.0]:g}" for v in speeds[1:])) in page
+
 # The speeds walkers' kept scorecards in the order their pages list them: shipped then
 # held-out suite, each at 0.9 then 1.3 m/s.
 SPEEDS_CARDS = [(v, k) for k in ("suite", "heldout") for v in ("0.9", "1.3")]

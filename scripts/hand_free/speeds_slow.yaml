@@ -9,8 +9,10 @@
 # the next at 0.7, the 0.9 m/s walk's first two cycles (1.05 and 0.95 s of its 0.69) held its
 # cycle's CV over the check's 5 %. It survives 35 of the shipped suite's 45 trials at 0.9 m/s
 # and 31 at 1.3, and 32 and 29 of the held-out suite's 43 (speeds.yaml: 35, 33, 34 and 29);
-# over 600 s at 0.5 m/s it strides 0.597 m, 3 mm under the check; its hand tables are not yet
-# measured.
+# over 600 s at 0.5 m/s it strides 0.597 m, 3 mm under the check. With the shipped HAT gains
+# (scripts/hand_scale_table.py --hand shipped --hand-pitch walker) its 0.5 m/s walk falls at
+# 4.09 s, at 3.67 s with half the hand; from 0.7 m/s up its walks with the hand are
+# speeds.yaml's.
 # `--set controller.params.speed_target=0.7` walks 0.7 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
