@@ -1,5 +1,6 @@
 import dataclasses
 import functools
+import math
 import re
 import subprocess
 import sys
@@ -778,6 +779,20 @@ def test_the_soft_sideways_walkers_trades_with_the_speeds_one_are_the_pages():
             "suite and at 70 % of the held-out one, at both speeds)") in page
 
 
+def _hand_table_row(r):
+    """A row of a kept hand_scale_table CSV as the page's tables with the hand print it."""
+    def g(x):
+        return f"{float(x):.3g}"
+
+    hand = float(r["hat_scale"]) > 0
+    return "| {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+        r["speed_target_m_per_s"], g(r["hat_scale"]), r["checks_failed"].replace("<=", "≤").replace(">=", "≥"),
+        g(r["speed_m_per_s"]), round(float(r["cadence_steps_per_min"])),
+        " / ".join(g(r[f"hat_moment_{a}_rms"]) for a in "xyz") if hand else "–",
+        f"{g(r['hat_force_x_percent_bw'])} / {g(r['hat_force_y_percent_bw'])}" if hand else "–",
+        round(float(r["hat_work_J"])), g(r["cost_of_transport"]))
+
+
 def test_the_soft_sideways_walkers_hand_table_is_the_pages():
     """docs/hand_free.md's table of speeds_soft_sideways.yaml with the hand: each row of the
     kept docs/results/speeds_soft_sideways_hand_table.csv, as the page prints it, and the
@@ -787,17 +802,8 @@ def test_the_soft_sideways_walkers_hand_table_is_the_pages():
     assert [(r["speed_target_m_per_s"], float(r["hat_scale"]), r["fell"]) for r in rows] == \
         [(v, scale, "no") for v in ("0.9", "1.1", "1.3") for scale in (1.0, 0.5, 0.0)]
 
-    def g(x):
-        return f"{float(x):.3g}"
-
     for r in rows:
-        hand = float(r["hat_scale"]) > 0
-        assert "| {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
-            r["speed_target_m_per_s"], g(r["hat_scale"]), r["checks_failed"].replace("<=", "≤"),
-            g(r["speed_m_per_s"]), round(float(r["cadence_steps_per_min"])),
-            " / ".join(g(r[f"hat_moment_{a}_rms"]) for a in "xyz") if hand else "–",
-            f"{g(r['hat_force_x_percent_bw'])} / {g(r['hat_force_y_percent_bw'])}" if hand else "–",
-            round(float(r["hat_work_J"])), g(r["cost_of_transport"])) in page
+        assert _hand_table_row(r) in page
     shipped = [r for r in rows if float(r["hat_scale"]) == 1.0]
     ranges = [(min(float(r[c]) for r in shipped), max(float(r[c]) for r in shipped))
               for c in ("hat_moment_y_rms", "hat_force_x_percent_bw", "hat_force_y_percent_bw")]
@@ -805,6 +811,44 @@ def test_the_soft_sideways_walkers_hand_table_is_the_pages():
         "sideways".format(*ranges[0], *ranges[1], *ranges[2]) in " ".join(page.split())
     assert all(float(r["hat_force_y_percent_bw"]) <= 2.0 and float(r["hat_moment_y_rms"]) <= 20.0 for r in shipped)
 
+
+
+def test_the_quick_walkers_hand_table_is_the_pages():
+    """docs/hand_free.md's table of speeds_quick.yaml with the hand: each row of the kept
+    docs/results/speeds_quick_hand_table.csv as the page prints it, the ranges and speeds its
+    sentence gives for the shipped gains, and its walks with no hand: the shuffle's cadences
+    and strides at 0.5 and 0.7 m/s, every check passed at 0.9 and 1.1, the stride CV at 1.3."""
+    page = (DOCS / "hand_free.md").read_text()
+    flat = " ".join(page.split())
+    rows = _csv_rows("speeds_quick_hand_table")
+    speeds = ("0.5", "0.7", "0.9", "1.1", "1.3")
+    assert [(r["speed_target_m_per_s"], float(r["hat_scale"]), r["fell"]) for r in rows] == \
+        [(v, scale, "no") for v in speeds for scale in (1.0, 0.5, 0.0)]
+    for r in rows:
+        assert _hand_table_row(r) in page
+    shipped = [r for r in rows if float(r["hat_scale"]) == 1.0]
+    ranges = [(min(float(r[c]) for r in shipped), max(float(r[c]) for r in shipped))
+              for c in ("hat_moment_y_rms", "hat_force_x_percent_bw", "hat_force_y_percent_bw")]
+    assert all(float(r["hat_force_y_percent_bw"]) <= 2.0 and float(r["hat_moment_y_rms"]) <= 20.0 for r in shipped)
+    off = max(abs(float(r["speed_m_per_s"]) / float(r["speed_target_m_per_s"]) - 1) for r in shipped)
+    assert ("it meets goal 3's clause at every speed from 0.5 to 1.3 m/s: the pitch moment {:.3g}–{:.3g} N·m RMS, "
+            "the forces {:.2f}–{:.2f} % BW forward and {:.3g}–{:.3g} % sideways, each walk within {:.1f} % of its "
+            "target").format(*ranges[0], *ranges[1], *ranges[2], math.ceil(1000 * off) / 10) in flat
+    alone = {r["speed_target_m_per_s"]: r for r in rows if float(r["hat_scale"]) == 0.0}
+    assert [alone[v]["checks_failed"] for v in speeds] == ["mean stride >= 0.6 m"] * 2 + ["none"] * 2 + \
+        ["stride CV <= 10 %"]
+    assert "with no hand it steps {} and {} times a minute, strides of {:.3f} and {:.3f} m".format(
+        *(round(float(alone[v]["cadence_steps_per_min"])) for v in ("0.5", "0.7")),
+        *(float(alone[v]["stride_m"]) for v in ("0.5", "0.7"))) in flat
+    span = "{:.3g}–{:.3g} %".format(*ranges[2])
+    strides = "{:.3f} and {:.3f} m".format(*(float(alone[v]["stride_m"]) for v in ("0.5", "0.7")))
+    header = (ROOT / "scripts" / "hand_free" / "speeds_quick.yaml").read_text().split("\nplant:")[0]
+    for name, text in (("status", page.split("\n\n")[1]), ("README", (ROOT / "README.md").read_text()),
+                       ("CHANGELOG", (ROOT / "CHANGELOG.md").read_text())):
+        text = " ".join(text.split())
+        assert span in text and strides in text, name
+    assert "{}, {}, {}, {} and {} % BW RMS".format(
+        *(f"{float(r['hat_force_y_percent_bw']):.3g}" for r in shipped)) in " ".join(header.replace("# ", "").split())
 
 def test_the_sideways_gains_table_at_05_is_the_pages():
     """docs/hand_free.md's table of speeds.yaml at 0.5 m/s with every gait's sideways gains
