@@ -290,7 +290,8 @@ def test_the_pages_quote_the_paper_runs_figures():
 # (--config scripts/hand_free/robust.yaml), narrow_*.json and forward_*.json (--config
 # scripts/hand_free/narrow.yaml, forward.yaml), speeds_slow_*.json (as speeds_*, with
 # --config scripts/hand_free/speeds_slow.yaml), speeds_soft_sideways_*.json (as speeds_*, with --config
-# scripts/hand_free/speeds_soft_sideways.yaml; _no_push_: with controller.params.lateral_cv_push 0).
+# scripts/hand_free/speeds_soft_sideways.yaml; _no_push_: with controller.params.lateral_cv_push 0),
+# speeds_quick_*.json (as speeds_*, with --config scripts/hand_free/speeds_quick.yaml).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
@@ -303,7 +304,8 @@ SCORECARDS = {name: DOCS / "results" / f"{name}.json"
                            "speeds_soft_sideways_1.3_suite", "speeds_soft_sideways_0.9_heldout",
                            "speeds_soft_sideways_1.3_heldout", "speeds_soft_sideways_no_push_0.9_suite",
                            "speeds_soft_sideways_no_push_1.3_suite", "speeds_soft_sideways_no_push_0.9_heldout",
-                           "speeds_soft_sideways_no_push_1.3_heldout")}
+                           "speeds_soft_sideways_no_push_1.3_heldout", "speeds_quick_0.9_suite",
+                           "speeds_quick_1.3_suite", "speeds_quick_0.9_heldout", "speeds_quick_1.3_heldout")}
 
 
 FOUR = ("forward", "backward", "left", "right")  # the four-way suite's push directions
@@ -697,7 +699,6 @@ def test_the_slow_walkers_trades_with_the_speeds_one_are_the_pages():
             "at 1.3 m/s it survives the same trials") in page
 
 
-
 def test_the_slow_walkers_hand_table_is_the_pages():
     """docs/hand_free.md's speeds_slow.yaml with the hand, from the kept
     docs/results/speeds_slow_hand_table.csv: its 0.5 m/s walks fall when the page says, and
@@ -719,10 +720,20 @@ def test_the_slow_walkers_hand_table_is_the_pages():
     for v in speeds[1:]:
         for scale in (1.0, 0.5):
             assert rows[v, scale]["fell"] == "no"
-            assert abs(float(rows[v, scale]["hat_force_y_percent_bw"]) - theirs[v, scale]) <= 0.2, (v, scale)
-    assert "at 1× its sideways forces are {}, {}, {} and {} % BW (`speeds.yaml`'s in that table: {}, {}, {} and " \
-        "{})".format(*(f"{float(rows[v, 1.0]['hat_force_y_percent_bw']):.3g}" for v in speeds[1:]),
+            close = 0.2 if v == "0.7" else 0.02  # % BW; the page: "to 0.02 % BW, and at 0.7 m/s close"
+            assert abs(float(rows[v, scale]["hat_force_y_percent_bw"]) - theirs[v, scale]) <= close, (v, scale)
+        assert float(rows[v, 1.0]["hat_force_y_percent_bw"]) > 2.0 and theirs[v, 1.0] > 2.0, v
+    fall = rows["0.5", 1.0]["fell"].removeprefix("at ")
+    header = (ROOT / "scripts" / "hand_free" / "speeds_slow.yaml").read_text().split("\nplant:")[0]
+    for name, text in (("status", text.split("\n\n")[1]), ("CHANGELOG", (ROOT / "CHANGELOG.md").read_text()),
+                       ("README", (ROOT / "README.md").read_text()), ("header", header.replace("# ", ""))):
+        assert f"0.5 m/s walk falls (at {fall})" in " ".join(text.split()) or \
+            f"0.5 m/s walk falls at {fall}" in " ".join(text.split()) or \
+            f"0.5 m/s walk falls ({fall})" in " ".join(text.split()), name
+    assert "at 1× {}, {}, {} and {} % BW at 0.7, 0.9, 1.1 and 1.3 m/s (`speeds.yaml`'s in that table: {}, {}, {} " \
+        "and {})".format(*(f"{float(rows[v, 1.0]['hat_force_y_percent_bw']):.3g}" for v in speeds[1:]),
                      *(f"{theirs[v, 1.0]:g}" for v in speeds[1:])) in page
+
 
 # The speeds walkers' kept scorecards in the order their pages list them: shipped then
 # held-out suite, each at 0.9 then 1.3 m/s.
@@ -812,7 +823,6 @@ def test_the_soft_sideways_walkers_hand_table_is_the_pages():
     assert all(float(r["hat_force_y_percent_bw"]) <= 2.0 and float(r["hat_moment_y_rms"]) <= 20.0 for r in shipped)
 
 
-
 def test_the_quick_walkers_hand_table_is_the_pages():
     """docs/hand_free.md's table of speeds_quick.yaml with the hand: each row of the kept
     docs/results/speeds_quick_hand_table.csv as the page prints it, the ranges and speeds its
@@ -831,9 +841,10 @@ def test_the_quick_walkers_hand_table_is_the_pages():
               for c in ("hat_moment_y_rms", "hat_force_x_percent_bw", "hat_force_y_percent_bw")]
     assert all(float(r["hat_force_y_percent_bw"]) <= 2.0 and float(r["hat_moment_y_rms"]) <= 20.0 for r in shipped)
     off = max(abs(float(r["speed_m_per_s"]) / float(r["speed_target_m_per_s"]) - 1) for r in shipped)
-    assert ("it meets goal 3's clause at every speed from 0.5 to 1.3 m/s: the pitch moment {:.3g}–{:.3g} N·m RMS, "
-            "the forces {:.2f}–{:.2f} % BW forward and {:.3g}–{:.3g} % sideways, each walk within {:.1f} % of its "
-            "target").format(*ranges[0], *ranges[1], *ranges[2], math.ceil(1000 * off) / 10) in flat
+    assert ("its forces and pitch moment are within goal 3's limits at every speed from 0.5 to 1.3 m/s: the pitch "
+            "moment {:.3g}–{:.3g} N·m RMS, the forces {:.2f}–{:.2f} % BW forward and {:.3g}–{:.3g} % sideways, each "
+            "walk within {:.1f} % of its target").format(*ranges[0], *ranges[1], *ranges[2],
+                                                         math.ceil(1000 * off) / 10) in flat
     alone = {r["speed_target_m_per_s"]: r for r in rows if float(r["hat_scale"]) == 0.0}
     assert [alone[v]["checks_failed"] for v in speeds] == ["mean stride >= 0.6 m"] * 2 + ["none"] * 2 + \
         ["stride CV <= 10 %"]
@@ -847,8 +858,36 @@ def test_the_quick_walkers_hand_table_is_the_pages():
                        ("CHANGELOG", (ROOT / "CHANGELOG.md").read_text())):
         text = " ".join(text.split())
         assert span in text and strides in text, name
+    header = " ".join(header.replace("# ", "").split())
     assert "{}, {}, {}, {} and {} % BW RMS".format(
-        *(f"{float(r['hat_force_y_percent_bw']):.3g}" for r in shipped)) in " ".join(header.replace("# ", "").split())
+        *(f"{float(r['hat_force_y_percent_bw']):.3g}" for r in shipped)) in header
+    assert all(float(r["hat_force_x_percent_bw"]) <= 2.0 for r in shipped)
+    cadences = "{} and {}".format(*(round(float(alone[v]["cadence_steps_per_min"])) for v in ("0.5", "0.7")))
+    not_done = flat.split("## Not done yet")[1]
+    for name, text in (("header", header), ("CHANGELOG", " ".join((ROOT / "CHANGELOG.md").read_text().split())),
+                       ("Not done yet", not_done)):
+        assert f"{cadences} steps/min of {strides}" in text, name
+    ours, soft = _speeds_cards("_quick"), _speeds_cards("_soft_sideways")
+    assert ("With no hand it survives {} of the shipped suite's 45 at 0.9 m/s and {} at 1.3 and {} and {} of the "
+            "held-out suite's 43 (the soft walker: {}, {}, {} and {};").format(
+        *(c["survived"] for c in ours), *(c["survived"] for c in soft)) in flat
+    assert "as a body {}, {}, {} and {} ({}, {}, {} and {})".format(*map(_as_a_body, ours), *map(_as_a_body, soft)) \
+        in flat
+    counts = ("{} and {} of the shipped suite", "{} and {} of the held-out", "(the soft walker: {}, {}, {} and {})")
+    for name, text in (("header", header), ("CHANGELOG", " ".join((ROOT / "CHANGELOG.md").read_text().split()))):
+        assert counts[0].format(*(c["survived"] for c in ours[:2])) in text, name
+        assert counts[1].format(*(c["survived"] for c in ours[2:])) in text, name
+        assert counts[2].format(*(c["survived"] for c in soft)) in text, name
+    for speed, key, saved, lost in (
+            ("0.9", "suite", [], ["push_left_30Ns_at_50pct", "push_left_45Ns_at_10pct"]),
+            ("1.3", "suite", [], ["push_left_30Ns_at_50pct", "push_left_45Ns_at_10pct"]),
+            ("0.9", "heldout", ["push_backward_80Ns_at_70pct", "push_left_30Ns_at_30pct"],
+             ["push_left_60Ns_at_70pct", "payload_15kg"]),
+            ("1.3", "heldout", ["push_backward_60Ns_at_30pct", "push_left_30Ns_at_30pct"],
+             ["push_left_60Ns_at_70pct"])):
+        assert _trades(_card(f"speeds_quick_{speed}_{key}"), _card(f"speeds_soft_sideways_{speed}_{key}")) == \
+            (saved, lost), (speed, key)
+
 
 def test_the_sideways_gains_table_at_05_is_the_pages():
     """docs/hand_free.md's table of speeds.yaml at 0.5 m/s with every gait's sideways gains

@@ -11,8 +11,8 @@
 # and 31 at 1.3, and 32 and 29 of the held-out suite's 43 (speeds.yaml: 35, 33, 34 and 29);
 # over 600 s at 0.5 m/s it strides 0.597 m, 3 mm under the check. With the shipped HAT gains
 # (scripts/hand_scale_table.py --hand shipped --hand-pitch walker) its 0.5 m/s walk falls at
-# 4.09 s, at 3.67 s with half the hand; from 0.7 m/s up its walks with the hand are
-# speeds.yaml's.
+# 4.09 s, at 3.67 s with half the hand; from 0.9 m/s up its sideways forces with the hand
+# are speeds.yaml's to 0.02 % BW.
 # `--set controller.params.speed_target=0.7` walks 0.7 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
