@@ -701,9 +701,10 @@ def test_the_slow_walkers_trades_with_the_speeds_one_are_the_pages():
 
 def test_the_slow_walkers_hand_table_is_the_pages():
     """docs/hand_free.md's speeds_slow.yaml with the hand, from the kept
-    docs/results/speeds_slow_hand_table.csv: its 0.5 m/s walks fall when the page says, and
-    from 0.7 m/s up each sideways force is within 0.2 % BW of speeds.yaml's on the page's
-    table with the hand, and the 1× ones are quoted beside them."""
+    docs/results/speeds_slow_hand_table.csv: its 0.5 m/s walks fall when the page says (and the
+    status paragraph, CHANGELOG, README and its header), and each sideways force is within
+    0.02 % BW of speeds.yaml's on the page's table with the hand from 0.9 m/s up, within 0.2
+    at 0.7, over 2 % at 1× as theirs, the 1× ones quoted beside them."""
     text = (DOCS / "hand_free.md").read_text()
     page = " ".join(text.split())
     rows = {(r["speed_target_m_per_s"], float(r["hat_scale"])): r for r in _csv_rows("speeds_slow_hand_table")}
@@ -725,11 +726,10 @@ def test_the_slow_walkers_hand_table_is_the_pages():
         assert float(rows[v, 1.0]["hat_force_y_percent_bw"]) > 2.0 and theirs[v, 1.0] > 2.0, v
     fall = rows["0.5", 1.0]["fell"].removeprefix("at ")
     header = (ROOT / "scripts" / "hand_free" / "speeds_slow.yaml").read_text().split("\nplant:")[0]
-    for name, text in (("status", text.split("\n\n")[1]), ("CHANGELOG", (ROOT / "CHANGELOG.md").read_text()),
-                       ("README", (ROOT / "README.md").read_text()), ("header", header.replace("# ", ""))):
-        assert f"0.5 m/s walk falls (at {fall})" in " ".join(text.split()) or \
-            f"0.5 m/s walk falls at {fall}" in " ".join(text.split()) or \
-            f"0.5 m/s walk falls ({fall})" in " ".join(text.split()), name
+    for name, quoted in (("status", text.split("\n\n")[1]), ("CHANGELOG", (ROOT / "CHANGELOG.md").read_text()),
+                         ("README", (ROOT / "README.md").read_text()), ("header", header.replace("# ", ""))):
+        quoted = " ".join(quoted.split())
+        assert any(f"0.5 m/s walk falls {at}" in quoted for at in (f"(at {fall})", f"at {fall}", f"({fall})")), name
     assert "at 1× {}, {}, {} and {} % BW at 0.7, 0.9, 1.1 and 1.3 m/s (`speeds.yaml`'s in that table: {}, {}, {} " \
         "and {})".format(*(f"{float(rows[v, 1.0]['hat_force_y_percent_bw']):.3g}" for v in speeds[1:]),
                      *(f"{theirs[v, 1.0]:g}" for v in speeds[1:])) in page
@@ -853,12 +853,12 @@ def test_the_quick_walkers_hand_table_is_the_pages():
         *(float(alone[v]["stride_m"]) for v in ("0.5", "0.7"))) in flat
     span = "{:.3g}–{:.3g} %".format(*ranges[2])
     strides = "{:.3f} and {:.3f} m".format(*(float(alone[v]["stride_m"]) for v in ("0.5", "0.7")))
-    header = (ROOT / "scripts" / "hand_free" / "speeds_quick.yaml").read_text().split("\nplant:")[0]
+    header = " ".join((ROOT / "scripts" / "hand_free" / "speeds_quick.yaml").read_text().split("\nplant:")[0]
+                      .replace("# ", "").split())
     for name, text in (("status", page.split("\n\n")[1]), ("README", (ROOT / "README.md").read_text()),
                        ("CHANGELOG", (ROOT / "CHANGELOG.md").read_text())):
         text = " ".join(text.split())
         assert span in text and strides in text, name
-    header = " ".join(header.replace("# ", "").split())
     assert "{}, {}, {}, {} and {} % BW RMS".format(
         *(f"{float(r['hat_force_y_percent_bw']):.3g}" for r in shipped)) in header
     assert all(float(r["hat_force_x_percent_bw"]) <= 2.0 for r in shipped)
