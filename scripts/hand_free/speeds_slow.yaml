@@ -1,18 +1,19 @@
 # speeds.yaml with a gait of long, slow steps at 0.5 m/s (docs/hand_free.md, "A person's
-# speed"), speeds.yaml's own 0.5 m/s gait moved to 0.6: its 100 s walks at 0.5, 0.7, 0.9, 1.1
-# and 1.3 m/s pass every check of `biped-drake check`, where speeds.yaml strides 0.485 m at
-# 0.5 m/s (the check asks 0.6). The 0.5 m/s gait is the best of scripts/hand_free/slow_search/'s second stage
-# (generation 3's candidate 0): its stance hip's hold of the thigh's twist stiffer
-# (hip_rotation_kp 549 for 98.8, hip_rotation_kd 38.8 for 10) and its shortest step 0.59 s
-# for 0.38, it walks 101 steps/min of 0.60 m strides where speeds.yaml's takes 124 of 0.485.
-# Every walk's start passes from 0.5 m/s toward its target; with the slow gait at 0.5 and
-# the next at 0.7, the 0.9 m/s walk's first two cycles (1.05 and 0.95 s of its 0.69) held its
-# cycle's CV over the check's 5 %. It survives 35 of the shipped suite's 45 trials at 0.9 m/s
-# and 31 at 1.3, and 32 and 29 of the held-out suite's 43 (speeds.yaml: 35, 33, 34 and 29);
-# over 600 s at 0.5 m/s it strides 0.597 m, 3 mm under the check. With the shipped HAT gains
-# (scripts/hand_scale_table.py --hand shipped --hand-pitch walker) its 0.5 m/s walk falls at
-# 4.09 s, at 3.67 s with half the hand; from 0.9 m/s up its sideways forces with the hand
-# are speeds.yaml's to 0.02 % BW.
+# speed"), speeds.yaml's own 0.5 m/s gait moved to 0.6: its 100 s walks at 0.5, 0.7, 0.9,
+# 1.1 and 1.3 m/s pass every check of `biped-drake check`, where speeds.yaml strides 0.485 m
+# at 0.5 m/s (the check asks 0.6). The 0.5 m/s gait is the best of
+# scripts/hand_free/slow_search/'s second stage (generation 3's candidate 0): its stance
+# hip's hold of the thigh's twist stiffer (hip_rotation_kp 549 for 98.8, hip_rotation_kd
+# 38.8 for 10) and its shortest step 0.59 s for 0.38, it walks 101 steps/min of 0.60 m
+# strides where speeds.yaml's takes 124 of 0.485. Every walk's start passes from 0.5 m/s
+# toward its target; with the slow gait at 0.5 and the next at 0.7, the 0.9 m/s walk's first
+# two cycles (1.05 and 0.95 s of its 0.69) held its cycle's CV over the check's 5 %. It
+# survives 35 of the shipped suite's 45 trials at 0.9 m/s and 31 at 1.3, and 32 and 29 of
+# the held-out suite's 43 (speeds.yaml: 35, 33, 34 and 29); over 600 s at 0.5 m/s it strides
+# 0.597 m, 3 mm under the check. With the shipped HAT gains (scripts/hand_scale_table.py
+# --hand shipped --hand-pitch walker) its 0.5 m/s walk falls at 4.09 s, at 3.67 s with half
+# the hand; from 0.9 m/s up its sideways forces with the hand are speeds.yaml's to 0.02 %
+# BW.
 # `--set controller.params.speed_target=0.7` walks 0.7 m/s.
 plant:
   contact_model: hydroelastic_with_fallback

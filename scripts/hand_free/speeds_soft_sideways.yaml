@@ -1,20 +1,20 @@
-# speeds.yaml with its 0.8 and 1.3 m/s gaits' sideways foot placement softer and a term for a
-# push (docs/hand_free.md, "The hand against the walker's own sideways balance"): their
+# speeds.yaml with its 0.8 and 1.3 m/s gaits' sideways foot placement softer and a term for
+# a push (docs/hand_free.md, "The hand against the walker's own sideways balance"): their
 # lateral_cd and lateral_cv 0.6 times speeds.yaml's, the 0.8 m/s gait's step_width 0.015 rad
-# outward (0 in speeds.yaml), and lateral_cv_push 0.3 rad·s/m on the centre of mass's sideways
-# velocity beyond simbicon.yaml's band, ±0.4 m/s. With the shipped HAT gains
+# outward (0 in speeds.yaml), and lateral_cv_push 0.3 rad·s/m on the centre of mass's
+# sideways velocity beyond simbicon.yaml's band, ±0.4 m/s. With the shipped HAT gains
 # (scripts/hand_scale_table.py --hand shipped --hand-pitch walker) the hand's sideways force
 # is 1.64, 1.61 and 1.86 % BW RMS at 0.9, 1.1 and 1.3 m/s, within goal 3's 2 % (speeds.yaml:
-# 2.05, 2.36 and 2.88; as in every walk with the hand on, the hand still pushes it forward on
-# average); with no hand its 100 s walks there pass every check of `biped-drake check`, as
-# speeds.yaml's do. Its 0.5 and 0.7 m/s gaits are speeds.yaml's, but the push's term acts at
-# every speed: with the hand on there the sideways force is 9.82 and 8.82 % (speeds.yaml: 9.64
-# and 8.79). Without the 0.8 gait's step width the legs pressed more than 5 mm into each other
-# with the hand on at 0.9 and 1.1 m/s; without the push's term it fell to left pushes of 45
-# and 60 N·s that speeds.yaml survives. With no hand it survives 36 and 33 of the shipped
-# suite's 45 trials at 0.9 and 1.3 m/s, and 36 and 32 of the held-out suite's 43 (speeds.yaml:
-# 35, 33, 34 and 29), as a body (the legs apart, the feet within 20°) 26, 23, 27 and 26 (25,
-# 25, 21 and 22).
+# 2.05, 2.36 and 2.88; as in every walk with the hand on from 0.7 m/s up, the hand still
+# pushes it forward on average); with no hand its 100 s walks there pass every check of
+# `biped-drake check`, as speeds.yaml's do. Its 0.5 and 0.7 m/s gaits are speeds.yaml's, but
+# the push's term acts at every speed: with the hand on there the sideways force is 9.82 and
+# 8.82 % (speeds.yaml: 9.64 and 8.79). Without the 0.8 gait's step width the legs pressed
+# more than 5 mm into each other with the hand on at 0.9 and 1.1 m/s; without the push's
+# term it fell to left pushes of 45 and 60 N·s that speeds.yaml survives. With no hand it
+# survives 36 and 33 of the shipped suite's 45 trials at 0.9 and 1.3 m/s, and 36 and 32 of
+# the held-out suite's 43 (speeds.yaml: 35, 33, 34 and 29), as a body (the legs apart, the
+# feet within 20°) 26, 23, 27 and 26 (25, 25, 21 and 22).
 # `--set controller.params.speed_target=0.9` walks 0.9 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
