@@ -878,8 +878,8 @@ def test_the_quick_walkers_hand_table_is_the_pages():
         assert counts[0].format(*(c["survived"] for c in ours[:2])) in text, name
         assert counts[1].format(*(c["survived"] for c in ours[2:])) in text, name
         assert counts[2].format(*(c["survived"] for c in soft)) in text, name
-        assert "31, 27, 31 and 26 (26, 23, 27 and 26)" in text and \
-            [_as_a_body(c) for c in ours + soft] == [31, 27, 31, 26, 26, 23, 27, 26], name
+        assert "{}, {}, {} and {} ({}, {}, {} and {})".format(*map(_as_a_body, ours), *map(_as_a_body, soft)) in text, \
+            name
     for speed, key, saved, lost in (
             ("0.9", "suite", [], ["push_left_30Ns_at_50pct", "push_left_45Ns_at_10pct"]),
             ("1.3", "suite", [], ["push_left_30Ns_at_50pct", "push_left_45Ns_at_10pct"]),
