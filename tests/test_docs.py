@@ -291,7 +291,8 @@ def test_the_pages_quote_the_paper_runs_figures():
 # scripts/hand_free/narrow.yaml, forward.yaml), speeds_slow_*.json (as speeds_*, with
 # --config scripts/hand_free/speeds_slow.yaml), speeds_soft_sideways_*.json (as speeds_*, with --config
 # scripts/hand_free/speeds_soft_sideways.yaml; _no_push_: with controller.params.lateral_cv_push 0),
-# speeds_quick_*.json (as speeds_*, with --config scripts/hand_free/speeds_quick.yaml).
+# speeds_quick_*.json (as speeds_*, with --config scripts/hand_free/speeds_quick.yaml; _ramp_0.1_: with
+# controller.params.speed_ramp 0.1).
 SCORECARDS = {name: DOCS / "results" / f"{name}.json"
               for name in ("open_loop_suite", "balance_suite", "balance_heldout", "linear_policy_suite",
                            "linear_policy_heldout", "open_loop_four_way", "balance_four_way", "simbicon_suite",
@@ -305,7 +306,9 @@ SCORECARDS = {name: DOCS / "results" / f"{name}.json"
                            "speeds_soft_sideways_1.3_heldout", "speeds_soft_sideways_no_push_0.9_suite",
                            "speeds_soft_sideways_no_push_1.3_suite", "speeds_soft_sideways_no_push_0.9_heldout",
                            "speeds_soft_sideways_no_push_1.3_heldout", "speeds_quick_0.9_suite",
-                           "speeds_quick_1.3_suite", "speeds_quick_0.9_heldout", "speeds_quick_1.3_heldout")}
+                           "speeds_quick_1.3_suite", "speeds_quick_0.9_heldout", "speeds_quick_1.3_heldout",
+                           "speeds_quick_ramp_0.1_0.9_suite", "speeds_quick_ramp_0.1_1.3_suite",
+                           "speeds_quick_ramp_0.1_0.9_heldout", "speeds_quick_ramp_0.1_1.3_heldout")}
 
 
 FOUR = ("forward", "backward", "left", "right")  # the four-way suite's push directions
@@ -827,7 +830,8 @@ def test_the_quick_walkers_hand_table_is_the_pages():
     """docs/hand_free.md's table of speeds_quick.yaml with the hand: each row of the kept
     docs/results/speeds_quick_hand_table.csv as the page prints it, the ranges and speeds its
     sentence gives for the shipped gains, and its walks with no hand: the shuffle's cadences
-    and strides at 0.5 and 0.7 m/s, every check passed at 0.9 and 1.1, the stride CV at 1.3."""
+    and strides at 0.5 and 0.7 m/s, every check passed from 0.9 m/s up; its scorecards, with
+    the goal's ramp at 0.12 m/s² and at 0.1, against the soft walker's."""
     page = (DOCS / "hand_free.md").read_text()
     flat = " ".join(page.split())
     rows = _csv_rows("speeds_quick_hand_table")
@@ -846,8 +850,7 @@ def test_the_quick_walkers_hand_table_is_the_pages():
             "walk within {:.1f} % of its target").format(*ranges[0], *ranges[1], *ranges[2],
                                                          math.ceil(1000 * off) / 10) in flat
     alone = {r["speed_target_m_per_s"]: r for r in rows if float(r["hat_scale"]) == 0.0}
-    assert [alone[v]["checks_failed"] for v in speeds] == ["mean stride >= 0.6 m"] * 2 + ["none"] * 2 + \
-        ["stride CV <= 10 %"]
+    assert [alone[v]["checks_failed"] for v in speeds] == ["mean stride >= 0.6 m"] * 2 + ["none"] * 3
     assert "with no hand it steps {} and {} times a minute, strides of {:.3f} and {:.3f} m".format(
         *(round(float(alone[v]["cadence_steps_per_min"])) for v in ("0.5", "0.7")),
         *(float(alone[v]["stride_m"]) for v in ("0.5", "0.7"))) in flat
@@ -881,14 +884,19 @@ def test_the_quick_walkers_hand_table_is_the_pages():
         assert "{}, {}, {} and {} ({}, {}, {} and {})".format(*map(_as_a_body, ours), *map(_as_a_body, soft)) in text, \
             name
     for speed, key, saved, lost in (
-            ("0.9", "suite", [], ["push_left_30Ns_at_50pct", "push_left_45Ns_at_10pct"]),
-            ("1.3", "suite", [], ["push_left_30Ns_at_50pct", "push_left_45Ns_at_10pct"]),
-            ("0.9", "heldout", ["push_backward_80Ns_at_70pct", "push_left_30Ns_at_30pct"],
-             ["push_left_60Ns_at_70pct", "payload_15kg"]),
-            ("1.3", "heldout", ["push_backward_60Ns_at_30pct", "push_left_30Ns_at_30pct"],
-             ["push_left_60Ns_at_70pct"])):
+            ("0.9", "suite", ["payload_20kg"], ["push_left_45Ns_at_10pct"]),
+            ("1.3", "suite", ["friction_0.4"], ["push_forward_80Ns_at_50pct", "push_left_45Ns_at_10pct"]),
+            ("0.9", "heldout", [], ["push_left_60Ns_at_70pct"]),
+            ("1.3", "heldout", ["push_backward_60Ns_at_30pct"], ["push_left_60Ns_at_70pct", "slope_up_1deg"])):
         assert _trades(_card(f"speeds_quick_{speed}_{key}"), _card(f"speeds_soft_sideways_{speed}_{key}")) == \
             (saved, lost), (speed, key)
+    friction = [t for t in _card("speeds_quick_1.3_suite")["trials"] if t["trial"] == "friction_0.4"]
+    assert _as_body(friction[0]) and not any(_survived_by_trial(_card(f"speeds{w}_{v}_suite"))["friction_0.4"]
+                                             for w in ("", "_soft_sideways") for v in ("0.9", "1.3"))
+    ramp = [_card(f"speeds_quick_ramp_0.1_{v}_{k}") for v, k in SPEEDS_CARDS]
+    assert ("With the goal's ramp at 0.1 m/s² it survived {}, {}, {} and {}, as a body {}, {}, {} and {}").format(
+        *(c["survived"] for c in ramp), *map(_as_a_body, ramp)) in flat
+    assert sum(map(_as_a_body, ramp[1::2])) > sum(map(_as_a_body, ours[1::2]))  # "fewer of its recoveries at 1.3 m/s"
 
 
 def test_the_sideways_gains_table_at_05_is_the_pages():

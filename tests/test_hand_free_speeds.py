@@ -205,8 +205,8 @@ def test_speeds_soft_sideways_is_speeds_with_its_fast_gaits_sideways_gains_at_06
 def test_speeds_quick_is_the_soft_walker_with_its_08_gait_at_05():
     """speeds_quick.yaml: speeds_soft_sideways.yaml with its 0.5 and 0.7 m/s gaits replaced by
     one at 0.5 m/s, its 0.8 m/s gait but for the sideways gains, 0.8 times speeds.yaml's 0.8
-    m/s gait's, and its line's gain 0.3 rad/m; the 0.8 and 1.3 m/s gaits, every other param
-    and the rest of the scenario are the soft walker's."""
+    m/s gait's, and its line's gain 0.3 rad/m, and its goal's ramp 0.12 m/s² for 0.1; the 0.8
+    and 1.3 m/s gaits, every other param and the rest of the scenario are the soft walker's."""
     hand_free = ROOT / "scripts" / "hand_free"
     quick, soft = (load_scenario(hand_free / f"speeds_{w}.yaml") for w in ("quick", "soft_sideways"))
     gaits, theirs = quick.controller.params["gaits"], soft.controller.params["gaits"]
@@ -219,6 +219,7 @@ def test_speeds_quick_is_the_soft_walker_with_its_08_gait_at_05():
     assert gaits[0]["params"]["line_gain"] == 0.3
     assert {k: v for k, v in gaits[0]["params"].items() if k not in changed} == \
         {k: v for k, v in theirs[2]["params"].items() if k not in changed}
+    assert (quick.controller.params["speed_ramp"], soft.controller.params["speed_ramp"]) == (0.12, 0.1)
     with_its_gaits = dataclasses.replace(quick, controller=dataclasses.replace(
-        quick.controller, params={**quick.controller.params, "gaits": theirs}))
+        quick.controller, params={**quick.controller.params, "gaits": theirs, "speed_ramp": 0.1}))
     assert dump_scenario(with_its_gaits) == dump_scenario(soft)

@@ -1,19 +1,19 @@
 # speeds_soft_sideways.yaml with its 0.5 and 0.7 m/s gaits replaced by one at 0.5 m/s, the
 # 0.8 m/s gait's quick steps (docs/hand_free.md, "A person's speed", "Quick steps at 0.5 and
 # 0.7 m/s"): its sideways gains 0.8 times speeds.yaml's 0.8 m/s gait's (the soft walker's
-# 0.6 at 0.8 m/s) and its line's gain 0.3 rad/m (0.05 at 0.8 m/s), interpolated between.
-# With the shipped HAT gains (scripts/hand_scale_table.py --hand shipped --hand-pitch
-# walker) the hand's sideways force is 1.84, 1.66, 1.54, 1.55 and 1.81 % BW RMS at 0.5, 0.7,
-# 0.9, 1.1 and 1.3 m/s, within goal 3's 2 % at every speed. With no hand it shuffles at 0.5
-# and 0.7 m/s, 174 and 177 steps/min of 0.344 and 0.476 m strides (the check asks 0.6 m;
-# speeds.yaml's gaits step 124 and 121 times a minute there); at 0.9 and 1.1 m/s its walks
-# pass every check, and at 1.3 m/s its strides' CV is 10.42 %, over the check's 10 % (its
-# goal ramps from the start's 0.5 m/s, its first 3 s between the quick gait and the 0.8 m/s
-# one, where the soft walker's pass through speeds.yaml's 0.5 and 0.7 m/s gaits). With no
-# hand it survives 34 and 31 of the shipped suite's 45 trials at 0.9 and 1.3 m/s and 36 and
-# 33 of the held-out suite's 43 (the soft walker: 36, 33, 36 and 32), as a body (the legs
-# apart, the feet within 20°) 31, 27, 31 and 26 (26, 23, 27 and 26). Over 600 s at 0.5 and
-# 0.7 m/s with no hand it does not fall and passes every check but the stride's.
+# 0.6 at 0.8 m/s) and its line's gain 0.3 rad/m (0.05 at 0.8 m/s), interpolated between; and
+# its speed loop's goal ramping at 0.12 m/s² (the soft walker's 0.1: with it the 1.3 m/s
+# walk with no hand strode with a CV of 10.42 %, over the check's 10 %). With the shipped
+# HAT gains (scripts/hand_scale_table.py --hand shipped --hand-pitch walker) the hand's
+# sideways force is 1.84, 1.66, 1.54, 1.54 and 1.79 % BW RMS at 0.5, 0.7, 0.9, 1.1 and 1.3
+# m/s, within goal 3's 2 % at every speed. With no hand its walks at 0.9, 1.1 and 1.3 m/s
+# pass every check; at 0.5 and 0.7 m/s it shuffles, 174 and 177 steps/min of 0.344 and 0.477
+# m strides (the check asks 0.6 m; speeds.yaml's gaits step 124 and 121 times a minute
+# there). With no hand it survives 36 and 32 of the shipped suite's 45 trials at 0.9 and 1.3
+# m/s and 35 and 31 of the held-out suite's 43 (the soft walker: 36, 33, 36 and 32), as a
+# body (the legs apart, the feet within 20°) 31, 20, 32 and 21 (26, 23, 27 and 26). Over 600
+# s at 0.5 and 0.7 m/s with no hand it does not fall and passes every check but the
+# stride's.
 # `--set controller.params.speed_target=0.5` walks 0.5 m/s.
 plant:
   contact_model: hydroelastic_with_fallback
@@ -35,7 +35,7 @@ controller:
     hip_kd: 50.0
     ankle_kd: 10.0
     speed_target: 1.3
-    speed_ramp: 0.1
+    speed_ramp: 0.12
     line_gain: 0.05
     lateral_cv_push: 0.3
     gaits:
