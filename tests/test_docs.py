@@ -896,7 +896,11 @@ def test_the_quick_walkers_hand_table_is_the_pages():
     ramp = [_card(f"speeds_quick_ramp_0.1_{v}_{k}") for v, k in SPEEDS_CARDS]
     assert ("With the goal's ramp at 0.1 m/s² it survived {}, {}, {} and {}, as a body {}, {}, {} and {}").format(
         *(c["survived"] for c in ramp), *map(_as_a_body, ramp)) in flat
-    assert sum(map(_as_a_body, ramp[1::2])) > sum(map(_as_a_body, ours[1::2]))  # "fewer of its recoveries at 1.3 m/s"
+    costs = [_as_a_body(r) - _as_a_body(o) for r, o in zip(ramp[1::2], ours[1::2])]
+    lost = [r["survived"] - o["survived"] for r, o in zip(ramp[2:], ours[2:])]
+    assert ("the quicker ramp costs it {} and {} of its recoveries at 1.3 m/s as a body, below the soft walker's "
+            "there, and {} and {} of the held-out suite's trials").format(*costs, *lost) in flat
+    assert all(_as_a_body(o) < _as_a_body(t) for o, t in zip(ours[1::2], soft[1::2]))
 
 
 def test_the_sideways_gains_table_at_05_is_the_pages():
