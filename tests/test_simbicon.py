@@ -432,7 +432,7 @@ def test_a_sideways_velocity_past_the_band_moves_the_swing_foot_further(walker, 
     asked = {push: _given_at_start(simbicon.make(walker, lateral_cv_push=gain, lateral_push_band=band), walker,
                                    plant, x)[0][adduction]
              for push, (gain, band) in {"off": (0.0, 0.3), "on": (0.5, 0.3), "wide": (0.5, 0.5)}.items()}
-    p = simbicon.make(walker)._p
+    p = simbicon.load_params({})  # the params the three controllers share but for the push term
     assert asked["on"] - asked["off"] == pytest.approx(p.hip_kp * 0.5 * 0.1, abs=1e-3)
     assert asked["wide"] == asked["off"]
 
